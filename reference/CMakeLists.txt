@@ -1,0 +1,6 @@
+# reference/: exact entropy solutions, cell averages and norms.
+# It must not link or include anything from lib/.
+file(GLOB SPHCONV_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sphconv_reference STATIC ${SPHCONV_REFERENCE_SOURCES})
+target_include_directories(sphconv_reference PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sphconv_reference PUBLIC Boost::boost GSL::gsl)
