@@ -35,6 +35,34 @@ class Field {
     (void)x0, (void)axis, (void)a, (void)b, (void)t;
     return {};
   }
+
+  // The parameters s in the open interval (cell.lo[axis], cell.hi[axis]) at
+  // which the section integral
+  //     s -> ∫ u(x0[0..axis-1], s, y) dy,  y over the cell's axes axis+1..dim-1,
+  // is not smooth (the outer splitting points of an iterated integral).  For
+  // axis == dim - 1 this is breaks().  The default is exact for fields whose
+  // discontinuities are flat (hyperplanes): the section integral then has kinks
+  // only where a discontinuity passes through an edge of the section, i.e.
+  // where the lines along `axis` through the corners of the remaining face
+  // cross it.  Fields with curved discontinuities override this to add the
+  // points where a discontinuity is tangent to a section (e.g. x0 ± r for a
+  // circle), where the section integral has a square-root singularity.
+  virtual std::vector<double> section_breaks(const Point<dim>& x0, int axis,
+                                             const Box<dim>& cell,
+                                             double t) const {
+    std::vector<double> out;
+    const int free_axes = dim - 1 - axis;
+    for (int corner = 0; corner < (1 << free_axes); ++corner) {
+      Point<dim> line = x0;
+      for (int j = 0; j < free_axes; ++j) {
+        const int ax = axis + 1 + j;
+        line[ax] = (corner >> j) & 1 ? cell.hi[ax] : cell.lo[ax];
+      }
+      const auto b = breaks(line, axis, cell.lo[axis], cell.hi[axis], t);
+      out.insert(out.end(), b.begin(), b.end());
+    }
+    return out;  // the caller sorts and removes duplicates
+  }
 };
 
 }  // namespace sphconv::reference

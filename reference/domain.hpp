@@ -1,0 +1,30 @@
+// Reading Problem::domain: the shapes of the scene's [domain] table.
+#pragma once
+
+#include <vector>
+
+#include "reference/catalogue.hpp"
+#include "reference/field.hpp"
+
+namespace sphconv::reference {
+
+struct DomainShape {
+  std::string shape;                 // interval | box | disc | polygon
+  std::vector<double> lo, hi;        // interval, box
+  std::vector<double> center;        // disc
+  double radius = 0.0;               // disc
+  std::vector<double> vertices;      // polygon: x0, y0, x1, y1, ...
+};
+
+// Validates the domain spec for dimension dim (keys "shape" and "periodic",
+// if lib/ leaves them in the table, are tolerated).
+DomainShape read_domain(const Spec& domain, int dim);
+
+template <int dim>
+Box<dim> domain_box(const DomainShape& d) {
+  Box<dim> b;
+  for (int i = 0; i < dim; ++i) b.lo[i] = d.lo[i], b.hi[i] = d.hi[i];
+  return b;
+}
+
+}  // namespace sphconv::reference

@@ -1,0 +1,43 @@
+// reference/'s own scalar fluxes f(u), independent of lib/'s: F(u, x, t) =
+// V f(u) with V = Problem::velocity (a constant vector) unless the problem
+// names a velocity field.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "reference/catalogue.hpp"
+
+namespace sphconv::reference {
+
+struct ScalarFlux {
+  std::string name;
+  std::function<double(double)> f, df, d2f;
+  // f'' >= 0 everywhere (Burgers, linear): Lax–Oleinik applies.
+  bool convex = false;
+};
+
+// "linear" f = u; "burgers" f = u²/2; "cubic" f = u³;
+// "buckley-leverett" f = u² / (u² + a (1 − u)²), parameter a > 0 (default 1).
+ScalarFlux make_flux(const Spec& flux);
+
+// The flux along a direction: c f(u) (c = n·V), for plane waves.
+ScalarFlux scaled(const ScalarFlux& f, double c);
+
+std::vector<CatalogueEntry> flux_catalogue();
+
+// V of F = V f(u) from Problem::velocity: length dim, or all ones if empty.
+template <int dim>
+std::array<double, dim> flux_velocity(const Problem& p) {
+  std::array<double, dim> v;
+  v.fill(1.0);
+  if (p.velocity.empty()) return v;
+  if (static_cast<int>(p.velocity.size()) != dim)
+    throw ParameterError("velocity", std::to_string(dim) + " numbers");
+  for (int i = 0; i < dim; ++i) v[i] = p.velocity[i];
+  return v;
+}
+
+}  // namespace sphconv::reference

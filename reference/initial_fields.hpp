@@ -1,0 +1,86 @@
+// The built-in initial data as fields: profiles of plane waves (sine, step,
+// square wave) and the fields that are not plane waves (constant, Gaussian).
+#pragma once
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "reference/profile.hpp"
+
+namespace sphconv::reference {
+
+// offset + amplitude sin(2π ξ): ξ carries the wavenumber and period.
+class SineProfile final : public Profile {
+ public:
+  SineProfile(double amplitude, double offset) : A_(amplitude), c_(offset) {}
+  double value(double xi, double) const override {
+    return c_ + A_ * std::sin(2.0 * std::numbers::pi * xi);
+  }
+  double amplitude() const { return A_; }
+  double offset() const { return c_; }
+
+ private:
+  double A_, c_;
+};
+
+// u_left for ξ < 0, u_right for ξ >= 0.
+class StepProfile final : public Profile {
+ public:
+  StepProfile(double left, double right) : l_(left), r_(right) {}
+  double value(double xi, double) const override { return xi < 0 ? l_ : r_; }
+  std::vector<double> breaks(double a, double b, double) const override {
+    return clip_sorted({0.0}, a, b);
+  }
+  double left() const { return l_; }
+  double right() const { return r_; }
+
+ private:
+  double l_, r_;
+};
+
+// high on [start, end), low elsewhere: one period of the square wave.
+class IndicatorProfile final : public Profile {
+ public:
+  IndicatorProfile(double start, double end, double low, double high)
+      : s_(start), e_(end), lo_(low), hi_(high) {}
+  double value(double xi, double) const override {
+    return xi >= s_ && xi < e_ ? hi_ : lo_;
+  }
+  std::vector<double> breaks(double a, double b, double) const override {
+    return clip_sorted({s_, e_}, a, b);
+  }
+
+ private:
+  double s_, e_, lo_, hi_;
+};
+
+template <int dim>
+class ConstantField final : public Field<dim> {
+ public:
+  explicit ConstantField(double v) : v_(v) {}
+  double operator()(const Point<dim>&, double) const override { return v_; }
+
+ private:
+  double v_;
+};
+
+// base + amplitude exp(−|x − center|² / width²): smooth, no breaks.
+template <int dim>
+class GaussianField final : public Field<dim> {
+ public:
+  GaussianField(const Point<dim>& c, double width, double amplitude,
+                double base)
+      : c_(c), w_(width), A_(amplitude), b_(base) {}
+  double operator()(const Point<dim>& x, double) const override {
+    double r2 = 0.0;
+    for (int i = 0; i < dim; ++i) r2 += (x[i] - c_[i]) * (x[i] - c_[i]);
+    return b_ + A_ * std::exp(-r2 / (w_ * w_));
+  }
+
+ private:
+  Point<dim> c_;
+  double w_, A_, b_;
+};
+
+}  // namespace sphconv::reference

@@ -1,0 +1,108 @@
+// One-dimensional piecewise-smooth profiles ξ -> P(ξ, t), and the plane waves
+// u(x, t) = P(w·x − c, t) built from them.  Plane waves are how 1D solutions
+// (Riemann problems, Lax–Oleinik, linear advection of 1D data) serve 2D and 3D:
+// data depending on n·x reduce to 1D with flux n·F (issue 3).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "reference/field.hpp"
+
+namespace sphconv::reference {
+
+class Profile {
+ public:
+  virtual ~Profile() = default;
+  virtual double value(double xi, double t) const = 0;
+  // The ξ in the open interval (a, b), sorted, where P(·, t) jumps or has a
+  // kink.
+  virtual std::vector<double> breaks(double a, double b, double t) const {
+    (void)a, (void)b, (void)t;
+    return {};
+  }
+};
+
+// Keeps the points of v inside the open interval (a, b), sorted and unique.
+inline std::vector<double> clip_sorted(std::vector<double> v, double a,
+                                       double b) {
+  v.erase(std::remove_if(v.begin(), v.end(),
+                         [&](double s) { return !(s > a && s < b); }),
+          v.end());
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+// The periodic extension of a profile given on one period [p0, p0 + L).  The
+// seams p0 + kL are listed as breaks (harmless when the data is continuous
+// there, necessary when it is not).
+class PeriodicProfile final : public Profile {
+ public:
+  PeriodicProfile(std::shared_ptr<const Profile> base, double p0, double L)
+      : base_(std::move(base)), p0_(p0), L_(L) {}
+  double value(double xi, double t) const override {
+    return base_->value(wrap(xi), t);
+  }
+  std::vector<double> breaks(double a, double b, double t) const override {
+    std::vector<double> out;
+    const double k0 = std::floor((a - p0_) / L_), k1 = std::floor((b - p0_) / L_);
+    for (double k = k0; k <= k1; k += 1.0) {
+      const double s = p0_ + k * L_;
+      out.push_back(s);
+      for (double r : base_->breaks(p0_, p0_ + L_, t)) out.push_back(r + k * L_);
+    }
+    return clip_sorted(out, a, b);
+  }
+  double wrap(double xi) const {
+    double r = std::fmod(xi - p0_, L_);
+    if (r < 0) r += L_;
+    return p0_ + r;
+  }
+
+ private:
+  std::shared_ptr<const Profile> base_;
+  double p0_, L_;
+};
+
+// u(x, t) = P(w·x − c, t).
+template <int dim>
+class PlaneWave final : public Field<dim> {
+ public:
+  PlaneWave(std::shared_ptr<const Profile> p, const Point<dim>& w, double c)
+      : p_(std::move(p)), w_(w), c_(c) {}
+  double operator()(const Point<dim>& x, double t) const override {
+    return p_->value(xi(x), t);
+  }
+  std::vector<double> breaks(const Point<dim>& x0, int axis, double a,
+                             double b, double t) const override {
+    const double wa = w_[axis];
+    if (wa == 0.0) return {};
+    Point<dim> y = x0;
+    y[axis] = 0.0;
+    const double base = xi(y);
+    const double xa = base + wa * a, xb = base + wa * b;
+    std::vector<double> out;
+    for (double r : p_->breaks(std::min(xa, xb), std::max(xa, xb), t))
+      out.push_back((r - base) / wa);
+    return clip_sorted(out, a, b);
+  }
+  double xi(const Point<dim>& x) const {
+    double s = -c_;
+    for (int i = 0; i < dim; ++i) s += w_[i] * x[i];
+    return s;
+  }
+  const Profile& profile() const { return *p_; }
+  std::shared_ptr<const Profile> profile_ptr() const { return p_; }
+  const Point<dim>& w() const { return w_; }
+  double shift() const { return c_; }
+
+ private:
+  std::shared_ptr<const Profile> p_;
+  Point<dim> w_;
+  double c_;
+};
+
+}  // namespace sphconv::reference

@@ -1,0 +1,208 @@
+// Iterated adaptive Gauss–Kronrod over a box, split at the field's known
+// breaks: the quadrature engine of (36 i) and of the error norms of (23).
+//
+// The cell integral is written as nested 1D integrals, axis 0 outermost.  Each
+// 1D integral is split at the points where its integrand is not smooth
+// (Field::breaks on the innermost axis, Field::section_breaks on the outer
+// ones) so that every piece is integrated by Gauss–Kronrod at its spectral
+// rate; for ∫|c − u|^p the pieces are also split at the roots of u = c.
+#include "reference/quadrature.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/quadrature/tanh_sinh.hpp>
+
+#include "reference/roots.hpp"
+
+namespace sphconv::reference {
+namespace {
+
+// Relative tolerance of each 1D integral: one decade below kCellTolerance so
+// that the nested errors (at most dim levels) stay below it.
+constexpr double kRelTol = 0.1 * kCellTolerance;
+// Gauss–Kronrod bisection depth before falling back to tanh–sinh: a smooth
+// piece converges in a few levels; one that does not is a section integral
+// with a square-root end singularity (a curved discontinuity tangent to the
+// section, e.g. a circle at x0 ± r), which tanh–sinh integrates at its double
+// exponential rate where bisection would need ~30 levels.
+constexpr unsigned kMaxDepth = 8;
+// Pieces shorter than this fraction of the cell are sliver artefacts of
+// splitting points that agree to round-off (a root of u = c refined onto a
+// jump, say): their integral is below kCellTolerance by many decades, and
+// Gauss–Kronrod on them would only chase the jump at their end.
+constexpr double kSliver = 1e-14;
+
+template <int dim>
+class Integrator {
+ public:
+  Integrator(const Field<dim>& u, const Box<dim>& cell, double t,
+             std::function<double(double)> g, const double* level)
+      : u_(u), cell_(cell), t_(t), g_(std::move(g)), level_(level) {}
+
+  double run(double* error) {
+    Point<dim> x = cell_.lo;
+    error_ = 0.0;
+    const double v = integrate_axis(0, x);
+    *error = error_;
+    return v;
+  }
+
+ private:
+  // The sorted splitting points of the 1D integral along `axis` at x.
+  std::vector<double> splits(const Point<dim>& x, int axis) const {
+    const double a = cell_.lo[axis], b = cell_.hi[axis];
+    std::vector<double> s = axis == dim - 1
+                                ? u_.breaks(x, axis, a, b, t_)
+                                : u_.section_breaks(x, axis, cell_, t_);
+    s.push_back(a);
+    s.push_back(b);
+    std::sort(s.begin(), s.end());
+    s.erase(std::remove_if(s.begin(), s.end(),
+                           [&](double v) { return !(v >= a && v <= b); }),
+            s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+    if (level_) s = add_level_crossings(x, axis, s);
+    return s;
+  }
+
+  // Roots of u = c on each smooth piece, on the line itself (innermost axis)
+  // or on the corner lines of the section (outer axes), where |c − u|^p has
+  // kinks.
+  std::vector<double> add_level_crossings(const Point<dim>& x, int axis,
+                                          std::vector<double> s) const {
+    const int free_axes = dim - 1 - axis;
+    std::vector<double> extra;
+    for (int corner = 0; corner < (1 << free_axes); ++corner) {
+      Point<dim> line = x;
+      for (int j = 0; j < free_axes; ++j) {
+        const int ax = axis + 1 + j;
+        line[ax] = (corner >> j) & 1 ? cell_.hi[ax] : cell_.lo[ax];
+      }
+      for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+        auto h = [&](double v) {
+          Point<dim> p = line;
+          p[axis] = v;
+          return u_(p, t_) - *level_;
+        };
+        const auto r = sampled_roots(h, s[i], s[i + 1], 16);
+        extra.insert(extra.end(), r.begin(), r.end());
+      }
+    }
+    s.insert(s.end(), extra.begin(), extra.end());
+    std::sort(s.begin(), s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+    return s;
+  }
+
+  double integrate_axis(int axis, Point<dim>& x) {
+    const auto s = splits(x, axis);
+    double sum = 0.0;
+    const double width = cell_.hi[axis] - cell_.lo[axis];
+    for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+      auto f = [&, axis](double v) {
+        Point<dim> p = x;
+        p[axis] = v;
+        if (axis == dim - 1) return g_(u_(p, t_));
+        return integrate_axis(axis + 1, p);
+      };
+      if (s[i + 1] - s[i] < kSliver * width) {
+        sum += (s[i + 1] - s[i]) * f(0.5 * (s[i] + s[i + 1]));
+        continue;
+      }
+      double err = 0.0, L1 = 0.0;
+      double v = boost::math::quadrature::gauss_kronrod<double, 21>::integrate(
+          f, s[i], s[i + 1], kMaxDepth, kRelTol, &err, &L1);
+      if (err > kRelTol * L1 && err > 1e-300) {
+        // Boost builds its abscissa tables lazily under a mutex: one shared
+        // instance is safe from several threads.
+        static boost::math::quadrature::tanh_sinh<double> ts;
+        double err2 = 0.0;
+        const double v2 = ts.integrate(f, s[i], s[i + 1], kRelTol, &err2);
+        if (err2 < err) v = v2, err = err2;
+      }
+      sum += v;
+      // Only the outermost estimate is accumulated: inner errors are already
+      // part of the outer integrand's noise, which the outer estimate sees.
+      if (axis == 0) error_ += err;
+    }
+    return sum;
+  }
+
+  const Field<dim>& u_;
+  const Box<dim>& cell_;
+  double t_;
+  std::function<double(double)> g_;
+  const double* level_;
+  double error_ = 0.0;
+};
+
+template <int dim>
+double volume(const Box<dim>& cell) {
+  double v = 1.0;
+  for (int i = 0; i < dim; ++i) v *= cell.hi[i] - cell.lo[i];
+  return v;
+}
+
+// Errors are reported, not swallowed: a cell integral whose estimated error is
+// a thousand times the requested accuracy is an error of the caller's field
+// (unknown breaks) or of its cell.
+template <int dim>
+double checked(double value, double error, double scale,
+               const Box<dim>& cell) {
+  const double bound = 1e3 * kCellTolerance * std::max(scale, volume(cell));
+  if (!(error <= bound))
+    throw std::runtime_error(
+        "cell quadrature did not converge: error estimate " +
+        std::to_string(error) + " (a field with unlisted breaks?)");
+  return value;
+}
+
+}  // namespace
+
+template <int dim>
+double cell_integral(const Field<dim>& u, const Box<dim>& cell, double t) {
+  Integrator<dim> in(u, cell, t, [](double v) { return v; }, nullptr);
+  double err = 0.0;
+  const double v = in.run(&err);
+  return checked(v, err, std::abs(v), cell);
+}
+
+template <int dim>
+double cell_average(const Field<dim>& u, const Box<dim>& cell, double t) {
+  return cell_integral(u, cell, t) / volume(cell);
+}
+
+template <int dim>
+double cell_deviation(const Field<dim>& u, const Box<dim>& cell, double t,
+                      double c, double p) {
+  if (!(p >= 1.0)) throw std::invalid_argument("cell_deviation: p >= 1");
+  std::function<double(double)> g;
+  if (p == 1.0)
+    g = [c](double v) { return std::abs(c - v); };
+  else if (p == 2.0)
+    g = [c](double v) { return (c - v) * (c - v); };
+  else
+    g = [c, p](double v) { return std::pow(std::abs(c - v), p); };
+  Integrator<dim> in(u, cell, t, g, &c);
+  double err = 0.0;
+  const double v = in.run(&err);
+  return checked(v, err, v, cell);
+}
+
+#define SPHCONV_INSTANTIATE(d)                                              \
+  template double cell_integral<d>(const Field<d>&, const Box<d>&, double); \
+  template double cell_average<d>(const Field<d>&, const Box<d>&, double);  \
+  template double cell_deviation<d>(const Field<d>&, const Box<d>&, double, \
+                                    double, double);
+SPHCONV_INSTANTIATE(1)
+SPHCONV_INSTANTIATE(2)
+SPHCONV_INSTANTIATE(3)
+#undef SPHCONV_INSTANTIATE
+
+}  // namespace sphconv::reference

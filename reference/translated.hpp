@@ -1,0 +1,65 @@
+// u(x, t) = u0(x − V t), optionally wrapped into a periodic box: the exact
+// solution of linear advection u_t + div(V u) = 0 (F = V u) and, with V = 0,
+// of nothing at all.
+#pragma once
+
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "reference/profile.hpp"
+
+namespace sphconv::reference {
+
+template <int dim>
+class Translated final : public Field<dim> {
+ public:
+  Translated(std::shared_ptr<const Field<dim>> u0, const Point<dim>& V,
+             std::optional<Box<dim>> periodic_box)
+      : u0_(std::move(u0)), V_(V), box_(periodic_box) {}
+
+  double operator()(const Point<dim>& x, double t) const override {
+    Point<dim> y;
+    for (int i = 0; i < dim; ++i) y[i] = wrap(i, x[i] - V_[i] * t);
+    return (*u0_)(y, 0.0);
+  }
+
+  // Breaks of u0 on the foot line, cut at the periodic seams (which are
+  // listed too: u0 need not be periodic-continuous).
+  std::vector<double> breaks(const Point<dim>& x0, int axis, double a,
+                             double b, double t) const override {
+    Point<dim> y;
+    for (int i = 0; i < dim; ++i) y[i] = wrap(i, x0[i] - V_[i] * t);
+    const double sh = V_[axis] * t;  // foot coordinate = s − sh
+    std::vector<double> out;
+    if (!box_) {
+      for (double r : u0_->breaks(y, axis, a - sh, b - sh, 0.0))
+        out.push_back(r + sh);
+      return clip_sorted(out, a, b);
+    }
+    const double lo = box_->lo[axis], L = box_->hi[axis] - lo;
+    const double k0 = std::floor((a - sh - lo) / L);
+    const double k1 = std::floor((b - sh - lo) / L);
+    for (double k = k0; k <= k1; k += 1.0) {
+      const double off = sh + k * L;  // s = foot + off on this period
+      out.push_back(lo + off);
+      for (double r : u0_->breaks(y, axis, lo, lo + L, 0.0))
+        out.push_back(r + off);
+    }
+    return clip_sorted(out, a, b);
+  }
+
+ private:
+  double wrap(int i, double v) const {
+    if (!box_) return v;
+    const double lo = box_->lo[i], L = box_->hi[i] - lo;
+    double r = std::fmod(v - lo, L);
+    if (r < 0) r += L;
+    return lo + r;
+  }
+  std::shared_ptr<const Field<dim>> u0_;
+  Point<dim> V_;
+  std::optional<Box<dim>> box_;
+};
+
+}  // namespace sphconv::reference
