@@ -56,6 +56,9 @@ class PeriodicProfile final : public Profile {
     }
     return clip_sorted(out, a, b);
   }
+  double period() const { return L_; }
+  double origin() const { return p0_; }
+  const Profile& base() const { return *base_; }
   double wrap(double xi) const {
     double r = std::fmod(xi - p0_, L_);
     if (r < 0) r += L_;

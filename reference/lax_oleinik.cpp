@@ -1,0 +1,204 @@
+#include "reference/lax_oleinik.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+
+#include "reference/roots.hpp"
+
+namespace sphconv::reference {
+namespace {
+
+double below(double y) { return std::nextafter(y, -std::numeric_limits<double>::infinity()); }
+double above(double y) { return std::nextafter(y, std::numeric_limits<double>::infinity()); }
+
+}  // namespace
+
+LaxOleinikProfile::LaxOleinikProfile(std::shared_ptr<const Profile> u0,
+                                     ScalarFlux f, double umin, double umax,
+                                     double period, double p0)
+    : u0_(std::move(u0)), f_(std::move(f)), umin_(umin), umax_(umax),
+      L_(period), p0_(p0) {
+  for (int i = 0; i <= 64; ++i)
+    if (!(f_.d2f(umin_ + (umax_ - umin_) * i / 64) > 0))
+      throw std::invalid_argument(
+          "lax-oleinik: the flux must be strictly convex on the data's range");
+}
+
+double LaxOleinikProfile::integral(double a, double b) const {
+  if (a == b) return 0.0;
+  const double sg = a < b ? 1.0 : -1.0;
+  if (a > b) std::swap(a, b);
+  auto s = u0_->breaks(a, b, 0.0);
+  s.insert(s.begin(), a);
+  s.push_back(b);
+  double sum = 0.0;
+  for (std::size_t i = 0; i + 1 < s.size(); ++i)
+    sum += boost::math::quadrature::gauss_kronrod<double, 21>::integrate(
+        [&](double y) { return u0_->value(y, 0.0); }, s[i], s[i + 1], 10, 1e-14);
+  return sg * sum;
+}
+
+double LaxOleinikProfile::inverse_speed(double v, double lo, double hi) const {
+  if (lo > hi) std::swap(lo, hi);
+  return bracketed_root([&](double w) { return f_.df(w) - v; }, lo, hi);
+}
+
+std::vector<LaxOleinikProfile::Candidate> LaxOleinikProfile::candidates(
+    double x, double t, double ylo, double yhi) const {
+  std::vector<Candidate> out;
+  auto u0 = [&](double y) { return u0_->value(y, 0.0); };
+  auto phi = [&](double y) { return y + t * f_.df(u0(y)) - x; };
+  auto s = u0_->breaks(ylo, yhi, 0.0);
+  s.insert(s.begin(), ylo);
+  s.push_back(yhi);
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    // Feet of characteristics inside the smooth piece (open at its ends,
+    // where u0 takes its one-sided limits).
+    const double p = i == 0 ? s[i] : above(s[i]);
+    const double q = i + 2 == s.size() ? s[i + 1] : below(s[i + 1]);
+    if (!(q > p)) continue;
+    const int n = std::max(8, static_cast<int>(96 * (q - p) / (yhi - ylo)));
+    for (double y : sampled_roots(phi, p, q, n)) out.push_back({y, u0(y), 0.0});
+    if (phi(p) == 0.0) out.push_back({p, u0(p), 0.0});
+  }
+  // Increasing jumps whose fan covers x: G is stationary there.
+  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
+    const double y = s[i], wl = u0(below(y)), wr = u0(above(y));
+    const double v = (x - y) / t;
+    if (wl < wr && f_.df(wl) <= v && v <= f_.df(wr))
+      out.push_back({y, inverse_speed(v, wl, wr), 0.0});
+  }
+  std::sort(out.begin(), out.end(),
+            [](const Candidate& a, const Candidate& b) { return a.y < b.y; });
+  // G_x(y_k) − G_x(y_0) = ∫_{y_0}^{y_k} u0 + t (L(v_k) − L(v_0)),
+  // L(v) = v w − f(w) with f'(w) = v.
+  auto L = [&](const Candidate& c) {
+    const double v = (x - c.y) / t;
+    return v * c.w - f_.f(c.w);
+  };
+  double acc = 0.0;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (k > 0) acc += integral(out[k - 1].y, out[k].y);
+    out[k].G = acc + t * (L(out[k]) - L(out[0]));
+  }
+  return out;
+}
+
+LaxOleinikProfile::Candidate LaxOleinikProfile::best(double x, double t) const {
+  // f' increasing: every foot lies in [x − t f'(umax), x − t f'(umin)].
+  const double pad = 1e-12 * (1 + std::abs(x));
+  const double ylo = x - t * f_.df(umax_) - pad, yhi = x - t * f_.df(umin_) + pad;
+  const auto c = candidates(x, t, ylo, yhi);
+  if (c.empty())
+    throw std::runtime_error("lax-oleinik: no foot found (data out of bounds?)");
+  return *std::min_element(c.begin(), c.end(),
+                           [](const Candidate& a, const Candidate& b) { return a.G < b.G; });
+}
+
+double LaxOleinikProfile::value(double x, double t) const {
+  if (t <= 0.0) return u0_->value(x, 0.0);
+  if (umin_ == umax_) return umin_;
+  return best(x, t).w;
+}
+
+double LaxOleinikProfile::foot(double x, double t) const { return best(x, t).y; }
+
+// Without a shock in (xa, xb), the feet in (ya, yb) are carried monotonically
+// into [xa, xb]; feet absorbed by a shock land elsewhere, and a decreasing
+// jump of u0 among them is a shock itself.
+bool LaxOleinikProfile::smooth_between(double xa, double ya, double xb,
+                                       double yb, double t) const {
+  if (yb < ya) return false;
+  const double tol = 1e-12 * (1 + std::abs(xa) + std::abs(xb));
+  auto u0 = [&](double y) { return u0_->value(y, 0.0); };
+  std::vector<std::pair<double, double>> land;  // (foot, landing)
+  constexpr int K = 8;
+  // ya == yb: both ends on one fan (an increasing jump of u0), no feet between.
+  for (int k = 1; k < K && yb > ya; ++k) {
+    const double y = ya + (yb - ya) * k / K;
+    land.push_back({y, y + t * f_.df(u0(y))});
+  }
+  for (double y : u0_->breaks(ya, yb, 0.0)) {
+    const double wl = u0(below(y)), wr = u0(above(y));
+    if (wl > wr) return false;
+    land.push_back({y, y + t * f_.df(wl)});
+    land.push_back({y, y + t * f_.df(wr)});
+  }
+  std::sort(land.begin(), land.end());
+  double last = xa - tol;
+  for (const auto& [y, X] : land) {
+    if (X < last - tol || X > xb + tol) return false;
+    last = std::max(last, X);
+  }
+  return true;
+}
+
+std::vector<double> LaxOleinikProfile::shocks(double a, double b,
+                                              double t) const {
+  const int M = L_ > 0 ? 128 : 32;
+  std::vector<double> x(M + 1), y(M + 1), out;
+  for (int i = 0; i <= M; ++i) {
+    x[i] = i == M ? b : a + (b - a) * i / M;
+    y[i] = foot(x[i], t);
+  }
+  for (int i = 0; i < M; ++i) {
+    if (smooth_between(x[i], y[i], x[i + 1], y[i + 1], t)) continue;
+    // Bisection on "the minimiser jumps in (xl, xm)": hand-written because
+    // the predicate is a set property, not a function's sign.
+    double xl = x[i], yl = y[i], xh = x[i + 1];
+    while (xh - xl > 4e-16 * (1 + std::abs(xl))) {
+      const double xm = 0.5 * (xl + xh), ym = foot(xm, t);
+      if (!smooth_between(xl, yl, xm, ym, t))
+        xh = xm;
+      else
+        xl = xm, yl = ym;
+    }
+    out.push_back(0.5 * (xl + xh));
+  }
+  return out;
+}
+
+std::vector<double> LaxOleinikProfile::breaks(double a, double b,
+                                              double t) const {
+  if (t <= 0.0) return u0_->breaks(a, b, 0.0);
+  std::vector<double> out;
+  if (L_ > 0) {
+    std::vector<double> per;
+    bool found = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      auto it = cache_.find(t);
+      if (it != cache_.end()) per = it->second, found = true;
+    }
+    if (!found) {
+      // Computed outside the lock (two threads may both compute it; the
+      // results are identical).
+      per = shocks(p0_, p0_ + L_, t);
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (cache_.size() > 64) cache_.clear();
+      cache_[t] = per;
+    }
+    const double k0 = std::floor((a - p0_) / L_), k1 = std::floor((b - p0_) / L_);
+    for (double k = k0; k <= k1; k += 1.0)
+      for (double s : per) out.push_back(s + k * L_);
+  } else {
+    out = shocks(a, b, t);
+  }
+  // Images of u0's breaks along the characteristics from their two sides.
+  const double ylo = a - t * f_.df(umax_), yhi = b - t * f_.df(umin_);
+  // Only live ones are listed: an image absorbed by a shock has its foot
+  // elsewhere.
+  for (double y : u0_->breaks(ylo, yhi, 0.0))
+    for (double w : {u0_->value(below(y), 0.0), u0_->value(above(y), 0.0)}) {
+      const double x = y + t * f_.df(w);
+      if (x > a && x < b && std::abs(foot(x, t) - y) <= 1e-12 * (1 + std::abs(y)))
+        out.push_back(x);
+    }
+  return clip_sorted(out, a, b);
+}
+
+}  // namespace sphconv::reference

@@ -1,0 +1,79 @@
+// Lax–Oleinik for u_t + f(u)_x = 0 with f strictly convex on the data's
+// range and arbitrary piecewise-smooth data u0, periodic or on the line:
+//
+//   u(x, t) = (f')^{-1}((x − y*)/t),  y* = argmin_y G_x(y),
+//   G_x(y) = U0(y) + t L((x − y)/t),  U0' = u0,  L = f* (Legendre),
+//
+// valid after shocks form and interact.  The minimiser is one of the
+// stationary points of G_x: feet of characteristics, y + t f'(u0(y)) = x,
+// found per smooth piece of u0 by TOMS 748, or an increasing jump of u0 whose
+// fan covers x.  Candidates are compared through G differences, which need
+// only ∫ u0 between them (Gauss–Kronrod on u0's pieces).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "reference/flux.hpp"
+#include "reference/profile.hpp"
+
+namespace sphconv::reference {
+
+class LaxOleinikProfile final : public Profile {
+ public:
+  // u0 is read at t = 0.  period > 0: u0 has that period (with origin p0);
+  // period == 0: the line.  [umin, umax] bounds u0; f'' > 0 on it.
+  LaxOleinikProfile(std::shared_ptr<const Profile> u0, ScalarFlux f,
+                    double umin, double umax, double period, double p0);
+
+  double value(double x, double t) const override;
+  // Shocks (located to full precision by bisection on where the minimiser
+  // jumps) and the images of u0's breaks along characteristics (kinks, fan
+  // edges).
+  std::vector<double> breaks(double a, double b, double t) const override;
+
+  // The foot y* of x at time t (exposed for tests).
+  double foot(double x, double t) const;
+
+ private:
+  struct Candidate {
+    double y;  // foot
+    double w;  // state carried: u0(y) or the fan value
+    double G;  // G_x(y) − G_x(first candidate)
+  };
+  std::vector<Candidate> candidates(double x, double t, double ylo,
+                                    double yhi) const;
+  Candidate best(double x, double t) const;
+  double integral(double a, double b) const;  // ∫_a^b u0
+  double inverse_speed(double v, double lo, double hi) const;
+  bool smooth_between(double xa, double ya, double xb, double yb,
+                      double t) const;
+  std::vector<double> shocks(double a, double b, double t) const;
+
+  std::shared_ptr<const Profile> u0_;
+  ScalarFlux f_;
+  double umin_, umax_, L_, p0_;
+  // Shocks over one period per time, computed once: breaks() is called per
+  // cell.  Guarded by a mutex, so the profile stays usable from threads.
+  mutable std::mutex mutex_;
+  mutable std::map<double, std::vector<double>> cache_;
+};
+
+// Reflection ξ -> −ξ: a profile with flux c f, c < 0, is the reflection of
+// one with flux |c| f and reflected data.
+class ReflectedProfile final : public Profile {
+ public:
+  explicit ReflectedProfile(std::shared_ptr<const Profile> p) : p_(std::move(p)) {}
+  double value(double xi, double t) const override { return p_->value(-xi, t); }
+  std::vector<double> breaks(double a, double b, double t) const override {
+    auto r = p_->breaks(-b, -a, t);
+    for (double& v : r) v = -v;
+    return clip_sorted(r, a, b);
+  }
+
+ private:
+  std::shared_ptr<const Profile> p_;
+};
+
+}  // namespace sphconv::reference

@@ -1,0 +1,98 @@
+// Exact kind "lax-oleinik": the [initial] data (sine, square, riemann,
+// constant; in 1D also gaussian) evolved by Lax–Oleinik (lax_oleinik.hpp) for
+// a flux convex on the data's range, as a plane wave along the data's
+// direction in 2D/3D with flux (w·V) f.
+#include <cmath>
+
+#include "reference/exact_kinds.hpp"
+#include "reference/flux.hpp"
+#include "reference/initial.hpp"
+#include "reference/initial_fields.hpp"
+#include "reference/lax_oleinik.hpp"
+
+namespace sphconv::reference {
+namespace {
+
+// A 1D field read as a profile (1D data that is not a plane wave).
+class FieldProfile final : public Profile {
+ public:
+  explicit FieldProfile(std::shared_ptr<const Field<1>> u) : u_(std::move(u)) {}
+  double value(double xi, double) const override { return (*u_)({xi}, 0.0); }
+  std::vector<double> breaks(double a, double b, double) const override {
+    return u_->breaks({0.0}, 0, a, b, 0.0);
+  }
+
+ private:
+  std::shared_ptr<const Field<1>> u_;
+};
+
+// Bounds of the data by sampling (exact for the piecewise-constant and sine
+// data, whose extremes the samples hit or are given in closed form).
+std::pair<double, double> bounds(const Profile& p, double lo, double hi) {
+  double a = INFINITY, b = -INFINITY;
+  for (int i = 0; i <= 20000; ++i) {
+    const double v = p.value(lo + (hi - lo) * i / 20000, 0.0);
+    a = std::min(a, v), b = std::max(b, v);
+  }
+  return {a, b};
+}
+
+}  // namespace
+
+template <int dim>
+std::unique_ptr<Field<dim>> make_lax_oleinik_exact(const ParamReader&,
+                                                   const Problem& problem) {
+  auto plane = make_plane_initial<dim>(problem.initial);
+  std::shared_ptr<const Profile> u0;
+  Point<dim> w{};
+  double shift = 0.0;
+  if (plane) {
+    u0 = plane->profile_ptr(), w = plane->w(), shift = plane->shift();
+  } else if constexpr (dim == 1) {
+    u0 = std::make_shared<FieldProfile>(make_initial<1>(problem.initial));
+    w[0] = 1.0;
+  } else {
+    throw ParameterError("kind", "plane-wave [initial] data (sine, square, riemann, constant) "
+                                 "for lax-oleinik in 2D/3D");
+  }
+  double period = 0.0, p0 = 0.0, umin, umax;
+  if (auto s = dynamic_cast<const SineProfile*>(u0.get())) {
+    period = 1.0;
+    umin = s->offset() - std::abs(s->amplitude());
+    umax = s->offset() + std::abs(s->amplitude());
+  } else if (auto q = dynamic_cast<const PeriodicProfile*>(u0.get())) {
+    period = q->period(), p0 = q->origin();
+    std::tie(umin, umax) = bounds(*u0, p0, p0 + period);
+  } else if (auto r = dynamic_cast<const StepProfile*>(u0.get())) {
+    umin = std::min(r->left(), r->right()), umax = std::max(r->left(), r->right());
+  } else {
+    std::tie(umin, umax) = bounds(*u0, -100.0, 100.0);
+  }
+  if (problem.periodic && period == 0.0)
+    throw ParameterError("kind", "periodic [initial] data for a periodic lax-oleinik problem");
+  const auto V = flux_velocity<dim>(problem);
+  double c = 0.0;
+  for (int i = 0; i < dim; ++i) c += w[i] * V[i];
+  const auto f = make_flux(problem.flux);
+  if (c == 0.0) return std::make_unique<PlaneWave<dim>>(u0, w, shift);
+  std::shared_ptr<const Profile> sol;
+  try {
+    if (c > 0) {
+      sol = std::make_shared<LaxOleinikProfile>(u0, scaled(f, c), umin, umax, period, p0);
+    } else {
+      // ξ -> −ξ turns flux c f into |c| f (lax_oleinik.hpp).
+      auto refl = std::make_shared<ReflectedProfile>(u0);
+      sol = std::make_shared<ReflectedProfile>(std::make_shared<LaxOleinikProfile>(
+          refl, scaled(f, -c), umin, umax, period, -p0 - period));
+    }
+  } catch (const std::invalid_argument&) {
+    throw ParameterError("flux", "a flux convex on the data's range [" +
+                                     std::to_string(umin) + ", " + std::to_string(umax) +
+                                     "] for lax-oleinik (burgers; cubic for u >= 0)");
+  }
+  return std::make_unique<PlaneWave<dim>>(sol, w, shift);
+}
+
+SPHCONV_INSTANTIATE_MAKER(make_lax_oleinik_exact)
+
+}  // namespace sphconv::reference

@@ -1,0 +1,103 @@
+// Lax–Oleinik: equals characteristics before breaking (an independent Newton
+// solve of u = u0(x − u t)), conserves the mean after, puts the shock where
+// symmetry says, and equals the Riemann engine on Riemann data.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "reference/catalogue.hpp"
+#include "reference/quadrature.hpp"
+
+namespace sphconv::reference {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// u0 = 1/2 + sin(πx), Burgers, periodic [−1, 1] (the public case).
+Problem sine_problem() {
+  Problem p;
+  p.flux = {"burgers", {}};
+  p.velocity = {1.0};
+  p.initial = {"sine", {{"offset", 0.5}, {"period", 2.0}}};
+  p.domain = {"interval", {{"lo", std::vector<double>{-1.0}}, {"hi", std::vector<double>{1.0}}}};
+  p.periodic = true;
+  return p;
+}
+
+// The classical solution before breaking, by Newton on g(u) = u − u0(x − ut)
+// (g' = 1 + t u0' > 0 for t < 1/π).
+double characteristics(double x, double t) {
+  double u = 0.5;
+  for (int k = 0; k < 100; ++k) {
+    const double y = x - u * t;
+    const double g = u - 0.5 - std::sin(pi * y);
+    const double dg = 1 + t * pi * std::cos(pi * y);
+    u -= g / dg;
+    if (std::abs(g) < 1e-16) break;
+  }
+  return u;
+}
+
+TEST(LaxOleinik, EqualsCharacteristicsBeforeBreaking) {
+  auto u = make_exact<1>({"lax-oleinik", {}}, sine_problem());
+  const double t = 0.5 / pi;
+  for (int i = 0; i <= 40; ++i) {
+    const double x = -1 + 2.0 * i / 40;
+    EXPECT_NEAR((*u)({x}, t), characteristics(x, t), 1e-13) << x;
+  }
+  EXPECT_TRUE(u->breaks({0.0}, 0, -1.0, 1.0, t).empty());
+}
+
+TEST(LaxOleinik, ShockAfterBreakingWhereSymmetryPutsIt) {
+  auto u = make_exact<1>({"lax-oleinik", {}}, sine_problem());
+  const double t = 1.5 / pi;
+  // In the frame moving at 1/2 the data is sin(πx), whose shock stays at
+  // x = 1 (mod 2): x_s = −1 + t/2 on [−1, 1].
+  const double xs = -1 + 0.5 * t;
+  const auto b = u->breaks({0.0}, 0, -1.0, 1.0, t);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_NEAR(b[0], xs, 1e-13);
+  // The two states are symmetric about 1/2 (Rankine–Hugoniot speed 1/2) and
+  // the jump is a decreasing one (Lax's entropy condition).
+  const double ul = (*u)({xs - 1e-9}, t), ur = (*u)({xs + 1e-9}, t);
+  EXPECT_NEAR(0.5 * (ul + ur), 0.5, 1e-8);  // 1e-9 offsets times |u_x| ≈ 2
+  EXPECT_GT(ul - ur, 1.0);
+  // Away from the shock, characteristics still hold where they do not cross:
+  // u = u0(x − ut) at the foot the minimiser picks.
+  for (double x : {-0.3, 0.0, 0.4, 0.9}) {
+    const double v = (*u)({x}, t);
+    EXPECT_NEAR(v, 0.5 + std::sin(pi * (x - v * t)), 1e-13) << x;
+  }
+}
+
+TEST(LaxOleinik, ConservesTheMean) {
+  auto u = make_exact<1>({"lax-oleinik", {}}, sine_problem());
+  for (double t : {0.5 / pi, 1.5 / pi, 3.0 / pi})
+    EXPECT_NEAR(cell_integral<1>(*u, {{-1.0}, {1.0}}, t), 1.0, 1e-12) << t;
+  // and over a window that straddles the periodic seam and the shock
+  const double t = 1.5 / pi;
+  EXPECT_NEAR(cell_integral<1>(*u, {{-1.5}, {0.5}}, t), 1.0, 1e-12);
+}
+
+TEST(LaxOleinik, EqualsTheRiemannEngineOnBurgersRiemannData) {
+  for (auto [ul, ur] : {std::pair{1.0, 0.0}, {0.0, 1.0}, {-1.0, 1.0}, {2.0, -1.0}, {-0.5, -2.0}}) {
+    Problem p;
+    p.flux = {"burgers", {}};
+    p.initial = {"riemann", {{"u_left", ul}, {"u_right", ur}, {"position", 0.2}}};
+    auto lo = make_exact<1>({"lax-oleinik", {}}, p);
+    auto rs = make_exact<1>({"riemann", {}}, p);
+    const double t = 0.7;
+    for (int i = 0; i <= 60; ++i) {
+      const double x = -2.5 + 5.0 * i / 60;
+      EXPECT_NEAR((*lo)({x}, t), (*rs)({x}, t), 1e-13) << ul << "|" << ur << " x=" << x;
+    }
+    const auto bl = lo->breaks({0.0}, 0, -3.0, 3.0, t);
+    const auto br = rs->breaks({0.0}, 0, -3.0, 3.0, t);
+    ASSERT_EQ(bl.size(), br.size()) << ul << "|" << ur;
+    for (std::size_t k = 0; k < bl.size(); ++k) EXPECT_NEAR(bl[k], br[k], 1e-13);
+  }
+}
+
+}  // namespace
+}  // namespace sphconv::reference
