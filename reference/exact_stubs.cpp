@@ -11,8 +11,6 @@ namespace sphconv::reference {
     throw std::runtime_error(#name ": not implemented yet");            \
   }                                                                     \
   SPHCONV_INSTANTIATE_MAKER(name)
-SPHCONV_STUB(make_boundary_riemann_exact)
-SPHCONV_STUB(make_burgers_linear_profile)
 SPHCONV_STUB(make_rotation_exact)
 SPHCONV_STUB(make_manufactured_exact)
 

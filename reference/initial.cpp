@@ -98,6 +98,12 @@ std::unique_ptr<Field<dim>> make_initial(const Spec& initial) {
     out = std::make_unique<GaussianField<dim>>(
         r.point<dim>("center", Point<dim>{}), r.positive("width", 0.1),
         r.number("amplitude", 1.0), r.number("base", 0.0));
+  } else if (initial.kind == "affine") {
+    Point<dim> e{};
+    e[0] = 1.0;
+    out = std::make_unique<AffineField<dim>>(r.point<dim>("slope", e),
+                                             r.point<dim>("origin", Point<dim>{}),
+                                             r.number("intercept", 0.0));
   } else if (initial.kind == "slotted-disc") {
     if constexpr (dim == 2) {
       out = make_slotted_disc(r);
@@ -148,6 +154,12 @@ std::vector<CatalogueEntry> initial_catalogue() {
         {"width", "0.1", "> 0"},
         {"amplitude", "1", ""},
         {"base", "0", ""}}},
+      {"affine",
+       {1, 2, 3},
+       "u0 = intercept + slope·(x − origin)",
+       {{"intercept", "0", ""},
+        {"slope", "[1, 0, ...]", "number (1D) or vector"},
+        {"origin", "[0, ...]", ""}}},
       {"slotted-disc",
        {2},
        "Zalesak's slotted disc: inside on the disc |x − center| < radius minus "

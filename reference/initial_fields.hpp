@@ -83,4 +83,21 @@ class GaussianField final : public Field<dim> {
   double w_, A_, b_;
 };
 
+// intercept + slope·(x − origin): smooth, no breaks.
+template <int dim>
+class AffineField final : public Field<dim> {
+ public:
+  AffineField(const Point<dim>& slope, const Point<dim>& origin, double intercept)
+      : s_(slope), o_(origin), c_(intercept) {}
+  double operator()(const Point<dim>& x, double) const override {
+    double v = c_;
+    for (int i = 0; i < dim; ++i) v += s_[i] * (x[i] - o_[i]);
+    return v;
+  }
+
+ private:
+  Point<dim> s_, o_;
+  double c_;
+};
+
 }  // namespace sphconv::reference
