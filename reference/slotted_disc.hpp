@@ -1,5 +1,6 @@
-// Zalesak's slotted disc (2D): the rotation test's discontinuous data, with
-// curved and flat discontinuities and corners.
+// Zalesak's slotted disc (2D), optionally rotated by an angle about a pivot:
+// the rotation test's discontinuous data, with curved and flat
+// discontinuities and corners.
 #pragma once
 
 #include <memory>
@@ -13,6 +14,9 @@ class SlottedDisc final : public Field<2> {
  public:
   SlottedDisc(Point<2> center, double radius, double slot_width,
               double slot_depth, double inside, double outside);
+  // The same disc rotated by `angle` (counter-clockwise) about `pivot`.
+  SlottedDisc rotated(double angle, Point<2> pivot) const;
+
   double operator()(const Point<2>& x, double t) const override;
   std::vector<double> breaks(const Point<2>& x0, int axis, double a, double b,
                              double t) const override;
@@ -23,9 +27,13 @@ class SlottedDisc final : public Field<2> {
                                      double t) const override;
 
  private:
-  bool in_slot(const Point<2>& x) const;
+  Point<2> to_body(const Point<2>& x) const;     // undo the rotation
+  Point<2> from_body(const Point<2>& y) const;   // apply it
+  bool inside_body(const Point<2>& y) const;
   Point<2> c_;
   double R_, half_w_, top_, in_, out_;
+  double cos_ = 1.0, sin_ = 0.0;
+  Point<2> pivot_{};
 };
 
 std::unique_ptr<Field<2>> make_slotted_disc(const ParamReader& r);

@@ -1,0 +1,67 @@
+// A manufactured solution for (1) with a space-dependent flux and a source:
+//
+//   u_ex(x, t) = base + amplitude sin(2π(x_0 − c t)) Π_{i≥1} cos(π x_i),
+//   F(u, x, t) = V(x) f(u),  V_i(x) = v_i (1 + β sin(π (x_i + x_{i+1 mod d}))),
+//   a = 0,
+//   S(u, x, t) = R(x, t) + λ (u_ex(x, t) − u),
+//   R = ∂_t u_ex + (div V) f(u_ex) + f'(u_ex) V·∇u_ex          (the residual),
+//
+// so that u_ex solves (1) exactly, with BLN datum b = u_ex on ∂Ω (attained,
+// the solution being smooth).  λ >= 0 makes S depend on u (Lipschitz, as (1)
+// allows) without changing the solution.  Everything is in closed form; the
+// tests check R against a finite-difference residual of u_ex.
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "reference/catalogue.hpp"
+#include "reference/flux.hpp"
+
+namespace sphconv::reference {
+
+struct ManufacturedParams {
+  double base = 0.5, amplitude = 0.25, speed = 1.0, lambda = 0.0;
+  double beta = 0.5;          // modulation of V
+  std::vector<double> v;      // v_i (dim numbers)
+};
+
+template <int dim>
+class Manufactured {
+ public:
+  Manufactured(ManufacturedParams p, ScalarFlux f);
+  double u(const Point<dim>& x, double t) const;
+  std::array<double, dim> grad_u(const Point<dim>& x, double t) const;
+  double du_dt(const Point<dim>& x, double t) const;
+  // V(x) of F = V f(u), and div V.
+  std::array<double, dim> velocity(const Point<dim>& x) const;
+  double div_velocity(const Point<dim>& x) const;
+  // F(u, x, t) = V(x) f(u) and its u-derivative.
+  std::array<double, dim> flux(double u, const Point<dim>& x) const;
+  std::array<double, dim> dflux_du(double u, const Point<dim>& x) const;
+  // R(x, t) and S(u, x, t) = R + λ (u_ex − u).
+  double residual(const Point<dim>& x, double t) const;
+  double source(double u, const Point<dim>& x, double t) const;
+  // The BLN datum b = u_ex.
+  double boundary_datum(const Point<dim>& x, double t) const { return u(x, t); }
+
+ private:
+  ManufacturedParams p_;
+  ScalarFlux f_;
+};
+
+// The manufactured problem named by an [exact] kind = "manufactured" table
+// and the scene's problem: flux from problem.flux; v from the
+// velocity_field {kind "sine-modulated", v, beta} if given, else from
+// problem.velocity with β = 0 (constant V); exact params base, amplitude,
+// speed, lambda.  Throws ParameterError on bad keys.
+template <int dim>
+std::shared_ptr<const Manufactured<dim>> make_manufactured(const Spec& exact,
+                                                           const Problem& problem);
+
+// The residual R(x, t) as a Field (what lib/ adds as S_0; S = R + λ(u_ex − u)).
+template <int dim>
+std::unique_ptr<Field<dim>> make_manufactured_source(const Spec& exact,
+                                                     const Problem& problem);
+
+}  // namespace sphconv::reference
