@@ -1,0 +1,115 @@
+// E-fluxes g(n, u, v) for the one-dimensional Riemann problems (29) and (31).
+//
+// Along a direction n the physical flux is φ(u) = F(u, x, t)·n = s f(u), s = V·n,
+// so each numerical flux is a pure function of (s, u, v) — a Riemann solver in
+// the sense of Clawpack, stateless but for the global viscosity of
+// Lax–Friedrichs.  Every one is consistent, g(s, u, u) = s f(u), conservative,
+// g(s, u, v) = −g(−s, v, u), and an E-flux, Q ≥ Q_Godunov (tests/lib).
+//
+// (30): Q(u, v) = (φ(u) − 2g + φ(v)) / (v − u),  C(u, v) = (φ(u) − g) / (v − u).
+// At v = u the quotients are replaced by their limits (below), and for
+// |v − u| tiny by the limit at the midpoint, to avoid cancellation.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "lib/scalar_flux.hpp"
+
+namespace sphconv {
+
+enum class NumericalFluxKind { godunov, rusanov, lax_friedrichs, engquist_osher };
+
+NumericalFluxKind numerical_flux_from_name(const std::string& name);  // throws std::invalid_argument
+std::string numerical_flux_name(NumericalFluxKind kind);
+std::vector<std::string> numerical_flux_names();
+
+// |v − u| below this (relative to 1 + |u| + |v|) uses the limits of (30).
+inline constexpr double kIncrementLimitThreshold = 1e-9;
+
+// Godunov: the exact flux of the Riemann problem at ξ = 0, for any f (Osher):
+// min of φ over [u, v] if u ≤ v, max over [v, u] otherwise.
+template <class Flux>
+struct Godunov {
+  static constexpr const char* name = "godunov";
+  Flux flux;
+  double operator()(double s, double u, double v) const {
+    double fmin, fmax;
+    if (u <= v) {
+      flux_range(flux, u, v, fmin, fmax);
+      return s >= 0.0 ? s * fmin : s * fmax;
+    }
+    flux_range(flux, v, u, fmin, fmax);
+    return s >= 0.0 ? s * fmax : s * fmin;
+  }
+  // Limits at v = u of C and Q: C → max(0, −φ'(u)), Q → |φ'(u)|.
+  double C_limit(double s, double u) const { return std::max(0.0, -s * flux.df(u)); }
+  double Q_limit(double s, double u) const { return std::abs(s * flux.df(u)); }
+};
+
+// Local Lax–Friedrichs (Rusanov): viscosity sup |φ'| over the states between u
+// and v (the sup over the interval, not only at its ends, keeps it an E-flux
+// for nonconvex f).
+template <class Flux>
+struct Rusanov {
+  static constexpr const char* name = "rusanov";
+  Flux flux;
+  double operator()(double s, double u, double v) const {
+    const double alpha = std::abs(s) * max_abs_df(flux, std::min(u, v), std::max(u, v));
+    return 0.5 * (s * flux.f(u) + s * flux.f(v)) - 0.5 * alpha * (v - u);
+  }
+  double C_limit(double s, double u) const {
+    return 0.5 * (std::abs(s * flux.df(u)) - s * flux.df(u));
+  }
+  double Q_limit(double s, double u) const { return std::abs(s * flux.df(u)); }
+};
+
+// Global Lax–Friedrichs: one viscosity α ≥ sup |∂F/∂u·n| over the state
+// interval of the data and over all directions, set once by the solver.
+template <class Flux>
+struct LaxFriedrichs {
+  static constexpr const char* name = "lax-friedrichs";
+  Flux flux;
+  double viscosity = 0.0;
+  double operator()(double s, double u, double v) const {
+    return 0.5 * (s * flux.f(u) + s * flux.f(v)) - 0.5 * viscosity * (v - u);
+  }
+  double C_limit(double s, double u) const { return 0.5 * (viscosity - s * flux.df(u)); }
+  double Q_limit(double, double) const { return viscosity; }
+};
+
+// Engquist–Osher: g = ½(φ(u) + φ(v)) − ½ ∫_u^v |φ'(w)| dw, the integral exact
+// by splitting at the critical points of f.
+template <class Flux>
+struct EngquistOsher {
+  static constexpr const char* name = "engquist-osher";
+  Flux flux;
+  double operator()(double s, double u, double v) const {
+    const double tv = std::abs(s) * (u <= v ? flux_variation(flux, u, v) : -flux_variation(flux, v, u));
+    return 0.5 * (s * flux.f(u) + s * flux.f(v)) - 0.5 * tv;
+  }
+  double C_limit(double s, double u) const { return std::max(0.0, -s * flux.df(u)); }
+  double Q_limit(double s, double u) const { return std::abs(s * flux.df(u)); }
+};
+
+// The incremental coefficient C(n, u, v) of (30), given g = g(s, u, v).
+template <class G>
+double incremental_coefficient(const G& g, double s, double u, double v, double g_uv) {
+  const double du = v - u;
+  if (std::abs(du) <= kIncrementLimitThreshold * (1.0 + std::abs(u) + std::abs(v)))
+    return g.C_limit(s, 0.5 * (u + v));
+  return (s * g.flux.f(u) - g_uv) / du;
+}
+
+// The numerical viscosity Q(n, u, v) of (30).
+template <class G>
+double numerical_viscosity(const G& g, double s, double u, double v) {
+  const double du = v - u;
+  if (std::abs(du) <= kIncrementLimitThreshold * (1.0 + std::abs(u) + std::abs(v)))
+    return g.Q_limit(s, 0.5 * (u + v));
+  return (s * g.flux.f(u) - 2.0 * g(s, u, v) + s * g.flux.f(v)) / du;
+}
+
+}  // namespace sphconv

@@ -1,0 +1,104 @@
+#include "lib/particles.hpp"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace sphconv {
+
+template <int dim>
+double ParticleSet<dim>::total_weight() const {
+  double s = 0.0;
+  for (double wk : w) s += wk;
+  return s;
+}
+
+template <int dim>
+double ParticleSet<dim>::mass() const {
+  double s = 0.0;
+  for (std::size_t k = 0; k < w.size(); ++k) s += w[k] * u[k];
+  return s;
+}
+
+namespace {
+template <class T>
+void apply(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
+  if (v.empty()) return;
+  std::vector<T> out(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) out[i] = v[order[i]];
+  v.swap(out);
+}
+}  // namespace
+
+template <int dim>
+void ParticleSet<dim>::permute(const std::vector<std::uint32_t>& order) {
+  apply(x, order);
+  apply(w, order);
+  apply(u, order);
+  apply(cell_lo, order);
+  apply(cell_hi, order);
+  apply(id, order);
+}
+
+template <int dim>
+ParticleSet<dim> make_lattice(const PeriodicBox<dim>& box, double h, Vec<dim>* spacing) {
+  if (!(h > 0.0)) throw std::invalid_argument("lattice spacing h must be > 0");
+  std::array<long, dim> n{};
+  Vec<dim> dx;
+  long total = 1;
+  for (int i = 0; i < dim; ++i) {
+    const double L = box.hi[i] - box.lo[i];
+    n[i] = std::max(1L, std::lround(L / h));
+    dx[i] = L / static_cast<double>(n[i]);
+    total *= n[i];
+  }
+  if (total > (1L << 31)) throw std::invalid_argument("lattice too large");
+  if (spacing) *spacing = dx;
+  ParticleSet<dim> p;
+  p.x.resize(total);
+  p.w.assign(total, dx.prod());
+  p.u.assign(total, 0.0);
+  p.cell_lo.resize(total);
+  p.cell_hi.resize(total);
+  p.id.resize(total);
+  for (long k = 0; k < total; ++k) {
+    long rest = k;
+    Vec<dim> lo;
+    for (int i = 0; i < dim; ++i) {
+      const long j = rest % n[i];
+      rest /= n[i];
+      // Cell faces from the integer index: adjacent cells share faces exactly.
+      lo[i] = box.lo[i] + (box.hi[i] - box.lo[i]) * static_cast<double>(j) / static_cast<double>(n[i]);
+      p.cell_hi[k][i] = box.lo[i] + (box.hi[i] - box.lo[i]) * static_cast<double>(j + 1) / static_cast<double>(n[i]);
+    }
+    p.cell_lo[k] = lo;
+    p.x[k] = 0.5 * (lo + p.cell_hi[k]);
+    p.id[k] = static_cast<std::uint32_t>(k);
+  }
+  return p;
+}
+
+template <int dim>
+ParticleSet<dim> make_jittered_lattice(const PeriodicBox<dim>& box, double h, double jitter,
+                                       std::uint64_t seed, Vec<dim>* spacing) {
+  if (!(jitter >= 0.0 && jitter <= 1.0)) throw std::invalid_argument("jitter must be in [0, 1]");
+  ParticleSet<dim> p = make_lattice(box, h, spacing);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> offset(-0.5, 0.5);
+  for (std::size_t k = 0; k < p.size(); ++k)
+    for (int i = 0; i < dim; ++i)
+      p.x[k][i] += jitter * (p.cell_hi[k][i] - p.cell_lo[k][i]) * offset(rng);
+  return p;
+}
+
+template struct ParticleSet<1>;
+template struct ParticleSet<2>;
+template struct ParticleSet<3>;
+template ParticleSet<1> make_lattice(const PeriodicBox<1>&, double, Vec<1>*);
+template ParticleSet<2> make_lattice(const PeriodicBox<2>&, double, Vec<2>*);
+template ParticleSet<3> make_lattice(const PeriodicBox<3>&, double, Vec<3>*);
+template ParticleSet<1> make_jittered_lattice(const PeriodicBox<1>&, double, double, std::uint64_t, Vec<1>*);
+template ParticleSet<2> make_jittered_lattice(const PeriodicBox<2>&, double, double, std::uint64_t, Vec<2>*);
+template ParticleSet<3> make_jittered_lattice(const PeriodicBox<3>&, double, double, std::uint64_t, Vec<3>*);
+
+}  // namespace sphconv

@@ -1,0 +1,47 @@
+// Particle sets that are quadrature rules (5): Σ_k w_k g(x_k) ≈ ∫_Ω g.
+//
+// Structure of arrays: positions, weights, values and each particle's cell
+// B_k (needed for the cell averages (36 i) and the error norms of (23)) are
+// separate contiguous arrays.  `id` is the particle's index at creation, so
+// that output keeps a stable order after the solver sorts particles into
+// cell order.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "lib/box.hpp"
+#include "lib/vector.hpp"
+
+namespace sphconv {
+
+template <int dim>
+struct ParticleSet {
+  std::vector<Vec<dim>> x;
+  std::vector<double> w;
+  std::vector<double> u;
+  std::vector<Vec<dim>> cell_lo, cell_hi;  // B_k = [cell_lo, cell_hi] (lattice cells)
+  std::vector<std::uint32_t> id;
+
+  std::size_t size() const { return x.size(); }
+  double total_weight() const;
+  double mass() const;  // Σ_k w_k u_k
+
+  // Reorders every array by `order` (new index i holds old order[i]).
+  void permute(const std::vector<std::uint32_t>& order);
+};
+
+// The lattice of cells of spacing L_i / n_i, n_i = round(L_i / h) (≥ 1), with
+// the particle at each cell's centre and w_k = |B_k|.  The spacing actually
+// used is returned in `spacing`.  Weights sum to |Ω| to round-off.
+template <int dim>
+ParticleSet<dim> make_lattice(const PeriodicBox<dim>& box, double h, Vec<dim>* spacing = nullptr);
+
+// The same cells, each particle moved uniformly at random within
+// ±jitter/2 of a cell width from its centre (jitter ∈ [0, 1]); the weights
+// stay |B_k|, so the rule still integrates constants exactly.
+template <int dim>
+ParticleSet<dim> make_jittered_lattice(const PeriodicBox<dim>& box, double h, double jitter,
+                                       std::uint64_t seed, Vec<dim>* spacing = nullptr);
+
+}  // namespace sphconv

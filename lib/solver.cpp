@@ -1,0 +1,173 @@
+#include "lib/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sphconv {
+
+BlowUp::BlowUp(long step_, std::uint32_t particle_, std::vector<double> x_, double u_, double time_)
+    : std::runtime_error("numerical blow-up at step " + std::to_string(step_) + " (t = " +
+                         std::to_string(time_) + "): particle " + std::to_string(particle_) +
+                         " has u = " + std::to_string(u_)),
+      step(step_),
+      particle(particle_),
+      x(std::move(x_)),
+      u(u_),
+      time(time_) {}
+
+template <int dim>
+Solver<dim>::Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::unique_ptr<FluxKernel> flux)
+    : config_(std::move(config)),
+      particles_(std::move(particles)),
+      flux_(std::move(flux)),
+      kernel_(config_.kernel, config_.eps),
+      cells_(config_.box, config_.eps),
+      t_(config_.t0) {
+  if (!config_.velocity) throw std::invalid_argument("solver: the flux velocity V is required");
+  if (!(config_.tau > 0.0) && !(config_.cfl > 0.0))
+    throw std::invalid_argument("solver: cfl must be > 0 (or tau given)");
+  // Cell order: neighbours in memory are neighbours in space.
+  particles_.permute(cells_.cell_order(particles_.x));
+  const auto [lo, hi] = std::minmax_element(particles_.u.begin(), particles_.u.end());
+  data_lo_ = particles_.size() ? *lo : 0.0;
+  data_hi_ = particles_.size() ? *hi : 0.0;
+  const std::size_t n = particles_.size();
+  mass_rate_.resize(n);
+  c_max_.resize(n);
+  gamma_.resize(n);
+  w_old_.resize(n);
+  rebuild_geometry();
+}
+
+template <int dim>
+void Solver<dim>::rebuild_geometry() {
+  build_pair_geometry(cells_, kernel_, particles_.x, geometry_);
+  const std::size_t np = geometry_.size();
+  terms_.k.assign(geometry_.list.k.begin(), geometry_.list.k.end());
+  terms_.l.assign(geometry_.list.l.begin(), geometry_.list.l.end());
+  terms_.coef.resize(np);
+  terms_.s.resize(np);
+  // (35) with χ^κ ≡ 1 (no boundary model in this scheme): coef = 2 |A_kl|.
+  for (std::size_t p = 0; p < np; ++p) terms_.coef[p] = 2.0 * geometry_.abs_a[p];
+  // Σ_l Γ_kl = Σ_l 2 w_l χ_kl |A_kl| of (54).
+  std::fill(gamma_.begin(), gamma_.end(), 0.0);
+  const auto& w = particles_.w;
+  for (std::size_t p = 0; p < np; ++p) {
+    gamma_[terms_.k[p]] += w[terms_.l[p]] * terms_.coef[p];
+    gamma_[terms_.l[p]] += w[terms_.k[p]] * terms_.coef[p];
+  }
+  update_directions(t_);
+}
+
+template <int dim>
+void Solver<dim>::update_directions(double t) {
+  const VectorField<dim>& V = *config_.velocity;
+  double s_max = 0.0;
+  for (std::size_t p = 0; p < geometry_.size(); ++p) {
+    // (29): the flux of a pair is evaluated at its midpoint x_kl.
+    terms_.s[p] = V(geometry_.mid[p], t).dot(geometry_.n[p]);
+    s_max = std::max(s_max, std::abs(terms_.s[p]));
+  }
+  // Global Lax–Friedrichs: α = sup_n |V·n| sup_{[data]} |f'|.
+  flux_->set_global_viscosity(s_max * flux_->max_abs_df(data_lo_, data_hi_));
+}
+
+template <int dim>
+void Solver<dim>::move_particles(double t, double tau) {
+  // (37)/(38) by one classical RK4 step for (x, log w): dx/dt = a, d(log w)/dt = div a.
+  const VectorField<dim>& a = *config_.advection;
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    const Vec<dim> x0 = particles_.x[k];
+    const Vec<dim> k1 = a(x0, t);
+    const double d1 = a.divergence(x0, t);
+    const Vec<dim> x1 = x0 + 0.5 * tau * k1;
+    const Vec<dim> k2 = a(x1, t + 0.5 * tau);
+    const double d2 = a.divergence(x1, t + 0.5 * tau);
+    const Vec<dim> x2 = x0 + 0.5 * tau * k2;
+    const Vec<dim> k3 = a(x2, t + 0.5 * tau);
+    const double d3 = a.divergence(x2, t + 0.5 * tau);
+    const Vec<dim> x3 = x0 + tau * k3;
+    const Vec<dim> k4 = a(x3, t + tau);
+    const double d4 = a.divergence(x3, t + tau);
+    particles_.x[k] = config_.box.wrap(x0 + tau / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
+    particles_.w[k] *= std::exp(tau / 6.0 * (d1 + 2.0 * d2 + 2.0 * d3 + d4));
+  }
+}
+
+template <int dim>
+StepReport Solver<dim>::step(double t_max) {
+  const std::size_t n = particles_.size();
+  auto& u = particles_.u;
+  const auto& w = particles_.w;
+  if (config_.velocity->depends_on_t() && steps_ > 0) update_directions(t_);
+
+  std::fill(mass_rate_.begin(), mass_rate_.end(), 0.0);
+  std::fill(c_max_.begin(), c_max_.end(), 0.0);
+  flux_->pairs(terms_, w.data(), u.data(), mass_rate_.data(), c_max_.data());
+
+  // The local CFL bound of (46)/(54).
+  double bound = 0.0;
+  for (std::size_t k = 0; k < n; ++k) bound = std::max(bound, gamma_[k] * c_max_[k]);
+  StepReport report;
+  report.tau = config_.tau > 0.0 ? config_.tau
+               : bound > 0.0     ? config_.cfl / bound
+                                 : std::numeric_limits<double>::infinity();
+  report.tau = std::min(report.tau, t_max - t_);
+  report.cfl_number = report.tau * bound;
+  const double tau = report.tau;
+
+  // (36 ii): ũ_k = u_k − τ (1/w_k) Σ_l w_k w_l 2χ|A| g + τ S(u_k^n, x_k^n, t^n).
+  if (config_.source) {
+    const Source<dim>& S = *config_.source;
+    for (std::size_t k = 0; k < n; ++k) mass_rate_[k] -= w[k] * S(u[k], particles_.x[k], t_);
+  }
+  for (std::size_t k = 0; k < n; ++k) u[k] -= tau * mass_rate_[k] / w[k];
+  if (config_.advection) {
+    std::copy(w.begin(), w.end(), w_old_.begin());
+    move_particles(t_, tau);
+    // (36 iii): u^{n+1} = ũ^{n+1} w^n / w^{n+1}.
+    for (std::size_t k = 0; k < n; ++k) u[k] *= w_old_[k] / w[k];
+  }
+  t_ += tau;
+  ++steps_;
+  for (std::size_t k = 0; k < n; ++k)
+    if (!std::isfinite(u[k]) || std::abs(u[k]) > config_.blowup_bound) {
+      const Vec<dim>& xk = particles_.x[k];
+      throw BlowUp(steps_, particles_.id[k], std::vector<double>(xk.data(), xk.data() + dim), u[k], t_);
+    }
+  if (config_.advection) rebuild_geometry();
+  return report;
+}
+
+template <int dim>
+void Solver<dim>::run(double t_end, const std::function<void(const Solver&, const StepReport&)>& on_step) {
+  // A step shorter than this fraction of t_end is the round-off remainder.
+  const double eps_t = 1e-14 * std::max(1.0, std::abs(t_end));
+  while (t_ < t_end - eps_t) {
+    const StepReport r = step(t_end);
+    if (on_step) on_step(*this, r);
+  }
+}
+
+template <int dim>
+NeighbourStats Solver<dim>::neighbour_stats() const {
+  std::vector<long> count(particles_.size(), 0);
+  for (std::size_t p = 0; p < geometry_.size(); ++p) {
+    ++count[geometry_.list.k[p]];
+    ++count[geometry_.list.l[p]];
+  }
+  NeighbourStats s;
+  if (count.empty()) return s;
+  const auto [mn, mx] = std::minmax_element(count.begin(), count.end());
+  s.min = *mn;
+  s.max = *mx;
+  s.mean = 2.0 * static_cast<double>(geometry_.size()) / static_cast<double>(count.size());
+  return s;
+}
+
+template class Solver<1>;
+template class Solver<2>;
+template class Solver<3>;
+
+}  // namespace sphconv

@@ -1,0 +1,110 @@
+// The explicit upwind SPH scheme: (35) in the interior, forward Euler (36),
+// particles and weights moved by (37)/(38), u^{n+1} = ũ^{n+1} w^n / w^{n+1}
+// (36 iii), and the time step from the local form of the CFL condition (46):
+//
+//   τ^n = cfl / max_k [(θ_k + Σ_l Γ_kl) C_k^n],   Γ_kl = 2 w_l χ^κ_kl |A_kl|,
+//
+// C_k^n the largest incremental coefficient (30) of particle k's terms.  With
+// cfl ≤ 1 each three-point scheme (55) is a convex combination, which is the
+// decomposition (57)/(58) behind the maximum principle (75 i).
+//
+// The solver builds only what the scene needs: without advection the
+// particles, their pairs and all pair coefficients are computed once; without
+// a source there is no source term; with a flux velocity that does not depend
+// on t the directions s_kl = V(x_kl)·n_kl are computed once per geometry.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lib/box.hpp"
+#include "lib/flux_kernel.hpp"
+#include "lib/kernel.hpp"
+#include "lib/neighbours.hpp"
+#include "lib/pair_geometry.hpp"
+#include "lib/particles.hpp"
+#include "lib/source.hpp"
+#include "lib/vector_field.hpp"
+
+namespace sphconv {
+
+template <int dim>
+struct SolverConfig {
+  PeriodicBox<dim> box;
+  KernelKind kernel = KernelKind::wendland_c2;
+  double eps = 0.0;          // support radius
+  double cfl = 0.5;          // τ = cfl × the local bound, used when tau == 0
+  double tau = 0.0;          // a fixed time step instead, if > 0
+  double t0 = 0.0;
+  std::shared_ptr<const VectorField<dim>> velocity;   // V of F = V f(u); required
+  std::shared_ptr<const VectorField<dim>> advection;  // a of (1); null: particles fixed
+  std::shared_ptr<const Source<dim>> source;          // S of (1); null: none
+  // |u| above this (or a non-finite u) is a blow-up: the run stops and reports it.
+  double blowup_bound = 1e6;
+};
+
+struct StepReport {
+  double tau = 0.0;
+  // max_k τ (θ_k + Σ_l Γ_kl) C_k: ≤ cfl for adaptive steps; > 1 voids (57).
+  double cfl_number = 0.0;
+};
+
+struct NeighbourStats {
+  double mean = 0.0;
+  long min = 0, max = 0;
+};
+
+// A numerical blow-up: which step, which particle (its creation id), where, what value.
+class BlowUp : public std::runtime_error {
+ public:
+  BlowUp(long step, std::uint32_t particle, std::vector<double> x, double u, double time);
+  long step;
+  std::uint32_t particle;
+  std::vector<double> x;
+  double u;
+  double time;
+};
+
+template <int dim>
+class Solver {
+ public:
+  Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::unique_ptr<FluxKernel> flux);
+
+  // One forward Euler step (36), never past t_max.
+  StepReport step(double t_max);
+  // Steps until t_end; on_step is called after each step.
+  void run(double t_end, const std::function<void(const Solver&, const StepReport&)>& on_step = {});
+
+  const ParticleSet<dim>& particles() const { return particles_; }
+  const PairGeometry<dim>& pairs() const { return geometry_; }
+  const SolverConfig<dim>& config() const { return config_; }
+  double time() const { return t_; }
+  long steps() const { return steps_; }
+  NeighbourStats neighbour_stats() const;
+  // The state interval [lo, hi] of the data (initial values), the bounds of (75 i).
+  double data_lo() const { return data_lo_; }
+  double data_hi() const { return data_hi_; }
+
+ private:
+  void rebuild_geometry();
+  void update_directions(double t);
+  void move_particles(double t, double tau);
+
+  SolverConfig<dim> config_;
+  ParticleSet<dim> particles_;
+  std::unique_ptr<FluxKernel> flux_;
+  Kernel<dim> kernel_;
+  CellList<dim> cells_;
+  PairGeometry<dim> geometry_;
+  PairTerms terms_;
+  std::vector<double> gamma_;  // Σ_l Γ_kl
+  std::vector<double> mass_rate_, c_max_, w_old_;
+  double data_lo_ = 0.0, data_hi_ = 0.0;
+  double t_ = 0.0;
+  long steps_ = 0;
+};
+
+}  // namespace sphconv

@@ -1,0 +1,83 @@
+// E-flux properties (29)/(30) for every numerical flux and every scalar flux,
+// on random states (the nonconvex Buckley–Leverett and cubic fluxes among
+// them): consistency g(s,u,u) = s f(u), conservation g(s,u,v) = −g(−s,v,u),
+// E-flux Q ≥ Q_Godunov, and C ≥ 0.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "lib/numerical_flux.hpp"
+
+namespace sphconv {
+namespace {
+
+template <class Flux>
+struct Case {
+  Flux flux;
+  double lo, hi;  // the state interval sampled
+};
+
+template <class G, class Flux>
+void check_eflux(G g, const Case<Flux>& c) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> state(c.lo, c.hi), dir(-2.0, 2.0);
+  const Godunov<Flux> godunov{c.flux};
+  if constexpr (requires { g.viscosity; }) g.viscosity = 2.0 * max_abs_df(c.flux, c.lo, c.hi);
+  for (int i = 0; i < 4000; ++i) {
+    const double s = dir(rng), u = state(rng);
+    const double v = i % 10 == 0 ? u : state(rng);
+    const double scale = 1.0 + std::abs(s * c.flux.f(u)) + std::abs(s * c.flux.f(v));
+    // consistency
+    EXPECT_NEAR(g(s, u, u), s * c.flux.f(u), 1e-15 * scale);
+    // conservation
+    EXPECT_NEAR(g(s, u, v), -g(-s, v, u), 1e-15 * scale);
+    // E-flux: Q ≥ Q_G ⇔ (g − g_G)(v − u) ≤ 0, compared without dividing by v − u
+    EXPECT_LE((g(s, u, v) - godunov(s, u, v)) * (v - u), 1e-14 * scale * std::abs(v - u));
+    // incremental coefficient
+    EXPECT_GE(incremental_coefficient(g, s, u, v, g(s, u, v)), -1e-12 * scale);
+    EXPECT_GE(numerical_viscosity(g, s, u, v) - numerical_viscosity(godunov, s, u, v), -1e-9 * scale);
+  }
+}
+
+template <class Flux>
+void check_all(const Case<Flux>& c) {
+  check_eflux(Godunov<Flux>{c.flux}, c);
+  check_eflux(Rusanov<Flux>{c.flux}, c);
+  check_eflux(LaxFriedrichs<Flux>{c.flux}, c);
+  check_eflux(EngquistOsher<Flux>{c.flux}, c);
+}
+
+TEST(EFlux, Linear) { check_all(Case<LinearFlux>{{}, -2.0, 2.0}); }
+TEST(EFlux, Burgers) { check_all(Case<BurgersFlux>{{}, -2.0, 2.0}); }
+TEST(EFlux, Cubic) { check_all(Case<CubicFlux>{{}, -1.5, 1.5}); }
+TEST(EFlux, BuckleyLeverett) { check_all(Case<BuckleyLeverettFlux>{BuckleyLeverettFlux{0.5}, 0.0, 1.0}); }
+
+TEST(EFlux, GodunovIsTheExactRiemannFluxOfANonconvexFlux) {
+  // Buckley–Leverett, a = 1: f(u) = u²/(u² + (1−u)²), f(1/2) = 1/2, f' ≥ 0 on [0,1],
+  // so for s > 0 Godunov is f(u_left) when u ≤ v (the min of an increasing f).
+  const Godunov<BuckleyLeverettFlux> g{BuckleyLeverettFlux{1.0}};
+  EXPECT_DOUBLE_EQ(g(1.0, 0.2, 0.9), g.flux.f(0.2));
+  EXPECT_DOUBLE_EQ(g(1.0, 0.9, 0.2), g.flux.f(0.9));
+  // Burgers across the sonic point: u = −1 | v = 1 is a transonic fan, g = f(0) = 0.
+  const Godunov<BurgersFlux> b{BurgersFlux{}};
+  EXPECT_EQ(b(1.0, -1.0, 1.0), 0.0);
+  EXPECT_EQ(b(1.0, 1.0, -1.0), 0.5);  // a stationary shock: max of f
+}
+
+TEST(EFlux, BuckleyLeverettInflectionPoint) {
+  // a = 1: the single inflection point in (0, 1) is 1/2 by symmetry.
+  const BuckleyLeverettFlux f{1.0};
+  bool found = false;
+  for (double p : f.inflection_points()) found = found || std::abs(p - 0.5) < 1e-14;
+  EXPECT_TRUE(found);
+  // sup |f'| on [0, 1] is at the inflection: f'(1/2) = 2.
+  EXPECT_NEAR(max_abs_df(f, 0.0, 1.0), 2.0, 1e-14);
+}
+
+TEST(EFlux, EngquistOsherVariationIsExact) {
+  // ∫_{−1}^{2} |u| du = 1/2 + 2 = 5/2 for Burgers.
+  EXPECT_NEAR(flux_variation(BurgersFlux{}, -1.0, 2.0), 2.5, 1e-15);
+}
+
+}  // namespace
+}  // namespace sphconv
