@@ -80,5 +80,7 @@ std::unique_ptr<Field<dim>> make_exact(const Spec& exact,
 
 std::vector<CatalogueEntry> initial_catalogue();
 std::vector<CatalogueEntry> exact_catalogue();
+// reference/'s own fluxes f (linear, burgers, cubic, buckley-leverett).
+std::vector<CatalogueEntry> flux_catalogue();
 
 }  // namespace sphconv::reference

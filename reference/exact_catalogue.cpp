@@ -1,4 +1,6 @@
-// The catalogue of exact solutions printed by `sphconv list`.
+// The catalogue of exact solutions printed by `sphconv list`.  Every kind
+// reads the scene's problem (flux, velocity, initial data, domain) as stated
+// in its doc; the parameters listed are those of the [exact] table itself.
 #include "reference/catalogue.hpp"
 
 namespace sphconv::reference {
@@ -7,10 +9,53 @@ std::vector<CatalogueEntry> exact_catalogue() {
   return {
       {"linear-advection",
        {1, 2, 3},
-       "u(x, t) = u0(x − V t) for flux \"linear\" (F = V u, V = [model] "
-       "velocity, default all ones); wrapped into [domain] lo..hi when "
-       "periodic; any [initial] kind",
+       "u(x, t) = u0(x − V t) for flux \"linear\" (F = V u, V = [model] velocity, "
+       "default all ones); wrapped into [domain] lo..hi when periodic; any [initial] kind",
        {}},
+      {"riemann",
+       {1, 2, 3},
+       "[initial] kind riemann evolved exactly for any flux (Osher's envelope: shocks, "
+       "fans, composite waves); a plane wave along 'normal' with flux (normal·V) f in "
+       "2D/3D; posed on all of R^d (use boundary data \"exact-trace\")",
+       {}},
+      {"lax-oleinik",
+       {1, 2, 3},
+       "Lax–Oleinik for a flux convex on the data's range (burgers; cubic for u >= 0): "
+       "[initial] sine, square, riemann or constant (1D: also gaussian, affine), periodic "
+       "or on the line, before and after shocks form and interact; plane wave in 2D/3D "
+       "with flux (w·V) f",
+       {}},
+      {"boundary-riemann",
+       {1},
+       "[initial] constant u0 on the [domain] interval with BLN data b_left at lo and/or "
+       "b_right at hi: near each end the restriction of the boundary Riemann problem "
+       "(Dubois–LeFloch); exact until waves from the two ends meet (evaluating later "
+       "throws). Buckley–Leverett injection: flux buckley-leverett, u0 = 0, b_left = 1",
+       {{"b_left", "none", "BLN datum at lo (at least one of b_left, b_right)"},
+        {"b_right", "none", "BLN datum at hi"}}},
+      {"burgers-linear-profile",
+       {1},
+       "flux burgers, [initial] affine u0 = slope x + intercept: u = (slope x + "
+       "intercept)/(1 + slope V t); with slope 1, intercept α on [0, 1] this is "
+       "(x + α)/(1 + t), b(0) = α/(1 + t), outflow at x = 1",
+       {}},
+      {"rotation",
+       {2},
+       "u_t + div(a u) = 0, a = omega (−(y − c_y), x − c_x), F = 0 ([model] velocity "
+       "[0, 0]): u0 carried rigidly; [initial] slotted-disc, gaussian, affine or a plane "
+       "wave (sine, square, riemann)",
+       {{"omega", "2π", "angular velocity"}, {"center", "[0, 0]", "centre of rotation"}}},
+      {"manufactured",
+       {1, 2, 3},
+       "u_ex = base + amplitude sin(2π(x_0 − speed t)) Π_{i>=1} cos(π x_i) for F = V(x) "
+       "f(u), V_i = v_i (1 + beta sin(π(x_i + x_{i+1 mod d}))) ([model] velocity_field "
+       "kind \"sine-modulated\" with v, beta; or the constant [model] velocity), a = 0, "
+       "S(u, x, t) = R(x, t) + lambda (u_ex − u) with R the residual of u_ex "
+       "(reference/manufactured.hpp: make_manufactured_source), b = u_ex",
+       {{"base", "0.5", ""},
+        {"amplitude", "0.25", ""},
+        {"speed", "1", ""},
+        {"lambda", "0", ">= 0: the u-dependence of the source"}}},
   };
 }
 

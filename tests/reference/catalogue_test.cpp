@@ -41,3 +41,59 @@ TEST(Catalogue, EveryDocumentedInitialKindBuildsWithDefaults) {
 
 }  // namespace
 }  // namespace sphconv::reference
+
+namespace sphconv::reference {
+namespace {
+
+// A problem each documented exact kind accepts (the kinds' docs say which).
+Problem problem_for(const std::string& kind) {
+  Problem p;
+  p.domain = {"interval", {{"lo", std::vector<double>{0.0}}, {"hi", std::vector<double>{1.0}}}};
+  p.flux = {"burgers", {}};
+  p.initial = {"sine", {}};
+  if (kind == "linear-advection") p.flux = {"linear", {}};
+  if (kind == "riemann") p.initial = {"riemann", {{"u_left", 1.0}, {"u_right", 0.0}}};
+  if (kind == "boundary-riemann") p.initial = {"constant", {{"value", 0.0}}};
+  if (kind == "burgers-linear-profile") p.initial = {"affine", {}};
+  if (kind == "rotation") {
+    p.velocity = {0.0, 0.0};
+    p.initial = {"slotted-disc", {}};
+  }
+  return p;
+}
+
+TEST(Catalogue, EveryDocumentedExactKindBuilds) {
+  for (const auto& e : exact_catalogue()) {
+    const Problem p = problem_for(e.name);
+    Params params;
+    if (e.name == "boundary-riemann") params = {{"b_left", 1.0}};
+    for (int dim : e.dimensions) {
+      if (dim == 1) { EXPECT_NO_THROW(make_exact<1>({e.name, params}, p)) << e.name; }
+      if (dim == 2 && e.name != "linear-advection" && e.name != "rotation") {
+        Problem q = p;
+        q.initial = e.name == "riemann" ? Spec{"riemann", {{"u_left", 1.0}, {"u_right", 0.0}}}
+                                        : Spec{"sine", {}};
+        EXPECT_NO_THROW(make_exact<2>({e.name, params}, q)) << e.name;
+      }
+      if (dim == 2 && e.name == "rotation") { EXPECT_NO_THROW(make_exact<2>({e.name, params}, p)); }
+    }
+  }
+}
+
+TEST(Catalogue, ExactKindsRejectUnknownKeysAndMismatchedProblems) {
+  try {
+    make_exact<1>({"riemann", {{"speed", 1.0}}}, problem_for("riemann"));
+    FAIL();
+  } catch (const ParameterError& e) {
+    EXPECT_EQ(e.key(), "speed");
+  }
+  // Lax–Oleinik needs a convex flux on the data's range: u³ on [−1, 1] is not.
+  Problem p = problem_for("lax-oleinik");
+  p.flux = {"cubic", {}};
+  EXPECT_THROW(make_exact<1>({"lax-oleinik", {}}, p), ParameterError);
+  EXPECT_THROW(make_exact<1>({"no-such", {}}, p), ParameterError);
+  EXPECT_EQ(flux_catalogue().size(), 4u);
+}
+
+}  // namespace
+}  // namespace sphconv::reference
