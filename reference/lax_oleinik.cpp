@@ -12,8 +12,14 @@
 namespace sphconv::reference {
 namespace {
 
-double below(double y) { return std::nextafter(y, -std::numeric_limits<double>::infinity()); }
-double above(double y) { return std::nextafter(y, std::numeric_limits<double>::infinity()); }
+// One-sided points of a break y of u0: y ∓ δ.  Not the neighbouring doubles:
+// periodic data shift y by k·period, which rounds away an ulp-sized offset
+// and would evaluate u0 on the wrong side of its jump.  δ = 1e-12 (1 + |y|)
+// costs at most δ·|u0'| in a one-sided limit, and a foot within δ of a jump
+// is a fan edge, which the fan candidates cover.
+double delta(double y) { return 1e-12 * (1 + std::abs(y)); }
+double below(double y) { return y - delta(y); }
+double above(double y) { return y + delta(y); }
 
 }  // namespace
 
@@ -60,7 +66,7 @@ std::vector<LaxOleinikProfile::Candidate> LaxOleinikProfile::candidates(
     // where u0 takes its one-sided limits).
     const double p = i == 0 ? s[i] : above(s[i]);
     const double q = i + 2 == s.size() ? s[i + 1] : below(s[i + 1]);
-    if (!(q > p)) continue;
+    if (!(q > p)) continue;  // a piece shorter than 2δ: no interior feet
     const int n = std::max(8, static_cast<int>(96 * (q - p) / (yhi - ylo)));
     for (double y : sampled_roots(phi, p, q, n)) out.push_back({y, u0(y), 0.0});
     if (phi(p) == 0.0) out.push_back({p, u0(p), 0.0});

@@ -24,6 +24,25 @@ class Translated final : public Field<dim> {
     return (*u0_)(y, 0.0);
   }
 
+  // On the line, the section splits of u0 on the foot cell (curved
+  // discontinuities add their tangency points there); in a periodic box the
+  // default (corner lines) plus the seams, which breaks() lists.
+  std::vector<double> section_breaks(const Point<dim>& x0, int axis,
+                                     const Box<dim>& cell,
+                                     double t) const override {
+    if (box_) return Field<dim>::section_breaks(x0, axis, cell, t);
+    Point<dim> y = x0;
+    Box<dim> c = cell;
+    for (int i = 0; i < dim; ++i) {
+      y[i] -= V_[i] * t;
+      c.lo[i] -= V_[i] * t;
+      c.hi[i] -= V_[i] * t;
+    }
+    auto out = u0_->section_breaks(y, axis, c, 0.0);
+    for (double& v : out) v += V_[axis] * t;
+    return out;
+  }
+
   // Breaks of u0 on the foot line, cut at the periodic seams (which are
   // listed too: u0 need not be periodic-continuous).
   std::vector<double> breaks(const Point<dim>& x0, int axis, double a,

@@ -101,3 +101,42 @@ TEST(LaxOleinik, EqualsTheRiemannEngineOnBurgersRiemannData) {
 
 }  // namespace
 }  // namespace sphconv::reference
+
+namespace sphconv::reference {
+namespace {
+
+// Burgers on a periodic square wave (0 | 1 on [1/4, 3/4)): a fan from 1/4 and
+// a shock from 3/4 at speed 1/2; the fan's head (speed 1) meets the shock at
+// t = 1, x = 5/4, where the next period's fan starts; from then on the shock
+// x_s = 3/4 + t/2 separates u = (x − 1/4 − k)/t sawteeth (ODE
+// ẋ_s = (u− + u+)/2 with u∓ = (x_s − 1/4)/t, (x_s − 5/4)/t).
+TEST(LaxOleinik, SquareWaveShockMeetsFan) {
+  Problem p;
+  p.flux = {"burgers", {}};
+  p.velocity = {1.0};
+  p.initial = {"square", {{"start", 0.25}, {"end", 0.75}}};
+  p.domain = {"interval", {{"lo", std::vector<double>{0.0}}, {"hi", std::vector<double>{1.0}}}};
+  p.periodic = true;
+  auto u = make_exact<1>({"lax-oleinik", {}}, p);
+  // Before the interaction (t = 0.5): fan on (1/4, 3/4), shock at 1.
+  for (double x : {0.3, 0.5, 0.74}) EXPECT_NEAR((*u)({x}, 0.5), (x - 0.25) / 0.5, 1e-14);
+  EXPECT_EQ((*u)({0.9}, 0.5), 1.0);
+  EXPECT_EQ((*u)({0.1}, 0.5), 0.0);
+  // After (t = 2): the shock at 3/4 + 1 ≡ 3/4.
+  const double t = 2.0;
+  // On [0, 1): (x + 3/4)/t left of the shock, (x − 1/4)/t right of it.
+  for (double x : {0.0, 0.3, 0.7, 0.8, 0.95}) {
+    const double expect = x < 0.75 ? (x + 0.75) / t : (x - 0.25) / t;
+    EXPECT_NEAR((*u)({x}, t), expect, 1e-13) << x;
+  }
+  EXPECT_NEAR((*u)({-0.2}, t), (*u)({0.8}, t), 1e-15);  // periodic
+  const auto b = u->breaks({0.0}, 0, 0.0, 1.0, t);
+  ASSERT_FALSE(b.empty());
+  bool found = false;
+  for (double v : b) found = found || std::abs(v - 0.75) < 1e-13;
+  EXPECT_TRUE(found);
+  EXPECT_NEAR(cell_integral<1>(*u, {{0.0}, {1.0}}, t), 0.5, 1e-13);  // the mean
+}
+
+}  // namespace
+}  // namespace sphconv::reference
