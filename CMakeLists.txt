@@ -25,6 +25,12 @@ set(SPHCONV_BUILD_INFO "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, 
 
 option(SPHCONV_ONLY_REFERENCE "Build reference/ and its tests only" OFF)
 
+execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE SPHCONV_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SPHCONV_GIT_COMMIT)
+  set(SPHCONV_GIT_COMMIT "unknown")
+endif()
+
 add_subdirectory(reference)   # exact solutions; depends on nothing in lib/
 if(NOT SPHCONV_ONLY_REFERENCE)
   add_subdirectory(lib)       # the SPH library

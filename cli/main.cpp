@@ -1,1 +1,245 @@
-int main() { return 0; }
+// sphconv: the command line of DESIGN.md ("The command line contract").
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "lib/bench.hpp"
+#include "lib/kernel.hpp"
+#include "lib/numerical_flux.hpp"
+#include "lib/run.hpp"
+#include "lib/scalar_flux.hpp"
+#include "lib/scene.hpp"
+#include "lib/solver.hpp"
+#include "lib/sweep.hpp"
+#include "reference/catalogue.hpp"
+
+namespace {
+
+using namespace sphconv;
+
+bool stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
+
+void print_entries(const std::string& title, const std::vector<reference::CatalogueEntry>& entries) {
+  std::cout << title << ":\n";
+  for (const auto& e : entries) {
+    std::cout << "  " << std::left << std::setw(24) << e.name << " ";
+    std::cout << "(dim";
+    for (int d : e.dimensions) std::cout << " " << d;
+    std::cout << ") " << e.doc << "\n";
+    for (const auto& p : e.parameters)
+      std::cout << "      " << std::setw(16) << p.name << " "
+                << (p.default_value.empty() ? "required" : "default " + p.default_value) << ": " << p.doc << "\n";
+  }
+}
+
+void print_names(const std::string& title, const std::vector<std::string>& names) {
+  std::cout << title << ":";
+  for (const auto& n : names) std::cout << " " << n;
+  std::cout << "\n";
+}
+
+int cmd_list() {
+  print_names("kernels (ε = support radius)", kernel_names());
+  print_entries("fluxes f (F(u,x,t) = V(x,t) f(u); [model] flux, flux_parameters)", reference::flux_catalogue());
+  print_names("numerical fluxes ([discretization] numerical_flux)", numerical_flux_names());
+  std::cout << "flux velocity: [model] velocity = [..] (constant V), or velocity_field = sine | rotation\n"
+               "advection fields ([model] advection, advection_parameters):\n"
+               "  none\n"
+               "  sine       a = amplitude sin(2π (x − lo)/L) e_1;  amplitude (required)\n"
+               "  rotation   a = ω (−(y − c_y), x − c_x) (2D, 3D);  omega (default 1), center (default 0)\n"
+               "sources ([model] source, source_parameters):\n"
+               "  none\n"
+               "  linear     S = −rate u + production;  rate (default 0), production (default 0)\n"
+               "domains ([domain] shape): interval (1D), box (2D, 3D), with lo, hi, periodic;\n"
+               "  disc, polygon: not yet (they need a boundary model)\n"
+               "particle sets ([discretization] particles): lattice, jittered (jitter, seed)\n"
+               "boundary models ([boundary] method): none (forces, ghost: not yet)\n"
+               "sweep regimes ([sweep] regime): theory (eps0, h0, alpha < 1/2), fixed-neighbours (eps0, h0)\n";
+  print_entries("initial data ([initial] kind)", reference::initial_catalogue());
+  print_entries("exact solutions ([exact] kind)", reference::exact_catalogue());
+  return 0;
+}
+
+int cmd_run(const std::string& path, const std::string& out, const std::vector<std::string>& sets) {
+  const Scene scene = load_scene(path, sets);
+  const bool tty = stderr_is_terminal();
+  Progress progress;
+  if (tty)
+    progress = [](double t, double t_end, long steps) {
+      if (steps % 50 == 0)
+        std::cerr << "\r  t = " << std::setprecision(4) << t << " / " << t_end << ", step " << steps << std::flush;
+    };
+  const RunResult r = run_scene(scene, progress);
+  if (tty) std::cerr << "\r" << std::string(50, ' ') << "\r";
+  const std::string dir = out.empty() ? "out/" + std::filesystem::path(path).stem().string() : out;
+  write_run_outputs(scene, r, dir);
+  std::cout << "N = " << r.particles << ", mean neighbours " << r.mean_neighbours << ", steps " << r.steps
+            << ", wall " << r.wall_seconds << " s";
+  if (r.errors) std::cout << ", L1 error " << r.errors->l1 << ", L2 error " << r.errors->l2;
+  std::cout << "\nwrote " << dir << "/summary.json and " << dir << "/particles.csv\n";
+  return 0;
+}
+
+int cmd_sweep(const std::string& path, const std::string& out, int jobs, const std::vector<std::string>& sets,
+              bool print_commands, const std::string& collect, int point) {
+  const Study study = path.empty() ? default_study() : load_study(path, sets);
+  if (print_commands) {
+    if (path.empty()) throw SceneError("--print-commands needs a STUDY file");
+    const std::string dir = out.empty() ? "out/" + std::filesystem::path(path).stem().string() : out;
+    for (std::size_t i = 0; i < study.h.size(); ++i) {
+      std::cout << "sphconv sweep " << path;
+      for (const auto& s : sets) std::cout << " --set '" << s << "'";
+      std::cout << " --point " << i << " --out " << dir << "\n";
+    }
+    std::cout << "# then: sphconv sweep " << path << " --collect " << dir << "\n";
+    return 0;
+  }
+  SweepOptions opt;
+  opt.jobs = jobs;
+  opt.progress = stderr_is_terminal();
+  opt.out_dir = !collect.empty() ? collect : out;
+  opt.collect_only = !collect.empty();
+  opt.only_point = point;
+  const SweepOutcome o = run_sweep(study, opt);
+  if (point >= 0) {
+    std::cout << "point " << point << " done; record in " << opt.out_dir << "/points\n";
+    return 0;
+  }
+  std::cout << sweep_table_markdown(study, o);
+  if (!opt.out_dir.empty()) {
+    write_sweep_outputs(study, o, opt.out_dir);
+    std::cout << "wrote " << opt.out_dir << "/{errors.csv,rates.csv,table.md,table.tex,provenance.json}\n";
+  }
+  return 0;
+}
+
+std::vector<std::vector<double>> read_points_csv(const std::string& file, int dim) {
+  std::ifstream f(file);
+  if (!f) throw SceneError(file + ": cannot read");
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(f, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<double> row;
+    std::stringstream ss(line);
+    std::string cell;
+    bool numeric = true;
+    while (std::getline(ss, cell, ',')) {
+      try {
+        std::size_t used = 0;
+        row.push_back(std::stod(cell, &used));
+      } catch (const std::exception&) {
+        numeric = false;
+      }
+    }
+    if (!numeric && lineno == 1) continue;  // a header
+    if (!numeric || static_cast<int>(row.size()) != dim + 1)
+      throw SceneError(file + ":" + std::to_string(lineno) + ": expected " + std::to_string(dim + 1) +
+                       " numbers (x[,y[,z]],t)");
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+template <int dim>
+void print_exact(const Scene& scene, const std::vector<std::vector<double>>& rows) {
+  const auto exact = reference::make_exact<dim>(*scene.exact, problem_of(scene));
+  const char* axes[] = {"x", "y", "z"};
+  for (int a = 0; a < dim; ++a) std::cout << axes[a] << ",";
+  std::cout << "t,u\n" << std::setprecision(17);
+  for (const auto& r : rows) {
+    reference::Point<dim> x;
+    for (int a = 0; a < dim; ++a) x[a] = r[a], std::cout << r[a] << ",";
+    std::cout << r[dim] << "," << (*exact)(x, r[dim]) << "\n";
+  }
+}
+
+int cmd_exact(const std::string& path, const std::string& points, const std::vector<std::string>& sets) {
+  const Scene scene = load_scene(path, sets);
+  if (!scene.exact) throw SceneError(path + ": [exact]: missing; the scene names no exact solution");
+  const auto rows = read_points_csv(points, scene.dimension);
+  if (scene.dimension == 1) print_exact<1>(scene, rows);
+  else if (scene.dimension == 2) print_exact<2>(scene, rows);
+  else print_exact<3>(scene, rows);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sphconv: convergence studies of upwind SPH for scalar conservation laws"};
+  app.require_subcommand(1);
+
+  std::string scene_path, out, points_file, collect;
+  std::vector<std::string> sets;
+  int jobs = 1, point = -1;
+  bool print_commands = false;
+
+  auto* run = app.add_subcommand("run", "run one scene; writes DIR/summary.json and DIR/particles.csv");
+  run->add_option("SCENE", scene_path, "scene file (TOML)")->required();
+  run->add_option("--out", out, "output directory (default out/<scene name>)");
+  run->add_option("--set", sets, "override a scene key, e.g. discretization.h=0.005");
+
+  auto* sweep = app.add_subcommand("sweep", "run a sweep (without STUDY: the embedded default study)");
+  sweep->add_option("STUDY", scene_path, "study file (TOML: a scene plus [sweep])");
+  sweep->add_option("--out", out, "output directory for errors.csv, rates.csv, table.md, table.tex");
+  sweep->add_option("--jobs", jobs, "points run in parallel")->check(CLI::Range(1, 64));
+  sweep->add_option("--set", sets, "override a key of the study's scene");
+  sweep->add_flag("--print-commands", print_commands, "print one command per point");
+  sweep->add_option("--collect", collect, "build the tables from the points finished in DIR");
+  sweep->add_option("--point", point, "run only point I (as printed by --print-commands)")->check(CLI::NonNegativeNumber);
+
+  auto* exact = app.add_subcommand("exact", "evaluate the scene's exact solution at the points of a CSV file");
+  exact->add_option("SCENE", scene_path, "scene file")->required();
+  exact->add_option("--points", points_file, "CSV with columns x[,y[,z]],t")->required();
+  exact->add_option("--set", sets, "override a scene key");
+
+  app.add_subcommand("list", "the built-in kernels, fluxes, numerical fluxes, domains, data, solutions");
+
+  BenchConfig bench_config;
+  std::vector<int> bench_dims{1, 2, 3};
+  auto* bench = app.add_subcommand("bench", "the pair-loop benchmark; one JSON object per configuration");
+  bench->add_option("--dimensions", bench_dims, "dimensions to run")->check(CLI::Range(1, 3));
+  bench->add_option("--eps-over-h", bench_config.eps_over_h, "ε/h");
+  bench->add_option("--flux", bench_config.flux, "scalar flux");
+  bench->add_option("--numerical-flux", bench_config.numerical_flux, "numerical flux");
+  bench->add_option("--seconds", bench_config.min_seconds, "CPU seconds per configuration");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (run->parsed()) return cmd_run(scene_path, out, sets);
+    if (sweep->parsed()) return cmd_sweep(scene_path, out, jobs, sets, print_commands, collect, point);
+    if (exact->parsed()) return cmd_exact(scene_path, points_file, sets);
+    if (bench->parsed()) {
+      for (int d : bench_dims) {
+        BenchConfig c = bench_config;
+        c.dimension = d;
+        c.h = d == 1 ? 1e-5 : d == 2 ? 2.5e-3 : 2e-2;  // ~1e5 particles
+        std::cout << run_pair_loop_benchmark(c) << "\n";
+      }
+      return 0;
+    }
+    return cmd_list();
+  } catch (const BlowUp& e) {
+    std::cerr << "sphconv: " << e.what() << " at x = (";
+    for (std::size_t i = 0; i < e.x.size(); ++i) std::cerr << (i ? ", " : "") << e.x[i];
+    std::cerr << "); no results written\n";
+    return 3;
+  } catch (const SceneError& e) {
+    std::cerr << "sphconv: " << e.what() << "\n";
+    return 2;
+  } catch (const MissingPoints& e) {
+    std::cerr << "sphconv: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sphconv: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -113,7 +113,10 @@ StepReport Solver<dim>::step(double t_max) {
   report.tau = config_.tau > 0.0 ? config_.tau
                : bound > 0.0     ? config_.cfl / bound
                                  : std::numeric_limits<double>::infinity();
-  report.tau = std::min(report.tau, t_max - t_);
+  if (t_max - t_ < report.tau) {
+    report.tau = t_max - t_;
+    report.clipped = true;
+  }
   report.cfl_number = report.tau * bound;
   const double tau = report.tau;
 

@@ -50,6 +50,8 @@ struct StepReport {
   double tau = 0.0;
   // max_k τ (θ_k + Σ_l Γ_kl) C_k: ≤ cfl for adaptive steps; > 1 voids (57).
   double cfl_number = 0.0;
+  // τ was cut short to land on t_max (the last step): not a CFL step.
+  bool clipped = false;
 };
 
 struct NeighbourStats {

@@ -1,0 +1,268 @@
+#include "lib/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "lib/json.hpp"
+#include "lib/model_fields.hpp"
+#include "lib/solver.hpp"
+#include "reference/quadrature.hpp"
+
+namespace sphconv {
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+namespace {
+
+template <int dim>
+PeriodicBox<dim> box_of(const Scene& s) {
+  PeriodicBox<dim> b;
+  for (int i = 0; i < dim; ++i) {
+    b.lo[i] = s.domain.lo[i];
+    b.hi[i] = s.domain.hi[i];
+    b.periodic[i] = s.domain.periodic;
+  }
+  return b;
+}
+
+FluxChoice flux_choice(const Scene& s) {
+  FluxChoice c;
+  c.flux = flux_from_name(s.model.flux.kind);
+  if (auto it = s.model.flux.params.find("a"); it != s.model.flux.params.end())
+    c.buckley_leverett_a = std::get<double>(it->second);
+  c.numerical_flux = numerical_flux_from_name(s.discretization.numerical_flux);
+  return c;
+}
+
+// The cell of a moving particle at time t.  Without advection it is the
+// initial cell.  With advection B_k(t) is approximated by the initial cell's
+// box translated to x_k(t) and scaled isotropically to volume w_k(t): exact
+// for translations, first order in the cell size otherwise (README.md).
+template <int dim>
+ParticleSet<dim> cells_at_final_time(ParticleSet<dim> p, const std::vector<double>& w0, bool moved) {
+  if (!moved) return p;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double scale = std::pow(p.w[k] / w0[p.id[k]], 1.0 / dim);
+    const Vec<dim> half = 0.5 * scale * (p.cell_hi[k] - p.cell_lo[k]);
+    p.cell_lo[k] = p.x[k] - half;
+    p.cell_hi[k] = p.x[k] + half;
+  }
+  return p;
+}
+
+template <int dim>
+RunResult run_in(const Scene& s, const Progress& progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = thread_cpu_seconds();
+  RunResult r;
+  r.dimension = dim;
+  const auto& z = s.discretization;
+  const PeriodicBox<dim> box = box_of<dim>(s);
+
+  Vec<dim> spacing;
+  ParticleSet<dim> p = z.particles == "jittered" ? make_jittered_lattice(box, z.h, z.jitter, z.seed, &spacing)
+                                                 : make_lattice(box, z.h, &spacing);
+  r.spacing.assign(spacing.data(), spacing.data() + dim);
+  const auto u0 = reference::make_initial<dim>(s.initial);
+  set_cell_averages(p, *u0);
+  std::vector<double> w0(p.w);
+
+  const ModelFields<dim> fields = make_model_fields<dim>(s);
+  SolverConfig<dim> c;
+  c.box = box;
+  c.kernel = kernel_from_name(z.kernel);
+  c.eps = z.eps;
+  c.cfl = z.cfl;
+  c.tau = z.tau;
+  c.velocity = fields.velocity;
+  c.advection = fields.advection;
+  c.source = fields.source;
+  r.modelled.push_back(fields.advection ? "moving particles (advection " + s.model.advection.kind + ")"
+                                        : "fixed particles and neighbour data (no advection)");
+  r.modelled.push_back(fields.source ? "source " + s.model.source.kind : "no source term");
+  r.modelled.push_back(fields.velocity->depends_on_x() ? "space-dependent flux velocity" : "constant flux velocity");
+  r.modelled.push_back(s.domain.periodic ? "periodic domain, no boundary model"
+                                         : "no boundary model (data away from the boundary)");
+
+  std::unique_ptr<Solver<dim>> solver;
+  try {
+    solver = std::make_unique<Solver<dim>>(c, std::move(p), make_flux_kernel(flux_choice(s)));
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(s.file + ": [discretization] " + e.what());
+  }
+  r.mass_initial = solver->particles().mass();
+  r.data_lo = solver->data_lo();
+  r.data_hi = solver->data_hi();
+  r.tau_min = std::numeric_limits<double>::infinity();
+  solver->run(s.t_end, [&](const Solver<dim>& sv, const StepReport& rep) {
+    // The last step, cut to land on t_end, says nothing of the CFL bound.
+    if (!rep.clipped || sv.steps() == 1) {
+      r.tau_min = std::min(r.tau_min, rep.tau);
+      r.tau_max = std::max(r.tau_max, rep.tau);
+    }
+    r.cfl_max = std::max(r.cfl_max, rep.cfl_number);
+    if (progress) progress(sv.time(), s.t_end, sv.steps());
+  });
+  const auto& q = solver->particles();
+  r.particles = q.size();
+  r.eps = z.eps;
+  const auto ns = solver->neighbour_stats();
+  r.mean_neighbours = ns.mean;
+  r.min_neighbours = ns.min;
+  r.max_neighbours = ns.max;
+  r.steps = solver->steps();
+  r.t_end = solver->time();
+  r.mass_final = q.mass();
+  const auto [mn, mx] = std::minmax_element(q.u.begin(), q.u.end());
+  r.u_min = *mn;
+  r.u_max = *mx;
+  r.max_principle_violation = std::max({0.0, r.u_max - r.data_hi, r.data_lo - r.u_min});
+
+  std::unique_ptr<reference::Field<dim>> exact;
+  if (s.exact) {
+    exact = reference::make_exact<dim>(*s.exact, problem_of(s));
+    const auto cells = cells_at_final_time(q, w0, static_cast<bool>(fields.advection));
+    r.errors = error_norms(cells, *exact, r.t_end, box, s.errors.loc_distance);
+    Vec<dim> klo = box.lo, khi = box.hi;
+    for (int i = 0; i < dim; ++i)
+      if (!box.periodic[i]) klo[i] += s.errors.loc_distance, khi[i] -= s.errors.loc_distance;
+    for (double pp : s.errors.p) {
+      double sum = 0.0;
+      for (std::size_t k = 0; k < cells.size(); ++k) {
+        const Vec<dim> lo = cells.cell_lo[k].cwiseMax(klo), hi = cells.cell_hi[k].cwiseMin(khi);
+        if ((hi - lo).minCoeff() > 0.0)
+          sum += reference::cell_deviation(*exact, to_reference_box(lo, hi), r.t_end, cells.u[k], pp);
+      }
+      r.lp_loc.push_back(std::pow(sum, 1.0 / pp));
+    }
+  }
+  // Output in creation order.
+  std::vector<std::size_t> at(q.size());
+  for (std::size_t k = 0; k < q.size(); ++k) at[q.id[k]] = k;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const std::size_t k = at[i];
+    for (int a = 0; a < dim; ++a) r.x.push_back(q.x[k][a]);
+    r.w.push_back(q.w[k]);
+    r.u.push_back(q.u[k]);
+    r.u_exact.push_back(exact ? (*exact)(to_reference_point(q.x[k]), r.t_end)
+                              : std::numeric_limits<double>::quiet_NaN());
+  }
+  r.cpu_seconds = thread_cpu_seconds() - cpu0;
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return r;
+}
+
+void write_atomically(const std::filesystem::path& path, const std::string& text) {
+  const auto tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
+
+RunResult run_scene(const Scene& s, const Progress& progress) {
+  switch (s.dimension) {
+    case 1: return run_in<1>(s, progress);
+    case 2: return run_in<2>(s, progress);
+    default: return run_in<3>(s, progress);
+  }
+}
+
+std::string summary_json(const Scene& s, const RunResult& r) {
+  const auto& z = s.discretization;
+  JsonObject params;
+  params.integer("dimension", s.dimension)
+      .num("t_end", s.t_end)
+      .str("domain", s.domain.shape)
+      .boolean("periodic", s.domain.periodic)
+      .str("flux", s.model.flux.kind)
+      .str("numerical_flux", z.numerical_flux)
+      .str("kernel", z.kernel)
+      .str("particles", z.particles)
+      .num("h", z.h)
+      .nums("spacing", r.spacing)
+      .num("eps", z.eps)
+      .num("kappa_prime", z.kappa_prime)
+      .num("cfl", z.tau > 0.0 ? std::numeric_limits<double>::quiet_NaN() : z.cfl)
+      .num("tau_fixed", z.tau > 0.0 ? z.tau : std::numeric_limits<double>::quiet_NaN())
+      .str("initial", s.initial.kind)
+      .str("exact", s.exact ? s.exact->kind : "");
+  JsonObject regime;
+  regime.num("h_over_eps2", z.h / (z.eps * z.eps))
+      .num("eps_over_sqrt_tau_min", z.eps / std::sqrt(r.tau_min))
+      .num("kappa_prime_over_eps", z.kappa_prime / z.eps)
+      .num("eps_over_h", z.eps / z.h);
+  std::string modelled = "[";
+  for (std::size_t i = 0; i < r.modelled.size(); ++i) modelled += (i ? ", " : "") + json_string(r.modelled[i]);
+  modelled += "]";
+  JsonObject o;
+  o.str("scene", s.file)
+      .add("parameters", params.dump(2))
+      .add("regime", regime.dump(2))
+      .add("modelled", modelled)
+      .integer("N", static_cast<long long>(r.particles))
+      .num("mean_neighbours", r.mean_neighbours)
+      .integer("min_neighbours", r.min_neighbours)
+      .integer("max_neighbours", r.max_neighbours)
+      .integer("steps", r.steps)
+      .num("t_final", r.t_end)
+      .num("tau_min", r.tau_min)
+      .num("tau_max", r.tau_max)
+      .num("cfl_number_max", r.cfl_max)
+      .num("wall_seconds", r.wall_seconds)
+      .num("cpu_seconds", r.cpu_seconds)
+      .num("mass_initial", r.mass_initial)
+      .num("mass_final", r.mass_final)
+      .num("mass_defect", r.mass_final - r.mass_initial)
+      .num("data_min", r.data_lo)
+      .num("data_max", r.data_hi)
+      .num("u_min", r.u_min)
+      .num("u_max", r.u_max)
+      .num("max_principle_violation", r.max_principle_violation);
+  if (r.errors) {
+    JsonObject e;
+    e.num("L1", r.errors->l1).num("L2", r.errors->l2).num("Linf_at_particles", r.errors->linf)
+        .num("loc_distance", r.errors->loc_distance).num("L1_loc", r.errors->l1_loc)
+        .num("L1_boundary_strip", r.errors->l1 - r.errors->l1_loc);
+    for (std::size_t i = 0; i < s.errors.p.size(); ++i) {
+      char key[32];
+      std::snprintf(key, sizeof key, "L%g_loc", s.errors.p[i]);
+      e.num(key, r.lp_loc[i]);
+    }
+    o.add("errors", e.dump(2));
+  }
+  return o.dump() + "\n";
+}
+
+void write_run_outputs(const Scene& s, const RunResult& r, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path d(dir);
+  std::ostringstream csv;
+  csv.precision(17);
+  const char* axes[] = {"x", "y", "z"};
+  for (int a = 0; a < r.dimension; ++a) csv << axes[a] << ",";
+  csv << "w,u,u_exact\n";
+  for (std::size_t k = 0; k < r.w.size(); ++k) {
+    for (int a = 0; a < r.dimension; ++a) csv << r.x[k * r.dimension + a] << ",";
+    csv << r.w[k] << "," << r.u[k] << ",";
+    if (std::isfinite(r.u_exact[k])) csv << r.u_exact[k];
+    csv << "\n";
+  }
+  write_atomically(d / "particles.csv", csv.str());
+  write_atomically(d / "summary.json", summary_json(s, r));
+}
+
+}  // namespace sphconv

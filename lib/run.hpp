@@ -1,0 +1,59 @@
+// Running one scene: building exactly the solver the scene needs, stepping it
+// to t_end, and measuring it (errors against the exact solution, mass
+// defect, maximum-principle violation, neighbours, steps, times).
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lib/cell_quadrature.hpp"
+#include "lib/scene.hpp"
+
+namespace sphconv {
+
+struct RunResult {
+  // What was modelled, in words ("fixed particles", "no source", ...).
+  std::vector<std::string> modelled;
+  std::size_t particles = 0;
+  std::vector<double> spacing;  // the lattice spacing actually used, per axis
+  double eps = 0.0;
+  double mean_neighbours = 0.0;
+  long min_neighbours = 0, max_neighbours = 0;
+  long steps = 0;
+  double t_end = 0.0;
+  double tau_min = 0.0, tau_max = 0.0;
+  double cfl_max = 0.0;  // the largest max_k τ (θ_k + ΣΓ_kl) C_k of any step
+  double wall_seconds = 0.0, cpu_seconds = 0.0;
+  double mass_initial = 0.0, mass_final = 0.0;
+  double data_lo = 0.0, data_hi = 0.0;  // the bounds of (75 i)
+  double u_min = 0.0, u_max = 0.0;
+  // max(0, u_max − data_hi, data_lo − u_min): zero to round-off where the
+  // paper proves (75 i), O(τ h/ε²) elsewhere (DESIGN.md).
+  double max_principle_violation = 0.0;
+  std::optional<ErrorNorms> errors;
+  std::vector<double> lp_loc;  // (Σ_k ∫_{B_k ∩ K_δ} |u_k − u|^p)^{1/p} for each p of [errors]
+  // Final particles, in creation order: positions (dimension columns), w, u, exact u.
+  int dimension = 1;
+  std::vector<double> x, w, u, u_exact;
+};
+
+// Progress: (time reached, t_end, steps so far).
+using Progress = std::function<void(double, double, long)>;
+
+// Throws BlowUp (lib/solver.hpp) if the run blows up, SceneError for a scene
+// the library cannot build.
+RunResult run_scene(const Scene& scene, const Progress& progress = {});
+
+// DIR/summary.json and DIR/particles.csv, each written to a temporary file
+// and renamed, so that an interrupted write leaves no partial result.
+void write_run_outputs(const Scene& scene, const RunResult& result, const std::string& dir);
+
+std::string summary_json(const Scene& scene, const RunResult& result);
+
+// Seconds of CPU time of the calling thread (its own, also when several
+// sweep points run side by side).
+double thread_cpu_seconds();
+
+}  // namespace sphconv

@@ -1,0 +1,96 @@
+// A scene: what one run models, read from a TOML file (DESIGN.md, "Scene
+// files"), with every key checked.  A bad scene is a SceneError whose message
+// names the file, the line (for a missing key, its section), the key and what
+// was expected; nothing is run or written.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "reference/catalogue.hpp"
+
+namespace sphconv {
+
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Scene {
+  std::string file;  // where it was read from ("<embedded>" for built-in ones)
+  int dimension = 1;
+  double t_end = 0.0;
+
+  struct Domain {
+    std::string shape;                 // interval | box | disc | polygon
+    std::vector<double> lo, hi;        // interval, box
+    std::vector<double> center;        // disc
+    double radius = 0.0;               // disc
+    std::vector<std::vector<double>> vertices;  // polygon
+    bool periodic = false;
+  } domain;
+
+  struct Model {
+    reference::Spec flux;              // f and its parameters (flux, flux_parameters)
+    std::vector<double> velocity;      // constant V of F = V f(u)
+    reference::Spec velocity_field;    // a space-dependent V(x, t), kind "" if constant
+    reference::Spec advection;         // a(x, t), kind "none" if none
+    reference::Spec source;            // S(u, x, t), kind "none" if none
+  } model;
+
+  reference::Spec initial;
+
+  std::string scheme_method = "sph";  // sph (fv: not yet)
+
+  struct Boundary {
+    std::string method = "none";       // none | forces | ghost
+    reference::Spec data;              // kind "problem" by default
+  } boundary;
+
+  struct Discretization {
+    double h = 0.0;
+    double eps = 0.0;                  // support radius, from eps or n_sph
+    std::optional<double> n_sph;       // if given: ε = h (n_sph / ω_d)^{1/d}
+    double kappa_prime = 0.0;
+    double cfl = 0.5;
+    double tau = 0.0;                  // fixed time step if > 0
+    std::string kernel = "wendland-c2";
+    std::string numerical_flux = "godunov";
+    std::string particles = "lattice"; // lattice | jittered
+    double jitter = 0.5;
+    std::uint64_t seed = 1;
+  } discretization;
+
+  std::optional<reference::Spec> exact;
+
+  struct Errors {
+    double loc_distance = 0.0;
+    std::vector<double> p{1.0, 2.0};
+  } errors;
+
+  toml::table resolved;  // the scene as run (after --set), for provenance
+};
+
+// Reads and checks a scene file; `overrides` are --set key=value strings
+// (e.g. "discretization.h=0.005"), applied before any check.
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The same from a table already in memory (embedded scenes, sweep points).
+Scene parse_scene(toml::table table, const std::string& name);
+
+// Applies one --set key=value to a table; the value is read as TOML (a
+// number, a boolean, an array, a quoted string) or else taken as a string.
+void apply_override(toml::table& table, const std::string& assignment, const std::string& name);
+
+// What reference/ needs to know of the scene's problem.
+reference::Problem problem_of(const Scene& scene);
+
+// ω_d, the volume of the unit ball in d dimensions (for n_sph).
+double unit_ball_volume(int dim);
+
+}  // namespace sphconv
