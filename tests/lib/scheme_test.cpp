@@ -98,7 +98,7 @@ TEST(Scheme, MaximumPrincipleFailsWellAboveTheBound) {
   const double tau_bound = probe.step(1e9).tau;
   double overshoot_at_bound = 0.0;
   for (double u : probe.particles().u) overshoot_at_bound = std::max({overshoot_at_bound, u - 1.0, -u});
-  EXPECT_LE(overshoot_at_bound, 1e-15);
+  EXPECT_LE(overshoot_at_bound, 1e-14);  // round-off of a sum of O(1) terms
   auto solver = make_solver<1>(p, Vec<1>(1.0), choice, 0.05, 1.0, 3.0 * tau_bound);
   const auto report = solver.step(1e9);
   EXPECT_NEAR(report.cfl_number, 3.0, 1e-9);
