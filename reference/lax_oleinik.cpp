@@ -5,8 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include <boost/math/quadrature/gauss_kronrod.hpp>
 
+#include "reference/gauss_kronrod_unit.hpp"
 #include "reference/roots.hpp"
 
 namespace sphconv::reference {
@@ -43,8 +43,8 @@ double LaxOleinikProfile::integral(double a, double b) const {
   s.push_back(b);
   double sum = 0.0;
   for (std::size_t i = 0; i + 1 < s.size(); ++i)
-    sum += boost::math::quadrature::gauss_kronrod<double, 21>::integrate(
-        [&](double y) { return u0_->value(y, 0.0); }, s[i], s[i + 1], 10, 1e-14);
+    sum += gauss_kronrod_unit([&](double y) { return u0_->value(y, 0.0); }, s[i],
+                              s[i + 1], 10, 1e-14);
   return sg * sum;
 }
 

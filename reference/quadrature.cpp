@@ -18,6 +18,7 @@
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/quadrature/tanh_sinh.hpp>
 
+#include "reference/gauss_kronrod_unit.hpp"
 #include "reference/roots.hpp"
 
 namespace sphconv::reference {
@@ -116,8 +117,7 @@ class Integrator {
         continue;
       }
       double err = 0.0, L1 = 0.0;
-      double v = boost::math::quadrature::gauss_kronrod<double, 21>::integrate(
-          f, s[i], s[i + 1], kMaxDepth, kRelTol, &err, &L1);
+      double v = gauss_kronrod_unit(f, s[i], s[i + 1], kMaxDepth, kRelTol, &err, &L1);
       if (err > kRelTol * L1 && err > 1e-300) {
         // Boost builds its abscissa tables lazily under a mutex: one shared
         // instance is safe from several threads.
