@@ -1,0 +1,32 @@
+// Cell integrals over a box clipped by the domain: B ∩ Ω for Ω a disc or a
+// polygon (2D), or an interval/box (any dim).  The clip boundary is one more
+// set of known breaks, so the same split-and-Gauss–Kronrod engine applies:
+// the values near a curved wall keep the 1e-12 accuracy of (36 i).
+#pragma once
+
+#include "reference/domain.hpp"
+#include "reference/field.hpp"
+
+namespace sphconv::reference {
+
+// ∫_{B ∩ Ω} u(x, t) dx.
+template <int dim>
+double cell_integral_clipped(const Field<dim>& u, const Box<dim>& cell,
+                             const DomainShape& domain, double t);
+
+// |B ∩ Ω|.
+template <int dim>
+double clipped_volume(const Box<dim>& cell, const DomainShape& domain);
+
+// (1/|B ∩ Ω|) ∫_{B ∩ Ω} u; throws std::domain_error if B ∩ Ω is empty.
+template <int dim>
+double cell_average_clipped(const Field<dim>& u, const Box<dim>& cell,
+                            const DomainShape& domain, double t);
+
+// ∫_{B ∩ Ω} |c − u|^p.
+template <int dim>
+double cell_deviation_clipped(const Field<dim>& u, const Box<dim>& cell,
+                              const DomainShape& domain, double t, double c,
+                              double p);
+
+}  // namespace sphconv::reference
