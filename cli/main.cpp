@@ -86,17 +86,19 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
 }
 
 int cmd_sweep(const std::string& path, const std::string& out, int jobs, const std::vector<std::string>& sets,
-              bool print_commands, const std::string& collect, int point) {
+              bool print_commands, const std::string& collect, int point, bool quick) {
   const Study study = path.empty() ? default_study() : load_study(path, sets);
   if (print_commands) {
     if (path.empty()) throw SceneError("--print-commands needs a STUDY file");
     const std::string dir = out.empty() ? "out/" + std::filesystem::path(path).stem().string() : out;
-    for (std::size_t i = 0; i < study.h.size(); ++i) {
-      std::cout << "sphconv sweep " << path;
-      for (const auto& s : sets) std::cout << " --set '" << s << "'";
-      std::cout << " --point " << i << " --out " << dir << "\n";
-    }
-    std::cout << "# then: sphconv sweep " << path << " --collect " << dir << "\n";
+    std::size_t n = study.point_count();
+    if (quick) n = std::min<std::size_t>(n, static_cast<std::size_t>(study.quick_points));
+    std::string common;
+    for (const auto& s : sets) common += " --set '" + s + "'";
+    if (quick) common += " --quick";
+    for (std::size_t i = 0; i < n; ++i)
+      std::cout << "sphconv sweep " << path << common << " --point " << i << " --out " << dir << "\n";
+    std::cout << "# then: sphconv sweep " << path << common << " --collect " << dir << "\n";
     return 0;
   }
   SweepOptions opt;
@@ -105,6 +107,10 @@ int cmd_sweep(const std::string& path, const std::string& out, int jobs, const s
   opt.out_dir = !collect.empty() ? collect : out;
   opt.collect_only = !collect.empty();
   opt.only_point = point;
+  if (quick) opt.first_points = study.quick_points;
+  if (point >= 0 && static_cast<std::size_t>(point) >= study.point_count())
+    throw SceneError(path + ": --point " + std::to_string(point) + ": the study has " +
+                     std::to_string(study.point_count()) + " points");
   const SweepOutcome o = run_sweep(study, opt);
   if (point >= 0) {
     std::cout << "point " << point << " done; record in " << opt.out_dir << "/points\n";
@@ -180,7 +186,7 @@ int main(int argc, char** argv) {
   std::string scene_path, out, points_file, collect;
   std::vector<std::string> sets;
   int jobs = 1, point = -1;
-  bool print_commands = false;
+  bool print_commands = false, quick = false;
 
   auto* run = app.add_subcommand("run", "run one scene; writes DIR/summary.json and DIR/particles.csv");
   run->add_option("SCENE", scene_path, "scene file (TOML)")->required();
@@ -195,6 +201,7 @@ int main(int argc, char** argv) {
   sweep->add_flag("--print-commands", print_commands, "print one command per point");
   sweep->add_option("--collect", collect, "build the tables from the points finished in DIR");
   sweep->add_option("--point", point, "run only point I (as printed by --print-commands)")->check(CLI::NonNegativeNumber);
+  sweep->add_flag("--quick", quick, "only the study's first quick_points (coarsest) points");
 
   auto* exact = app.add_subcommand("exact", "evaluate the scene's exact solution at the points of a CSV file");
   exact->add_option("SCENE", scene_path, "scene file")->required();
@@ -215,7 +222,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (run->parsed()) return cmd_run(scene_path, out, sets);
-    if (sweep->parsed()) return cmd_sweep(scene_path, out, jobs, sets, print_commands, collect, point);
+    if (sweep->parsed()) return cmd_sweep(scene_path, out, jobs, sets, print_commands, collect, point, quick);
     if (exact->parsed()) return cmd_exact(scene_path, points_file, sets);
     if (bench->parsed()) {
       for (int d : bench_dims) {

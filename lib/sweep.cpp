@@ -1,8 +1,11 @@
+// Study files, their points and running them (resumable, in parallel); the
+// tables are written by lib/sweep_output.cpp.
 #include "lib/sweep.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -15,28 +18,13 @@
 
 #include <boost/math/distributions/students_t.hpp>
 
-#include "lib/json.hpp"
 #include "lib/solver.hpp"
-
-#ifndef SPHCONV_BUILD_INFO
-#define SPHCONV_BUILD_INFO "unknown"
-#endif
-#ifndef SPHCONV_GIT_COMMIT
-#define SPHCONV_GIT_COMMIT "unknown"
-#endif
 
 namespace sphconv {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string fmt(double v, int digits = 4) {
-  if (!std::isfinite(v)) return "–";
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
 
 std::string exact_number(double v) {
   std::ostringstream s;
@@ -62,17 +50,177 @@ double sweep_number(const toml::table& t, const std::string& file, const std::st
   return n->value<double>().value();
 }
 
-// Least-squares slope of log e against log x, with the 95% half-width
-// t_{0.975, n−2} × its standard error (NaN for fewer than 3 points).
-void fit_slope(const std::vector<double>& x, const std::vector<double>& e, double& slope, double& ci) {
+std::vector<double> positive_list(const toml::table& t, const std::string& file, const std::string& key,
+                                  const std::string& expected) {
+  const toml::node* n = t.get(key);
+  if (!n || !n->is_array() || n->as_array()->empty()) sweep_fail(file, n ? n : &t, key, expected);
+  std::vector<double> v;
+  for (const auto& e : *n->as_array()) {
+    if (!e.is_number() || !(e.value<double>().value() > 0.0)) sweep_fail(file, n, key, expected);
+    v.push_back(e.value<double>().value());
+  }
+  return v;
+}
+
+bool is_one_parameter(const std::string& r) { return r == "eps-alone" || r == "kappa-alone" || r == "cfl-alone"; }
+
+// The point's record: its resolved scene (the fingerprint a rerun compares)
+// and the numbers the tables need, written atomically when the point ends.
+toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
+  toml::table t;
+  t.insert("fingerprint", pt.fingerprint);
+  t.insert("h", o.h);
+  t.insert("eps", o.eps);
+  t.insert("kappa_prime", o.kappa_prime);
+  t.insert("cfl", o.cfl);
+  t.insert("tau_fixed", o.tau_fixed);
+  t.insert("stable", o.stable);
+  t.insert("unstable_step", static_cast<int64_t>(o.unstable_step));
+  t.insert("reason", o.reason);
+  if (o.result) {
+    const auto& r = *o.result;
+    t.insert("N", static_cast<int64_t>(r.particles));
+    t.insert("mean_neighbours", r.mean_neighbours);
+    t.insert("min_neighbours", static_cast<int64_t>(r.min_neighbours));
+    t.insert("max_neighbours", static_cast<int64_t>(r.max_neighbours));
+    t.insert("steps", static_cast<int64_t>(r.steps));
+    t.insert("tau_min", r.tau_min);
+    t.insert("tau_max", r.tau_max);
+    t.insert("cfl_number_max", r.cfl_max);
+    t.insert("wall_seconds", r.wall_seconds);
+    t.insert("cpu_seconds", r.cpu_seconds);
+    t.insert("mass_initial", r.mass_initial);
+    t.insert("mass_final", r.mass_final);
+    t.insert("max_principle_violation", r.max_principle_violation);
+    if (r.errors) {
+      t.insert("L1", r.errors->l1);
+      t.insert("L2", r.errors->l2);
+      t.insert("Linf", r.errors->linf);
+      t.insert("L1_loc", r.errors->l1_loc);
+      t.insert("loc_distance", r.errors->loc_distance);
+    }
+  }
+  return t;
+}
+
+std::optional<PointOutcome> read_point_record(const std::filesystem::path& file, const SweepPoint& pt) {
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  toml::table t;
+  try {
+    t = toml::parse_file(file.string());
+  } catch (const std::exception&) {
+    return std::nullopt;  // a damaged record is rerun
+  }
+  if (t["fingerprint"].value_or(std::string()) != pt.fingerprint) return std::nullopt;
+  PointOutcome o;
+  o.h = t["h"].value_or(kNaN);
+  o.eps = t["eps"].value_or(kNaN);
+  o.kappa_prime = t["kappa_prime"].value_or(kNaN);
+  o.cfl = t["cfl"].value_or(kNaN);
+  o.tau_fixed = t["tau_fixed"].value_or(kNaN);
+  o.stable = t["stable"].value_or(false);
+  o.unstable_step = static_cast<long>(t["unstable_step"].value_or(int64_t{-1}));
+  o.reason = t["reason"].value_or(std::string());
+  o.reused = true;
+  if (t.contains("N")) {
+    RunResult r;
+    r.particles = static_cast<std::size_t>(t["N"].value_or(int64_t{0}));
+    r.mean_neighbours = t["mean_neighbours"].value_or(kNaN);
+    r.min_neighbours = static_cast<long>(t["min_neighbours"].value_or(int64_t{0}));
+    r.max_neighbours = static_cast<long>(t["max_neighbours"].value_or(int64_t{0}));
+    r.steps = static_cast<long>(t["steps"].value_or(int64_t{0}));
+    r.tau_min = t["tau_min"].value_or(kNaN);
+    r.tau_max = t["tau_max"].value_or(kNaN);
+    r.cfl_max = t["cfl_number_max"].value_or(kNaN);
+    r.wall_seconds = t["wall_seconds"].value_or(kNaN);
+    r.cpu_seconds = t["cpu_seconds"].value_or(kNaN);
+    r.mass_initial = t["mass_initial"].value_or(kNaN);
+    r.mass_final = t["mass_final"].value_or(kNaN);
+    r.max_principle_violation = t["max_principle_violation"].value_or(kNaN);
+    if (t.contains("L1")) {
+      ErrorNorms e;
+      e.l1 = t["L1"].value_or(kNaN);
+      e.l2 = t["L2"].value_or(kNaN);
+      e.linf = t["Linf"].value_or(kNaN);
+      e.l1_loc = t["L1_loc"].value_or(kNaN);
+      e.loc_distance = t["loc_distance"].value_or(kNaN);
+      r.errors = e;
+    }
+    o.result = r;
+  }
+  return o;
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  const auto tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+// x[,y[,z]],w,u,u_exact of a point's final particles, for the profile and map plots.
+std::string particles_csv(const RunResult& r) {
+  std::ostringstream csv;
+  csv.precision(12);
+  const char* axes[] = {"x", "y", "z"};
+  for (int a = 0; a < r.dimension; ++a) csv << axes[a] << ",";
+  csv << "w,u,u_exact\n";
+  for (std::size_t k = 0; k < r.w.size(); ++k) {
+    for (int a = 0; a < r.dimension; ++a) csv << r.x[k * r.dimension + a] << ",";
+    csv << r.w[k] << "," << r.u[k] << ",";
+    if (std::isfinite(r.u_exact[k])) csv << r.u_exact[k];
+    csv << "\n";
+  }
+  return csv.str();
+}
+
+// A relative amount of work for the progress line's time estimate:
+// particles × neighbours × steps, up to factors common to the whole sweep.
+double work_estimate(const Scene& s) {
+  const auto& z = s.discretization;
+  double cells = 1.0;
+  for (int a = 0; a < s.dimension; ++a) cells *= (s.domain.hi[a] - s.domain.lo[a]) / z.h;
+  const double neighbours = std::pow(z.eps / z.h, s.dimension);
+  const double tau = z.tau > 0.0 ? z.tau : z.cfl * z.eps;  // the CFL bound is O(ε/|f'|)
+  return cells * neighbours * s.t_end / tau;
+}
+
+}  // namespace
+
+std::vector<std::string> Study::rate_axes() const {
+  if (along_h()) return {"h", "eps"};
+  if (regime == "eps-alone") return {"eps"};
+  if (regime == "kappa-alone") return {"kappa_ratio"};
+  return {"cfl"};
+}
+
+double PointOutcome::axis(const std::string& name) const {
+  if (name == "h") return h;
+  if (name == "eps") return eps;
+  if (name == "kappa_ratio") return kappa_prime / eps;
+  if (name == "cfl") return cfl;
+  return kNaN;
+}
+
+double PointOutcome::tau() const {
+  if (std::isfinite(tau_fixed) && tau_fixed > 0.0) return tau_fixed;
+  return result ? result->tau_min : kNaN;
+}
+
+void fit_log_slope(const std::vector<double>& x, const std::vector<double>& e, double& slope, double& ci,
+                   int* used) {
   std::vector<double> X, Y;
   for (std::size_t i = 0; i < x.size(); ++i)
-    if (std::isfinite(e[i]) && e[i] > 0.0 && x[i] > 0.0) {
+    if (std::isfinite(e[i]) && e[i] > 0.0 && std::isfinite(x[i]) && x[i] > 0.0) {
       X.push_back(std::log(x[i]));
       Y.push_back(std::log(e[i]));
     }
   slope = ci = kNaN;
   const std::size_t n = X.size();
+  if (used) *used = static_cast<int>(n);
   if (n < 2) return;
   double mx = 0, my = 0;
   for (std::size_t i = 0; i < n; ++i) mx += X[i] / n, my += Y[i] / n;
@@ -91,103 +239,6 @@ void fit_slope(const std::vector<double>& x, const std::vector<double>& e, doubl
   ci = boost::math::quantile(boost::math::complement(t, 0.025)) * se;
 }
 
-double norm_value(const PointOutcome& p, const std::string& norm) {
-  if (!p.stable || !p.result || !p.result->errors) return kNaN;
-  const auto& e = *p.result->errors;
-  if (norm == "L1") return e.l1;
-  if (norm == "L2") return e.l2;
-  if (norm == "L1_loc") return e.l1_loc;
-  return kNaN;
-}
-
-const char* kNorms[] = {"L1", "L2", "L1_loc"};
-
-// A finished point, stored so that a rerun can skip it: the assignments that
-// made it (its fingerprint) and the numbers the tables need.
-toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
-  toml::table t;
-  std::string fp;
-  for (const auto& s : pt.sets) fp += s + ";";
-  t.insert("fingerprint", fp);
-  t.insert("h", o.h);
-  t.insert("eps", o.eps);
-  t.insert("kappa_prime", o.kappa_prime);
-  t.insert("stable", o.stable);
-  t.insert("reason", o.reason);
-  if (o.result) {
-    const auto& r = *o.result;
-    t.insert("N", static_cast<int64_t>(r.particles));
-    t.insert("mean_neighbours", r.mean_neighbours);
-    t.insert("steps", static_cast<int64_t>(r.steps));
-    t.insert("tau_min", r.tau_min);
-    t.insert("tau_max", r.tau_max);
-    t.insert("wall_seconds", r.wall_seconds);
-    t.insert("cpu_seconds", r.cpu_seconds);
-    t.insert("mass_defect", r.mass_final - r.mass_initial);
-    t.insert("max_principle_violation", r.max_principle_violation);
-    if (r.errors) {
-      t.insert("L1", r.errors->l1);
-      t.insert("L2", r.errors->l2);
-      t.insert("Linf", r.errors->linf);
-      t.insert("L1_loc", r.errors->l1_loc);
-    }
-  }
-  return t;
-}
-
-std::optional<PointOutcome> read_point_record(const std::filesystem::path& file, const SweepPoint& pt) {
-  if (!std::filesystem::exists(file)) return std::nullopt;
-  toml::table t;
-  try {
-    t = toml::parse_file(file.string());
-  } catch (const std::exception&) {
-    return std::nullopt;  // a damaged record is rerun
-  }
-  std::string fp;
-  for (const auto& s : pt.sets) fp += s + ";";
-  if (t["fingerprint"].value_or(std::string()) != fp) return std::nullopt;
-  PointOutcome o;
-  o.h = t["h"].value_or(kNaN);
-  o.eps = t["eps"].value_or(kNaN);
-  o.kappa_prime = t["kappa_prime"].value_or(kNaN);
-  o.stable = t["stable"].value_or(false);
-  o.reason = t["reason"].value_or(std::string());
-  if (t.contains("N")) {
-    RunResult r;
-    r.particles = static_cast<std::size_t>(t["N"].value_or(int64_t{0}));
-    r.mean_neighbours = t["mean_neighbours"].value_or(kNaN);
-    r.steps = t["steps"].value_or(int64_t{0});
-    r.tau_min = t["tau_min"].value_or(kNaN);
-    r.tau_max = t["tau_max"].value_or(kNaN);
-    r.wall_seconds = t["wall_seconds"].value_or(kNaN);
-    r.cpu_seconds = t["cpu_seconds"].value_or(kNaN);
-    r.mass_final = t["mass_defect"].value_or(kNaN);
-    r.max_principle_violation = t["max_principle_violation"].value_or(kNaN);
-    if (t.contains("L1")) {
-      ErrorNorms e;
-      e.l1 = t["L1"].value_or(kNaN);
-      e.l2 = t["L2"].value_or(kNaN);
-      e.linf = t["Linf"].value_or(kNaN);
-      e.l1_loc = t["L1_loc"].value_or(kNaN);
-      r.errors = e;
-    }
-    o.result = r;
-  }
-  return o;
-}
-
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
-}
-
-}  // namespace
-
 Study parse_study(toml::table table, const std::string& file) {
   Study s;
   s.file = file;
@@ -196,35 +247,66 @@ Study parse_study(toml::table table, const std::string& file) {
   const toml::table t = *sw->as_table();
   table.erase("sweep");
   s.scene_table = table;
-  for (const auto& [k, v] : t) {
-    static const std::set<std::string> keys{"regime", "h", "eps0", "h0", "alpha", "kappa_ratio", "title"};
+  static const std::set<std::string> keys{"regime", "h",     "values", "eps0",         "h0",   "alpha",
+                                          "kappa_ratio", "tau0", "gamma", "quick_points", "title"};
+  for (const auto& [k, v] : t)
     if (!keys.count(std::string(k.str())))
       throw SceneError(file + ":" + std::to_string(v.source().begin.line) + ": [sweep] " + std::string(k.str()) +
-                       ": unknown key (this section takes: regime h eps0 h0 alpha kappa_ratio title)");
-  }
+                       ": unknown key (this section takes: regime h values eps0 h0 alpha kappa_ratio tau0 gamma "
+                       "quick_points title)");
   s.regime = t["regime"].value_or(std::string());
-  if (s.regime != "theory" && s.regime != "fixed-neighbours")
-    sweep_fail(file, t.get("regime"), "regime", "\"theory\" or \"fixed-neighbours\"");
-  const toml::node* hn = t.get("h");
-  if (!hn || !hn->is_array() || hn->as_array()->empty()) sweep_fail(file, hn, "h", "a non-empty array of spacings > 0");
-  for (const auto& e : *hn->as_array()) {
-    if (!e.is_number() || !(e.value<double>().value() > 0.0)) sweep_fail(file, hn, "h", "a non-empty array of spacings > 0");
-    s.h.push_back(e.value<double>().value());
-  }
-  s.eps0 = sweep_number(t, file, "eps0", std::nullopt, "a number > 0 (ε at h0)");
-  if (!(s.eps0 > 0.0)) sweep_fail(file, t.get("eps0"), "eps0", "a number > 0 (ε at h0)");
-  s.h0 = sweep_number(t, file, "h0", s.h.front(), "a number > 0");
-  if (!(s.h0 > 0.0)) sweep_fail(file, t.get("h0"), "h0", "a number > 0");
-  if (s.regime == "theory") {
-    s.alpha = sweep_number(t, file, "alpha", std::nullopt, "a number in (0, 1/2) (ε = ε0 (h/h0)^α)");
-    if (!(s.alpha > 0.0 && s.alpha < 0.5))
-      sweep_fail(file, t.get("alpha"), "alpha", "a number in (0, 1/2), so that h/ε² → 0");
+  if (!s.along_h() && !is_one_parameter(s.regime))
+    sweep_fail(file, t.get("regime"), "regime",
+               "\"theory\", \"fixed-neighbours\", \"eps-alone\", \"kappa-alone\" or \"cfl-alone\"");
+  // The base scene: the fixed parameters of one-parameter sweeps.
+  const Scene base = parse_scene(s.scene_table, file);
+  if (s.along_h()) {
+    if (t.contains("values")) sweep_fail(file, t.get("values"), "values", "no values along h (they are for *-alone)");
+    s.h = positive_list(t, file, "h", "a non-empty array of spacings > 0");
+    s.eps0 = sweep_number(t, file, "eps0", std::nullopt, "a number > 0 (ε at h0)");
+    if (!(s.eps0 > 0.0)) sweep_fail(file, t.get("eps0"), "eps0", "a number > 0 (ε at h0)");
+    s.h0 = sweep_number(t, file, "h0", s.h.front(), "a number > 0");
+    if (!(s.h0 > 0.0)) sweep_fail(file, t.get("h0"), "h0", "a number > 0");
+    if (s.regime == "theory") {
+      s.alpha = sweep_number(t, file, "alpha", std::nullopt, "a number in (0, 1/2) (ε = ε0 (h/h0)^α)");
+      if (!(s.alpha > 0.0 && s.alpha < 0.5))
+        sweep_fail(file, t.get("alpha"), "alpha", "a number in (0, 1/2), so that h/ε² → 0");
+    } else {
+      if (t.contains("alpha")) sweep_fail(file, t.get("alpha"), "alpha", "no alpha in the fixed-neighbours regime (α = 1)");
+      s.alpha = 1.0;
+    }
   } else {
-    if (t.contains("alpha")) sweep_fail(file, t.get("alpha"), "alpha", "no alpha in the fixed-neighbours regime (α = 1)");
-    s.alpha = 1.0;
+    for (const char* k : {"h", "h0", "alpha"})
+      if (t.contains(k))
+        sweep_fail(file, t.get(k), k, std::string("no ") + k + " in a one-parameter sweep (h is the scene's discretization.h)");
+    const std::string what = s.regime == "eps-alone"     ? "support radii ε ≥ h"
+                             : s.regime == "kappa-alone" ? "ratios κ'/ε > 0"
+                                                         : "CFL numbers > 0";
+    s.values = positive_list(t, file, "values", "a non-empty array of " + what);
+    s.h0 = base.discretization.h;
+    s.eps0 = sweep_number(t, file, "eps0", s.regime == "eps-alone" ? s.values.front() : base.discretization.eps,
+                          "a number > 0 (the ε of the time-step schedule)");
+    if (!(s.eps0 > 0.0)) sweep_fail(file, t.get("eps0"), "eps0", "a number > 0");
   }
-  s.kappa_ratio = sweep_number(t, file, "kappa_ratio", 0.0, "a number >= 0 (κ' = kappa_ratio ε)");
-  if (!(s.kappa_ratio >= 0.0)) sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "a number >= 0");
+  if (s.regime == "kappa-alone") {
+    if (t.contains("kappa_ratio")) sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "no kappa_ratio: values are κ'/ε");
+  } else {
+    s.kappa_ratio = sweep_number(t, file, "kappa_ratio", 0.0, "a number >= 0 (κ' = kappa_ratio ε)");
+    if (!(s.kappa_ratio >= 0.0)) sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "a number >= 0");
+  }
+  if (t.contains("tau0") || t.contains("gamma")) {
+    if (s.regime == "cfl-alone") sweep_fail(file, t.get("tau0") ? t.get("tau0") : t.get("gamma"), "tau0",
+                                            "no time-step schedule in a cfl-alone sweep");
+    TauSchedule sc;
+    sc.tau0 = sweep_number(t, file, "tau0", std::nullopt, "a number > 0 (τ = tau0 (ε/eps0)^gamma)");
+    if (!(sc.tau0 > 0.0)) sweep_fail(file, t.get("tau0"), "tau0", "a number > 0");
+    sc.gamma = sweep_number(t, file, "gamma", std::nullopt, "a number >= 0 (τ = tau0 (ε/eps0)^gamma)");
+    if (!(sc.gamma >= 0.0)) sweep_fail(file, t.get("gamma"), "gamma", "a number >= 0");
+    s.schedule = sc;
+  }
+  const double q = sweep_number(t, file, "quick_points", 3.0, "an integer >= 1");
+  if (!(q >= 1.0) || q != std::floor(q)) sweep_fail(file, t.get("quick_points"), "quick_points", "an integer >= 1");
+  s.quick_points = static_cast<int>(q);
   s.title = t["title"].value_or(std::string());
   // Every point must be a valid scene: check them all before anything runs.
   sweep_points(s);
@@ -246,16 +328,36 @@ Study load_study(const std::string& path, const std::vector<std::string>& overri
 
 std::vector<SweepPoint> sweep_points(const Study& s) {
   std::vector<SweepPoint> pts;
-  for (std::size_t i = 0; i < s.h.size(); ++i) {
+  const Scene base = parse_scene(s.scene_table, s.file);
+  for (std::size_t i = 0; i < s.point_count(); ++i) {
     SweepPoint p;
     p.index = static_cast<int>(i);
-    const double h = s.h[i];
-    const double eps = s.eps0 * std::pow(h / s.h0, s.alpha);
+    double h = base.discretization.h, eps = base.discretization.eps, ratio = s.kappa_ratio;
+    std::optional<double> cfl;
+    if (s.along_h()) {
+      h = s.h[i];
+      eps = s.eps0 * std::pow(h / s.h0, s.alpha);
+    } else if (s.regime == "eps-alone") {
+      eps = s.values[i];
+    } else if (s.regime == "kappa-alone") {
+      ratio = s.values[i];
+    } else {
+      cfl = s.values[i];
+    }
     p.sets = {"discretization.h=" + exact_number(h), "discretization.eps=" + exact_number(eps),
-              "discretization.kappa_prime=" + exact_number(s.kappa_ratio * eps)};
+              "discretization.kappa_prime=" + exact_number(ratio * eps)};
     toml::table t = s.scene_table;
-    if (auto* d = t["discretization"].as_table()) d->erase("n_sph");
+    if (auto* d = t["discretization"].as_table()) {
+      d->erase("n_sph");
+      if (s.schedule || cfl) d->erase("tau"), d->erase("cfl");
+    }
+    if (s.schedule)
+      p.sets.push_back("discretization.tau=" + exact_number(s.schedule->tau0 * std::pow(eps / s.eps0, s.schedule->gamma)));
+    if (cfl) p.sets.push_back("discretization.cfl=" + exact_number(*cfl));
     for (const auto& a : p.sets) apply_override(t, a, s.file);
+    std::ostringstream fp;
+    fp << t;
+    p.fingerprint = fp.str();
     p.scene = parse_scene(std::move(t), s.file);
     pts.push_back(std::move(p));
   }
@@ -263,25 +365,49 @@ std::vector<SweepPoint> sweep_points(const Study& s) {
 }
 
 SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
-  const auto points = sweep_points(study);
+  auto points = sweep_points(study);
+  if (opt.first_points >= 0 && static_cast<std::size_t>(opt.first_points) < points.size())
+    points.resize(static_cast<std::size_t>(opt.first_points));
   SweepOutcome out;
   out.points.resize(points.size());
   std::filesystem::path dir;
   if (!opt.out_dir.empty()) {
     dir = opt.out_dir;
-    std::filesystem::create_directories(dir / "points");
+    if (!opt.collect_only) std::filesystem::create_directories(dir / "points");
   }
+  // Progress: work done (finished points, and the finished fraction of
+  // running ones) against work left, both by work_estimate.
+  std::vector<double> work(points.size()), fraction(points.size(), 0.0);
+  for (std::size_t i = 0; i < points.size(); ++i) work[i] = work_estimate(points[i].scene);
+  const auto start = std::chrono::steady_clock::now();
+  auto last_print = start;
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex io;
   std::vector<int> missing;
+  auto print_progress = [&](std::size_t i, long steps, bool force) {  // io held
+    const auto now = std::chrono::steady_clock::now();
+    if (!force && now - last_print < std::chrono::milliseconds(250)) return;
+    last_print = now;
+    double work_done = 0.0, work_left = 0.0;
+    for (std::size_t k = 0; k < points.size(); ++k)
+      work_done += fraction[k] * work[k], work_left += (1.0 - fraction[k]) * work[k];
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    std::ostringstream line;
+    line << "\r[" << done.load() << "/" << points.size() << " points] point " << i << " step " << steps;
+    if (work_done > 0.0 && elapsed > 1.0)
+      line << ", ~" << std::fixed << std::setprecision(0) << elapsed * work_left / work_done << " s left";
+    std::cerr << line.str() << "    " << std::flush;
+  };
   auto worker = [&] {
     for (std::size_t i; (i = next++) < points.size();) {
       const auto& pt = points[i];
-      const auto record = dir.empty() ? std::filesystem::path() : dir / "points" / ("point-" + std::to_string(i) + ".toml");
+      const auto stem = dir.empty() ? std::filesystem::path() : dir / "points" / ("point-" + std::to_string(i));
       if (opt.only_point >= 0 && static_cast<int>(i) != opt.only_point) continue;
       if (!dir.empty())
-        if (auto old = read_point_record(record, pt)) {
+        if (auto old = read_point_record(stem.string() + ".toml", pt)) {
           out.points[i] = *old;
+          std::lock_guard lock(io);
+          fraction[i] = 1.0, work[i] = 0.0;  // not part of this run's rate
           ++done;
           continue;
         }
@@ -291,167 +417,77 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
         continue;
       }
       PointOutcome o;
-      o.h = pt.scene.discretization.h;
-      o.eps = pt.scene.discretization.eps;
-      o.kappa_prime = pt.scene.discretization.kappa_prime;
+      const auto& z = pt.scene.discretization;
+      o.h = z.h;
+      o.eps = z.eps;
+      o.kappa_prime = z.kappa_prime;
+      o.cfl = z.tau > 0.0 ? kNaN : z.cfl;
+      o.tau_fixed = z.tau > 0.0 ? z.tau : kNaN;
+      Progress progress;
+      if (opt.progress)
+        progress = [&, i](double t, double t_end, long steps) {
+          std::lock_guard lock(io);
+          fraction[i] = std::min(1.0, t / t_end);
+          print_progress(i, steps, false);
+        };
       try {
-        o.result = run_scene(pt.scene);
+        o.result = run_scene(pt.scene, progress);
+        if (!stem.empty() && opt.keep_particles) write_text(stem.string() + ".particles.csv", particles_csv(*o.result));
         o.result->x.clear(), o.result->w.clear(), o.result->u.clear(), o.result->u_exact.clear();
       } catch (const BlowUp& e) {
         o.stable = false;
+        o.unstable_step = e.step;
         o.reason = e.what();
       }
-      if (!dir.empty()) {
+      std::lock_guard lock(io);
+      if (!stem.empty()) {
         std::ostringstream text;
         text << point_record(pt, o) << "\n";
-        std::lock_guard lock(io);
-        write_text(record, text.str());
+        write_text(stem.string() + ".toml", text.str());
       }
       out.points[i] = std::move(o);
-      const std::size_t d = ++done;
-      if (opt.progress) {
-        std::lock_guard lock(io);
-        std::cerr << "\r[" << d << "/" << points.size() << " points]" << std::flush;
-      }
+      fraction[i] = 1.0;
+      ++done;
+      if (opt.progress) print_progress(i, out.points[i].result ? out.points[i].result->steps : 0, true);
     }
   };
   const int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(points.size())));
+  out.jobs = jobs;
   std::vector<std::thread> pool;
   for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
-  if (opt.progress) std::cerr << "\r" << std::string(40, ' ') << "\r";
+  if (opt.progress) std::cerr << "\r" << std::string(72, ' ') << "\r" << std::flush;
   if (!missing.empty()) {
+    std::sort(missing.begin(), missing.end());
     std::string m = "no finished record for point(s)";
     for (int i : missing) m += " " + std::to_string(i);
-    throw MissingPoints(m + " in " + opt.out_dir + "/points");
+    throw MissingPoints(m + " in " + opt.out_dir + "/points (run them with --point I)");
   }
+  if (opt.only_point >= 0) return out;
 
-  for (const char* norm : kNorms)
-    for (const char* against : {"h", "eps"}) {
+  for (const char* norm : {"L1", "L2", "L1_loc"})
+    for (const auto& against : study.rate_axes()) {
       Rate r;
       r.norm = norm;
       r.against = against;
       std::vector<double> x, e;
       for (const auto& p : out.points) {
-        x.push_back(std::string(against) == "h" ? p.h : p.eps);
-        e.push_back(norm_value(p, norm));
+        x.push_back(p.axis(against));
+        double v = kNaN;
+        if (p.stable && p.result && p.result->errors) {
+          const auto& n = *p.result->errors;
+          v = r.norm == "L1" ? n.l1 : r.norm == "L2" ? n.l2 : n.l1_loc;
+        }
+        e.push_back(v);
       }
       r.successive.push_back(kNaN);
       for (std::size_t i = 1; i < x.size(); ++i)
         r.successive.push_back(std::log(e[i] / e[i - 1]) / std::log(x[i] / x[i - 1]));
-      fit_slope(x, e, r.slope, r.ci95);
+      fit_log_slope(x, e, r.slope, r.ci95, &r.fitted);
       out.rates.push_back(r);
     }
   return out;
-}
-
-namespace {
-std::string regime_line(const Study& s) {
-  std::ostringstream m;
-  if (s.regime == "theory")
-    m << "regime theory: ε = " << s.eps0 << " (h/" << s.h0 << ")^" << s.alpha << ", h/ε² → 0";
-  else
-    m << "regime fixed-neighbours: ε = " << s.eps0 << " h/" << s.h0 << " (ε/h = " << s.eps0 / s.h0 << ")";
-  m << "; κ' = " << s.kappa_ratio << " ε";
-  return m.str();
-}
-const Rate* find_rate(const SweepOutcome& o, const std::string& norm, const std::string& against) {
-  for (const auto& r : o.rates)
-    if (r.norm == norm && r.against == against) return &r;
-  return nullptr;
-}
-}  // namespace
-
-std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
-  std::ostringstream m;
-  if (!s.title.empty()) m << "### " << s.title << "\n\n";
-  m << regime_line(s) << "\n\n";
-  m << "| h | ε | κ' | τ_min | h/ε² | ε/√τ | κ'/ε | N | neighbours | steps | wall s | cpu s | L¹ | rate(h) | rate(ε) | L² | L¹_loc |\n";
-  m << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const Rate* rh = find_rate(o, "L1", "h");
-  const Rate* re = find_rate(o, "L1", "eps");
-  for (std::size_t i = 0; i < o.points.size(); ++i) {
-    const auto& p = o.points[i];
-    m << "| " << fmt(p.h) << " | " << fmt(p.eps) << " | " << fmt(p.kappa_prime) << " | ";
-    if (!p.stable || !p.result) {
-      m << "unstable: " << p.reason << " |||||||||||||\n";
-      continue;
-    }
-    const auto& r = *p.result;
-    m << fmt(r.tau_min) << " | " << fmt(p.h / (p.eps * p.eps)) << " | " << fmt(p.eps / std::sqrt(r.tau_min)) << " | "
-      << fmt(p.kappa_prime / p.eps) << " | " << r.particles << " | " << fmt(r.mean_neighbours, 3) << " | "
-      << r.steps << " | " << fmt(r.wall_seconds, 3) << " | " << fmt(r.cpu_seconds, 3) << " | "
-      << fmt(norm_value(p, "L1")) << " | " << fmt(rh->successive[i], 3) << " | " << fmt(re->successive[i], 3)
-      << " | " << fmt(norm_value(p, "L2")) << " | " << fmt(norm_value(p, "L1_loc")) << " |\n";
-  }
-  m << "\nleast-squares rates (± 95%):";
-  for (const auto& r : o.rates)
-    m << " " << r.norm << " vs " << r.against << " " << fmt(r.slope, 3) << " ± " << fmt(r.ci95, 2) << ";";
-  m << "\n";
-  return m.str();
-}
-
-void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::string& dir_name) {
-  const std::filesystem::path dir(dir_name);
-  std::filesystem::create_directories(dir);
-  std::ostringstream csv;
-  csv << std::setprecision(10);
-  csv << "index,h,eps,kappa_prime,tau_min,tau_max,h_over_eps2,eps_over_sqrt_tau,kappa_over_eps,N,mean_neighbours,steps,"
-         "wall_seconds,cpu_seconds,L1,L2,Linf,L1_loc,mass_defect,max_principle_violation,status\n";
-  for (std::size_t i = 0; i < o.points.size(); ++i) {
-    const auto& p = o.points[i];
-    csv << i << "," << p.h << "," << p.eps << "," << p.kappa_prime << ",";
-    if (!p.stable || !p.result) {
-      std::string reason = p.reason;
-      for (char& c : reason) if (c == ',' || c == '"') c = ';';
-      csv << ",,,,,,,,,,,,,,,,\"unstable: " << reason << "\"\n";
-      continue;
-    }
-    const auto& r = *p.result;
-    const auto& e = r.errors ? *r.errors : ErrorNorms{kNaN, kNaN, kNaN, kNaN, kNaN, 0.0};
-    csv << r.tau_min << "," << r.tau_max << "," << p.h / (p.eps * p.eps) << "," << p.eps / std::sqrt(r.tau_min) << ","
-        << p.kappa_prime / p.eps << "," << r.particles << "," << r.mean_neighbours << "," << r.steps << ","
-        << r.wall_seconds << "," << r.cpu_seconds << "," << e.l1 << "," << e.l2 << "," << e.linf << "," << e.l1_loc
-        << "," << (r.mass_final - r.mass_initial) << "," << r.max_principle_violation << ",ok\n";
-  }
-  write_text(dir / "errors.csv", csv.str());
-  std::ostringstream rates;
-  rates << std::setprecision(6) << "norm,against,point,rate\n";
-  for (const auto& r : o.rates) {
-    for (std::size_t i = 1; i < r.successive.size(); ++i)
-      rates << r.norm << "," << r.against << "," << i << "," << r.successive[i] << "\n";
-    rates << r.norm << "," << r.against << ",lsq," << r.slope << "\n";
-    rates << r.norm << "," << r.against << ",lsq_ci95," << r.ci95 << "\n";
-  }
-  write_text(dir / "rates.csv", rates.str());
-  write_text(dir / "table.md", sweep_table_markdown(s, o));
-  // booktabs table of the main columns.
-  std::ostringstream tex;
-  const Rate* rh = find_rate(o, "L1", "h");
-  tex << "% " << regime_line(s) << "\n\\begin{tabular}{rrrrrrrr}\n\\toprule\n"
-      << "$h$ & $\\varepsilon$ & $h/\\varepsilon^2$ & $N$ & steps & CPU s & $L^1$ error & rate \\\\\n\\midrule\n";
-  for (std::size_t i = 0; i < o.points.size(); ++i) {
-    const auto& p = o.points[i];
-    if (!p.stable || !p.result) {
-      tex << fmt(p.h) << " & " << fmt(p.eps) << " & \\multicolumn{6}{l}{unstable} \\\\\n";
-      continue;
-    }
-    tex << fmt(p.h) << " & " << fmt(p.eps) << " & " << fmt(p.h / (p.eps * p.eps)) << " & " << p.result->particles
-        << " & " << p.result->steps << " & " << fmt(p.result->cpu_seconds, 3) << " & " << fmt(norm_value(p, "L1"))
-        << " & " << fmt(rh->successive[i], 3) << " \\\\\n";
-  }
-  tex << "\\bottomrule\n\\end{tabular}\n";
-  write_text(dir / "table.tex", tex.str());
-  JsonObject prov;
-  std::time_t now = std::time(nullptr);
-  char date[64];
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  std::ostringstream scene;
-  scene << s.scene_table;
-  prov.str("study", s.file).str("git_commit", std::string(SPHCONV_GIT_COMMIT) + " (at configure time)").str("build", SPHCONV_BUILD_INFO)
-      .integer("threads", 1).str("date", date).str("regime", regime_line(s)).str("scene", scene.str());
-  write_text(dir / "provenance.json", prov.dump() + "\n");
 }
 
 Study default_study() {

@@ -1,15 +1,23 @@
-// Sweeps: a study file is a scene plus a [sweep] table that ties ε and κ' to
-// h along a named regime (DESIGN.md, "Regimes"):
+// Sweeps: a study file is a scene plus a [sweep] table that says which
+// discretization parameters vary from point to point (DESIGN.md, "Regimes").
 //
+// Regimes along h (rates against h and against ε):
 //   theory            ε = ε0 (h/h0)^α with 0 < α < 1/2, so h/ε² → 0
 //   fixed-neighbours  ε = ε0 h/h0 (ε/h constant: common SPH practice)
-//
-// and κ' = kappa_ratio × ε in both.  Each point is the scene with
-// discretization.h, .eps and .kappa_prime set; its result is one row of
-// errors.csv, and the observed rates against h and against ε go to rates.csv.
+// One-parameter regimes at the scene's h (rates against the swept parameter):
+//   eps-alone         ε = values[i]                      (rates against ε)
+//   kappa-alone       κ'/ε = values[i], ε from the scene (rates against κ'/ε)
+//   cfl-alone         cfl = values[i]                    (rates against the CFL number)
+// κ' = kappa_ratio × ε except in kappa-alone.  The time step comes from the
+// scene's CFL number unless the study gives a schedule
+//   τ = tau0 (ε/ε0)^γ        (discretization.tau, independent of the CFL bound;
+//                             γ > 2 breaks ε/√τ → 0 on purpose)
+// Each point is the scene with discretization.h, .eps, .kappa_prime and
+// .cfl or .tau set; its result is one row of errors.csv.
 #pragma once
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,21 +26,38 @@
 
 namespace sphconv {
 
+struct TauSchedule {
+  double tau0 = 0.0, gamma = 0.0;  // τ = tau0 (ε/eps0)^gamma
+};
+
 struct Study {
   std::string file;
   toml::table scene_table;  // the scene part, [sweep] removed
-  std::string regime;
-  std::vector<double> h;
+  std::string regime;       // theory | fixed-neighbours | eps-alone | kappa-alone | cfl-alone
+  std::vector<double> h;       // along-h regimes
+  std::vector<double> values;  // one-parameter regimes: the swept parameter
   double eps0 = 0.0, h0 = 0.0, alpha = 0.0, kappa_ratio = 0.0;
+  std::optional<TauSchedule> schedule;
+  int quick_points = 3;  // how many leading (coarsest) points --quick runs
   std::string title;
+
+  bool along_h() const { return regime == "theory" || regime == "fixed-neighbours"; }
+  // The parameters the rates are fitted against: {"h", "eps"} along h, else
+  // the swept one ("eps", "kappa_ratio", "cfl").
+  std::vector<std::string> rate_axes() const;
+  std::size_t point_count() const { return along_h() ? h.size() : values.size(); }
 };
 
 Study load_study(const std::string& path, const std::vector<std::string>& overrides = {});
 Study parse_study(toml::table table, const std::string& name);
 
+// One line saying how the parameters are tied (it heads every table).
+std::string regime_line(const Study& study);
+
 struct SweepPoint {
   int index = 0;
   std::vector<std::string> sets;  // the --set assignments that make this point
+  std::string fingerprint;        // the full resolved scene of the point, as TOML
   Scene scene;
 };
 
@@ -40,29 +65,41 @@ std::vector<SweepPoint> sweep_points(const Study& study);
 
 struct PointOutcome {
   double h = 0.0, eps = 0.0, kappa_prime = 0.0;
+  double cfl = 0.0;        // NaN under a fixed time step
+  double tau_fixed = 0.0;  // NaN under the CFL number
   bool stable = true;
-  std::string reason;  // for an unstable point: step and cause
+  long unstable_step = -1;  // for an unstable point: the step where it blew up
+  std::string reason;       // and why
+  bool reused = false;      // read back from a finished record instead of run
   std::optional<RunResult> result;
+  // The value of a rate axis ("h", "eps", "kappa_ratio", "cfl").
+  double axis(const std::string& name) const;
+  // The time step of the table's τ column: the fixed τ, or the smallest CFL step.
+  double tau() const;
 };
 
 struct Rate {
   std::string norm;
-  std::string against;            // "h" or "eps"
+  std::string against;            // a rate axis of the study
   std::vector<double> successive; // between points i-1 and i (NaN where undefined)
   double slope = 0.0, ci95 = 0.0; // least squares over the stable points, ± its 95% half-width
+  int fitted = 0;                 // how many points the fit used
 };
 
 struct SweepOutcome {
   std::vector<PointOutcome> points;
   std::vector<Rate> rates;
+  int jobs = 1;
 };
 
 struct SweepOptions {
   std::string out_dir;  // empty: nothing written
   int jobs = 1;
-  bool progress = false;
+  bool progress = false;      // a progress line on stderr (set it only when stderr is a terminal)
   int only_point = -1;        // >= 0: run this point alone (a job-array task)
   bool collect_only = false;  // build tables from finished points, run none
+  int first_points = -1;      // >= 0: only the first so many points (--quick)
+  bool keep_particles = true; // write DIR/points/point-I.particles.csv for the plots
 };
 
 // Thrown by --collect when a point has no finished record.
@@ -72,6 +109,11 @@ class MissingPoints : public std::runtime_error {
 };
 
 SweepOutcome run_sweep(const Study& study, const SweepOptions& options);
+
+// Least-squares slope of log e against log x over the finite positive pairs,
+// with the 95% half-width t_{0.975, n−2} × its standard error (NaN for n < 3).
+void fit_log_slope(const std::vector<double>& x, const std::vector<double>& e, double& slope, double& ci95,
+                   int* used = nullptr);
 
 std::string sweep_table_markdown(const Study& study, const SweepOutcome& outcome);
 // Writes errors.csv, rates.csv, table.md, table.tex and provenance.json to dir.

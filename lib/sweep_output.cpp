@@ -1,0 +1,223 @@
+// The tables of a sweep: errors.csv (one row per point), rates.csv,
+// table.md, table.tex (booktabs) and provenance.json.  Every row carries the
+// regime's quantities h/ε², ε/√τ and κ'/ε, so a reader sees whether they go to 0.
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <thread>
+
+#include "lib/json.hpp"
+#include "lib/sweep.hpp"
+
+#ifndef SPHCONV_BUILD_INFO
+#define SPHCONV_BUILD_INFO "unknown"
+#endif
+#ifndef SPHCONV_GIT_COMMIT
+#define SPHCONV_GIT_COMMIT "unknown"
+#endif
+
+namespace sphconv {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string fmt(double v, int digits = 4) {
+  if (!std::isfinite(v)) return "–";
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string csv_number(double v) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream s;
+  s << std::setprecision(10) << v;
+  return s.str();
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  const auto tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+const Rate* find_rate(const SweepOutcome& o, const std::string& norm, const std::string& against) {
+  for (const auto& r : o.rates)
+    if (r.norm == norm && r.against == against) return &r;
+  return nullptr;
+}
+
+std::string axis_symbol(const std::string& a) {
+  if (a == "eps") return "ε";
+  if (a == "kappa_ratio") return "κ'/ε";
+  return a;
+}
+
+double norm_of(const PointOutcome& p, const std::string& norm) {
+  if (!p.stable || !p.result || !p.result->errors) return kNaN;
+  const auto& e = *p.result->errors;
+  if (norm == "L1") return e.l1;
+  if (norm == "L2") return e.l2;
+  if (norm == "Linf") return e.linf;
+  return e.l1_loc;
+}
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == ',' || c == '"' || c == '|' || c == '\n') c = ';';
+  return s;
+}
+
+}  // namespace
+
+std::string regime_line(const Study& s) {
+  std::ostringstream m;
+  m << std::setprecision(6);
+  if (s.regime == "theory")
+    m << "regime theory: ε = " << s.eps0 << " (h/" << s.h0 << ")^" << s.alpha << ", h/ε² → 0";
+  else if (s.regime == "fixed-neighbours")
+    m << "regime fixed-neighbours: ε = " << s.eps0 << " h/" << s.h0 << " (ε/h = " << s.eps0 / s.h0 << ")";
+  else if (s.regime == "eps-alone")
+    m << "one-parameter sweep eps-alone: ε swept at fixed h = " << s.h0;
+  else if (s.regime == "kappa-alone")
+    m << "one-parameter sweep kappa-alone: κ'/ε swept at fixed h = " << s.h0 << ", ε = " << s.eps0;
+  else
+    m << "one-parameter sweep cfl-alone: the CFL number swept at fixed h = " << s.h0 << ", ε = " << s.eps0;
+  if (s.regime != "kappa-alone") m << "; κ' = " << s.kappa_ratio << " ε";
+  if (s.schedule)
+    m << "; time-step schedule τ = " << s.schedule->tau0 << " (ε/" << s.eps0 << ")^" << s.schedule->gamma
+      << (s.schedule->gamma > 2.0 ? " (γ > 2: ε/√τ grows as ε → 0)" : s.schedule->gamma == 2.0 ? " (γ = 2: ε/√τ constant)" : "");
+  else if (s.regime != "cfl-alone")
+    m << "; τ from the CFL number of the scene";
+  return m.str();
+}
+
+std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
+  std::ostringstream m;
+  if (!s.title.empty()) m << "### " << s.title << "\n\n";
+  m << regime_line(s) << "\n\n";
+  const auto axes = s.rate_axes();
+  m << "| h | ε | κ' | cfl | τ | h/ε² | ε/√τ | κ'/ε | N | neighbours | steps | wall s | CPU s | L¹ |";
+  for (const auto& a : axes) m << " rate(" << axis_symbol(a) << ") |";
+  m << " L² | L¹_loc |\n|";
+  for (std::size_t c = 0; c < 16 + axes.size(); ++c) m << "---|";
+  m << "\n";
+  for (std::size_t i = 0; i < o.points.size(); ++i) {
+    const auto& p = o.points[i];
+    const double tau = p.tau();
+    m << "| " << fmt(p.h) << " | " << fmt(p.eps) << " | " << fmt(p.kappa_prime) << " | " << fmt(p.cfl) << " | "
+      << fmt(tau) << " | " << fmt(p.h / (p.eps * p.eps)) << " | " << fmt(p.eps / std::sqrt(tau)) << " | "
+      << fmt(p.kappa_prime / p.eps) << " | ";
+    if (!p.stable || !p.result) {
+      m << "**unstable** at step " << p.unstable_step << ": " << one_line(p.reason) << " |";
+      for (std::size_t c = 0; c < 7 + axes.size(); ++c) m << " |";
+      m << "\n";
+      continue;
+    }
+    const auto& r = *p.result;
+    m << r.particles << " | " << fmt(r.mean_neighbours, 3) << " | " << r.steps << " | " << fmt(r.wall_seconds, 3)
+      << " | " << fmt(r.cpu_seconds, 3) << " | " << fmt(norm_of(p, "L1")) << " |";
+    for (const auto& a : axes) m << " " << fmt(find_rate(o, "L1", a)->successive[i], 3) << " |";
+    m << " " << fmt(norm_of(p, "L2")) << " | " << fmt(norm_of(p, "L1_loc")) << " |\n";
+  }
+  m << "\nleast-squares rates (± 95% CI):";
+  for (const auto& r : o.rates)
+    m << " " << r.norm << " vs " << axis_symbol(r.against) << " " << fmt(r.slope, 3) << " ± " << fmt(r.ci95, 2) << ";";
+  m << "\n";
+  return m.str();
+}
+
+void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::string& dir_name) {
+  const std::filesystem::path dir(dir_name);
+  std::filesystem::create_directories(dir);
+  std::ostringstream csv;
+  csv << "index,h,eps,kappa_prime,cfl,tau,tau_min,tau_max,h_over_eps2,eps_over_sqrt_tau,kappa_over_eps,N,"
+         "mean_neighbours,min_neighbours,max_neighbours,steps,cfl_number_max,wall_seconds,cpu_seconds,"
+         "L1,L2,Linf,L1_loc,L1_strip,mass_defect,max_principle_violation,status,unstable_step,reason\n";
+  for (std::size_t i = 0; i < o.points.size(); ++i) {
+    const auto& p = o.points[i];
+    const double tau = p.tau();
+    csv << i << "," << csv_number(p.h) << "," << csv_number(p.eps) << "," << csv_number(p.kappa_prime) << ","
+        << csv_number(p.cfl) << "," << csv_number(tau) << ",";
+    const bool ok = p.stable && p.result;
+    const RunResult r = ok ? *p.result : RunResult{};
+    csv << (ok ? csv_number(r.tau_min) : "") << "," << (ok ? csv_number(r.tau_max) : "") << ","
+        << csv_number(p.h / (p.eps * p.eps)) << "," << csv_number(p.eps / std::sqrt(tau)) << ","
+        << csv_number(p.kappa_prime / p.eps) << ",";
+    if (!ok) {
+      csv << ",,,,,,,,,,,,,,,unstable," << p.unstable_step << ",\"" << one_line(p.reason) << "\"\n";
+      continue;
+    }
+    csv << r.particles << "," << csv_number(r.mean_neighbours) << "," << r.min_neighbours << "," << r.max_neighbours
+        << "," << r.steps << "," << csv_number(r.cfl_max) << "," << csv_number(r.wall_seconds) << ","
+        << csv_number(r.cpu_seconds) << "," << csv_number(norm_of(p, "L1")) << "," << csv_number(norm_of(p, "L2"))
+        << "," << csv_number(norm_of(p, "Linf")) << "," << csv_number(norm_of(p, "L1_loc")) << ","
+        << csv_number(norm_of(p, "L1") - norm_of(p, "L1_loc")) << "," << csv_number(r.mass_final - r.mass_initial)
+        << "," << csv_number(r.max_principle_violation) << ",ok,,\n";
+  }
+  write_text(dir / "errors.csv", csv.str());
+
+  std::ostringstream rates;
+  rates << std::setprecision(6) << "norm,against,point,rate\n";
+  for (const auto& r : o.rates) {
+    for (std::size_t i = 1; i < r.successive.size(); ++i)
+      rates << r.norm << "," << r.against << "," << i << "," << csv_number(r.successive[i]) << "\n";
+    rates << r.norm << "," << r.against << ",lsq," << csv_number(r.slope) << "\n";
+    rates << r.norm << "," << r.against << ",lsq_ci95," << csv_number(r.ci95) << "\n";
+    rates << r.norm << "," << r.against << ",lsq_points," << r.fitted << "\n";
+  }
+  write_text(dir / "rates.csv", rates.str());
+  write_text(dir / "table.md", sweep_table_markdown(s, o));
+
+  // booktabs: the regime's columns, the L¹ error and its rate along the first axis.
+  const auto axis = s.rate_axes().front();
+  const Rate* rate = find_rate(o, "L1", axis);
+  std::ostringstream tex;
+  tex << "% " << regime_line(s) << "\n\\begin{tabular}{rrrrrrrrrr}\n\\toprule\n"
+      << "$h$ & $\\varepsilon$ & $\\tau$ & $h/\\varepsilon^2$ & $\\varepsilon/\\sqrt{\\tau}$ & $N$ & steps & CPU s & "
+         "$L^1$ error & rate \\\\\n\\midrule\n";
+  for (std::size_t i = 0; i < o.points.size(); ++i) {
+    const auto& p = o.points[i];
+    const double tau = p.tau();
+    tex << fmt(p.h) << " & " << fmt(p.eps) << " & " << fmt(tau) << " & " << fmt(p.h / (p.eps * p.eps)) << " & "
+        << fmt(p.eps / std::sqrt(tau)) << " & ";
+    if (!p.stable || !p.result) {
+      tex << "\\multicolumn{5}{l}{unstable at step " << p.unstable_step << "} \\\\\n";
+      continue;
+    }
+    tex << p.result->particles << " & " << p.result->steps << " & " << fmt(p.result->cpu_seconds, 3) << " & "
+        << fmt(norm_of(p, "L1")) << " & " << fmt(rate->successive[i], 3) << " \\\\\n";
+  }
+  tex << "\\midrule\n\\multicolumn{10}{l}{least squares: $L^1$ rate against "
+      << (axis == "eps" ? "$\\varepsilon$" : axis == "kappa_ratio" ? "$\\kappa'/\\varepsilon$" : axis) << " "
+      << fmt(rate->slope, 3) << " $\\pm$ " << fmt(rate->ci95, 2) << " (95\\%)} \\\\\n";
+  tex << "\\bottomrule\n\\end{tabular}\n";
+  write_text(dir / "table.tex", tex.str());
+
+  JsonObject prov;
+  std::time_t now = std::time(nullptr);
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  std::ostringstream scene;
+  scene << s.scene_table;
+  prov.str("study", s.file)
+      .str("git_commit", std::string(SPHCONV_GIT_COMMIT) + " (at configure time)")
+      .str("build", SPHCONV_BUILD_INFO)
+      .integer("jobs", o.jobs)
+      .integer("hardware_threads", static_cast<long long>(std::thread::hardware_concurrency()))
+      .str("date", date)
+      .str("regime", regime_line(s))
+      .str("scene", scene.str());
+  write_text(dir / "provenance.json", prov.dump() + "\n");
+}
+
+}  // namespace sphconv
