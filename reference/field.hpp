@@ -4,6 +4,7 @@
 // on nothing in lib/: a defect in the scheme cannot hide in its own reference.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -62,6 +63,48 @@ class Field {
       out.insert(out.end(), b.begin(), b.end());
     }
     return out;  // the caller sorts and removes duplicates
+  }
+
+  // Lines in any direction: the s in the open interval (a, b) at which
+  // s -> u(p + s d, t) jumps or has a kink, |d| = 1.  The default answers for
+  // d = ±e_axis through breaks() and knows nothing otherwise: fields with
+  // discontinuities override it (polar cells need it along their rays).
+  virtual std::vector<double> line_breaks(const Point<dim>& p,
+                                          const Point<dim>& d, double a,
+                                          double b, double t) const {
+    for (int axis = 0; axis < dim; ++axis) {
+      bool along = true;
+      for (int i = 0; i < dim; ++i)
+        if (i != axis && d[i] != 0.0) along = false;
+      if (!along || (d[axis] != 1.0 && d[axis] != -1.0)) continue;
+      const double sg = d[axis];
+      const double lo = sg > 0 ? p[axis] + a : p[axis] - b;
+      const double hi = sg > 0 ? p[axis] + b : p[axis] - a;
+      std::vector<double> out;
+      for (double x : breaks(p, axis, lo, hi, t)) out.push_back(sg * (x - p[axis]));
+      if (sg < 0) std::reverse(out.begin(), out.end());
+      return out;
+    }
+    return {};
+  }
+
+  // Arcs, for polar (ring) cells in 2D: the θ in (a, b) at which
+  // θ -> u(c + r (cos θ, sin θ), t) (coordinates 0 and 1) jumps or has a
+  // kink.  The default (none) is right for smooth fields only.
+  virtual std::vector<double> arc_breaks(const Point<dim>& c, double r,
+                                         double a, double b, double t) const {
+    (void)c, (void)r, (void)a, (void)b, (void)t;
+    return {};
+  }
+
+  // The radii in (r0, r1) at which the arc integral r -> ∫ u over the arc of
+  // radius r about c is not smooth although the cell's rays do not see it:
+  // where a discontinuity is tangent to a circle about c, or a corner of one
+  // lies on it.  The default (none) is right for smooth fields only.
+  virtual std::vector<double> radial_breaks(const Point<dim>& c, double r0,
+                                            double r1, double t) const {
+    (void)c, (void)r0, (void)r1, (void)t;
+    return {};
   }
 };
 

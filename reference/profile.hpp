@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "reference/angles.hpp"
 #include "reference/field.hpp"
 
 namespace sphconv::reference {
@@ -91,6 +92,51 @@ class PlaneWave final : public Field<dim> {
     for (double r : p_->breaks(std::min(xa, xb), std::max(xa, xb), t))
       out.push_back((r - base) / wa);
     return clip_sorted(out, a, b);
+  }
+  std::vector<double> line_breaks(const Point<dim>& p, const Point<dim>& d,
+                                  double a, double b, double t) const override {
+    double slope = 0.0;
+    for (int i = 0; i < dim; ++i) slope += w_[i] * d[i];
+    if (slope == 0.0) return {};
+    const double base = xi(p), xa = base + slope * a, xb = base + slope * b;
+    std::vector<double> out;
+    for (double r : p_->breaks(std::min(xa, xb), std::max(xa, xb), t))
+      out.push_back((r - base) / slope);
+    return clip_sorted(out, a, b);
+  }
+  // On the arc, ξ(θ) = ξ(c) + r A cos(θ − φ), A = |(w0, w1)|: each profile
+  // break ξ_j is crossed at θ = φ ± acos((ξ_j − ξ(c)) / (r A)).
+  std::vector<double> arc_breaks(const Point<dim>& c, double r, double a,
+                                 double b, double t) const override {
+    if constexpr (dim < 2) {
+      return {};
+    } else {
+      const double A = std::hypot(w_[0], w_[1]), phi = std::atan2(w_[1], w_[0]);
+      if (A == 0.0 || r <= 0.0) return {};
+      const double xc = xi(c);
+      std::vector<double> out;
+      for (double r_j : p_->breaks(xc - r * A, xc + r * A, t)) {
+        const double al = std::acos(std::clamp((r_j - xc) / (r * A), -1.0, 1.0));
+        push_angle(phi + al, a, b, out);
+        push_angle(phi - al, a, b, out);
+      }
+      return clip_sorted(out, a, b);
+    }
+  }
+  // Tangency radii |ξ_j − ξ(c)| / A.
+  std::vector<double> radial_breaks(const Point<dim>& c, double r0, double r1,
+                                    double t) const override {
+    if constexpr (dim < 2) {
+      return {};
+    } else {
+      const double A = std::hypot(w_[0], w_[1]);
+      if (A == 0.0) return {};
+      const double xc = xi(c);
+      std::vector<double> out;
+      for (double r_j : p_->breaks(xc - r1 * A, xc + r1 * A, t))
+        out.push_back(std::abs(r_j - xc) / A);
+      return clip_sorted(out, r0, r1);
+    }
   }
   double xi(const Point<dim>& x) const {
     double s = -c_;

@@ -15,10 +15,7 @@
 #include <string>
 #include <vector>
 
-#include <boost/math/quadrature/gauss_kronrod.hpp>
-#include <boost/math/quadrature/tanh_sinh.hpp>
-
-#include "reference/gauss_kronrod_unit.hpp"
+#include "reference/piece_integral.hpp"
 #include "reference/roots.hpp"
 
 namespace sphconv::reference {
@@ -27,16 +24,12 @@ namespace {
 // Relative tolerance of each 1D integral: one decade below kCellTolerance so
 // that the nested errors (at most dim levels) stay below it.
 constexpr double kRelTol = 0.1 * kCellTolerance;
-// Gauss–Kronrod bisection depth before falling back to tanh–sinh: a smooth
-// piece converges in a few levels; one that does not is a section integral
-// with a square-root end singularity (a curved discontinuity tangent to the
-// section, e.g. a circle at x0 ± r), which tanh–sinh integrates at its double
-// exponential rate where bisection would need ~30 levels.
+// Gauss–Kronrod bisection depth before falling back to tanh–sinh
+// (piece_integral.hpp): a smooth piece converges in a few levels.
 constexpr unsigned kMaxDepth = 8;
 // Pieces shorter than this fraction of the cell are sliver artefacts of
 // splitting points that agree to round-off (a root of u = c refined onto a
-// jump, say): their integral is below kCellTolerance by many decades, and
-// Gauss–Kronrod on them would only chase the jump at their end.
+// jump, say): Gauss–Kronrod on them would only chase the jump at their end.
 constexpr double kSliver = 1e-14;
 
 template <int dim>
@@ -112,20 +105,9 @@ class Integrator {
         if (axis == dim - 1) return g_(u_(p, t_));
         return integrate_axis(axis + 1, p);
       };
-      if (s[i + 1] - s[i] < kSliver * width) {
-        sum += (s[i + 1] - s[i]) * f(0.5 * (s[i] + s[i + 1]));
-        continue;
-      }
-      double err = 0.0, L1 = 0.0;
-      double v = gauss_kronrod_unit(f, s[i], s[i + 1], kMaxDepth, kRelTol, &err, &L1);
-      if (err > kRelTol * L1 && err > 1e-300) {
-        // Boost builds its abscissa tables lazily under a mutex: one shared
-        // instance is safe from several threads.
-        static boost::math::quadrature::tanh_sinh<double> ts;
-        double err2 = 0.0;
-        const double v2 = ts.integrate(f, s[i], s[i + 1], kRelTol, &err2);
-        if (err2 < err) v = v2, err = err2;
-      }
+      double err = 0.0;
+      const double v = piece_integral(f, s[i], s[i + 1], width,
+                                      {kRelTol, kMaxDepth, kSliver}, &err);
       sum += v;
       // Only the outermost estimate is accumulated: inner errors are already
       // part of the outer integrand's noise, which the outer estimate sees.

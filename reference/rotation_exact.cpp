@@ -43,6 +43,18 @@ class RotatingDisc final : public Field<2> {
                                      double t) const override {
     return at(t).section_breaks(x0, axis, cell, t);
   }
+  std::vector<double> line_breaks(const Point<2>& p, const Point<2>& d, double a, double b,
+                                  double t) const override {
+    return at(t).line_breaks(p, d, a, b, t);
+  }
+  std::vector<double> arc_breaks(const Point<2>& c, double r, double a, double b,
+                                 double t) const override {
+    return at(t).arc_breaks(c, r, a, b, t);
+  }
+  std::vector<double> radial_breaks(const Point<2>& c, double r0, double r1,
+                                    double t) const override {
+    return at(t).radial_breaks(c, r0, r1, t);
+  }
 
  private:
   SlottedDisc at(double t) const { return d_.rotated(w_ * t, c_); }
@@ -61,6 +73,18 @@ class RotatingPlane final : public Field<2> {
   std::vector<double> breaks(const Point<2>& x0, int axis, double a, double b,
                              double t) const override {
     return at(t).breaks(x0, axis, a, b, 0.0);
+  }
+  std::vector<double> line_breaks(const Point<2>& p, const Point<2>& d, double a, double b,
+                                  double t) const override {
+    return at(t).line_breaks(p, d, a, b, 0.0);
+  }
+  std::vector<double> arc_breaks(const Point<2>& c, double r, double a, double b,
+                                 double t) const override {
+    return at(t).arc_breaks(c, r, a, b, 0.0);
+  }
+  std::vector<double> radial_breaks(const Point<2>& c, double r0, double r1,
+                                    double t) const override {
+    return at(t).radial_breaks(c, r0, r1, 0.0);
   }
 
  private:

@@ -43,6 +43,24 @@ class Translated final : public Field<dim> {
     return out;
   }
 
+  // Lines, arcs and radii: those of u0 about the foot point (on the line
+  // only; in a periodic box the defaults).
+  std::vector<double> line_breaks(const Point<dim>& p, const Point<dim>& d,
+                                  double a, double b, double t) const override {
+    if (box_) return Field<dim>::line_breaks(p, d, a, b, t);
+    return u0_->line_breaks(foot(p, t), d, a, b, 0.0);
+  }
+  std::vector<double> arc_breaks(const Point<dim>& c, double r, double a,
+                                 double b, double t) const override {
+    if (box_) return {};
+    return u0_->arc_breaks(foot(c, t), r, a, b, 0.0);
+  }
+  std::vector<double> radial_breaks(const Point<dim>& c, double r0, double r1,
+                                    double t) const override {
+    if (box_) return {};
+    return u0_->radial_breaks(foot(c, t), r0, r1, 0.0);
+  }
+
   // Breaks of u0 on the foot line, cut at the periodic seams (which are
   // listed too: u0 need not be periodic-continuous).
   std::vector<double> breaks(const Point<dim>& x0, int axis, double a,
@@ -69,6 +87,10 @@ class Translated final : public Field<dim> {
   }
 
  private:
+  Point<dim> foot(Point<dim> x, double t) const {
+    for (int i = 0; i < dim; ++i) x[i] -= V_[i] * t;
+    return x;
+  }
   double wrap(int i, double v) const {
     if (!box_) return v;
     const double lo = box_->lo[i], L = box_->hi[i] - lo;

@@ -1,0 +1,44 @@
+// The integral of one smooth piece [a, b] of a split integrand: adaptive
+// Gauss–Kronrod (mapped to [−1, 1], gauss_kronrod_unit.hpp), falling back to
+// tanh–sinh where bisection does not converge — a section integral with a
+// square-root end singularity (a curved discontinuity tangent to the
+// section), which tanh–sinh integrates at its double-exponential rate where
+// bisection would need ~30 levels.  Slivers (pieces shorter than
+// sliver·scale, artefacts of splitting points that agree to round-off) take
+// the midpoint rule: their integral is far below the tolerance.
+#pragma once
+
+#include <boost/math/quadrature/tanh_sinh.hpp>
+
+#include "reference/gauss_kronrod_unit.hpp"
+
+namespace sphconv::reference {
+
+struct PieceRule {
+  double rel_tol;       // relative to the piece's L1 norm
+  unsigned max_depth;   // Gauss–Kronrod bisections before tanh–sinh
+  double sliver;        // relative to `scale`
+};
+
+template <class F>
+double piece_integral(const F& f, double a, double b, double scale,
+                      const PieceRule& rule, double* error) {
+  if (b - a < rule.sliver * scale) {
+    *error = 0.0;
+    return (b - a) * f(0.5 * (a + b));
+  }
+  double err = 0.0, L1 = 0.0;
+  double v = gauss_kronrod_unit(f, a, b, rule.max_depth, rule.rel_tol, &err, &L1);
+  if (err > rule.rel_tol * L1 && err > 1e-300) {
+    // Boost builds its abscissa tables lazily under a mutex: one shared
+    // instance is safe from several threads.
+    static boost::math::quadrature::tanh_sinh<double> ts;
+    double err2 = 0.0;
+    const double v2 = ts.integrate(f, a, b, rule.rel_tol, &err2);
+    if (err2 < err) v = v2, err = err2;
+  }
+  *error = err;
+  return v;
+}
+
+}  // namespace sphconv::reference

@@ -1,0 +1,102 @@
+#include "reference/polar.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "reference/piece_integral.hpp"
+#include "reference/quadrature.hpp"
+#include "reference/roots.hpp"
+
+namespace sphconv::reference {
+namespace {
+
+constexpr PieceRule kRule{0.1 * kCellTolerance, 8, 1e-14};
+
+std::vector<double> with_ends(std::vector<double> s, double a, double b) {
+  s.push_back(a);
+  s.push_back(b);
+  std::sort(s.begin(), s.end());
+  s.erase(std::remove_if(s.begin(), s.end(), [&](double v) { return !(v >= a && v <= b); }),
+          s.end());
+  s.erase(std::unique(s.begin(), s.end()), s.end());
+  return s;
+}
+
+// Adds the roots of h on each piece of s (the kinks of |c − u|^p).
+template <class H>
+std::vector<double> add_roots(std::vector<double> s, const H& h) {
+  std::vector<double> extra;
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    const auto r = sampled_roots(h, s[i], s[i + 1], 16);
+    extra.insert(extra.end(), r.begin(), r.end());
+  }
+  s.insert(s.end(), extra.begin(), extra.end());
+  std::sort(s.begin(), s.end());
+  s.erase(std::unique(s.begin(), s.end()), s.end());
+  return s;
+}
+
+double polar_run(const Field<2>& u, const PolarCell& cell, double t,
+                 const std::function<double(double)>& g, const double* level) {
+  if (!(cell.r1 > cell.r0 && cell.r0 >= 0 && cell.theta1 > cell.theta0))
+    throw std::invalid_argument("polar cell: need 0 <= r0 < r1, θ0 < θ1");
+  const auto& c = cell.center;
+  auto at = [&](double r, double th) {
+    return Point<2>{c[0] + r * std::cos(th), c[1] + r * std::sin(th)};
+  };
+  auto inner = [&](double r) {
+    auto s = with_ends(u.arc_breaks(c, r, cell.theta0, cell.theta1, t), cell.theta0, cell.theta1);
+    if (level) s = add_roots(s, [&](double th) { return u(at(r, th), t) - *level; });
+    double sum = 0.0, err = 0.0;
+    for (std::size_t i = 0; i + 1 < s.size(); ++i)
+      sum += piece_integral([&](double th) { return g(u(at(r, th), t)); }, s[i], s[i + 1],
+                            cell.theta1 - cell.theta0, kRule, &err);
+    return r * sum;
+  };
+  std::vector<double> s = u.radial_breaks(c, cell.r0, cell.r1, t);
+  for (double th : {cell.theta0, cell.theta1}) {
+    const Point<2> d{std::cos(th), std::sin(th)};
+    const auto b = u.line_breaks(c, d, cell.r0, cell.r1, t);
+    s.insert(s.end(), b.begin(), b.end());
+  }
+  s = with_ends(s, cell.r0, cell.r1);
+  if (level)
+    for (double th : {cell.theta0, cell.theta1})
+      s = add_roots(s, [&](double r) { return u(at(r, th), t) - *level; });
+  double sum = 0.0, error = 0.0;
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    double err = 0.0;
+    sum += piece_integral(inner, s[i], s[i + 1], cell.r1 - cell.r0, kRule, &err);
+    error += err;
+  }
+  const double bound = 1e3 * kCellTolerance * std::max(std::abs(sum), polar_area(cell));
+  if (!(error <= bound))
+    throw std::runtime_error("polar cell quadrature did not converge: error estimate " +
+                             std::to_string(error) + " (a field without arc breaks?)");
+  return sum;
+}
+
+}  // namespace
+
+double polar_area(const PolarCell& cell) {
+  return 0.5 * (cell.r1 * cell.r1 - cell.r0 * cell.r0) * (cell.theta1 - cell.theta0);
+}
+
+double cell_integral_polar(const Field<2>& u, const PolarCell& cell, double t) {
+  return polar_run(u, cell, t, [](double v) { return v; }, nullptr);
+}
+
+double cell_average_polar(const Field<2>& u, const PolarCell& cell, double t) {
+  return cell_integral_polar(u, cell, t) / polar_area(cell);
+}
+
+double cell_deviation_polar(const Field<2>& u, const PolarCell& cell, double t,
+                            double c, double p) {
+  if (!(p >= 1.0)) throw std::invalid_argument("cell_deviation_polar: p >= 1");
+  return polar_run(u, cell, t, [c, p](double v) { return std::pow(std::abs(c - v), p); }, &c);
+}
+
+}  // namespace sphconv::reference
