@@ -31,14 +31,18 @@ class FluxKernelOf final : public FluxKernel {
     }
   }
 
-  void one_sided(const OneSidedTerms& t, const double* w, const double* u, double* mass_rate,
-                 double* c_max) const override {
+  double one_sided(const OneSidedTerms& t, const double* w, const double* u, double* mass_rate,
+                   double* c_max) const override {
+    double total = 0.0;
     for (std::size_t p = 0; p < t.size(); ++p) {
       const std::uint32_t k = t.k[p];
       const double g = g_(t.s[p], u[k], t.b[p]);
-      mass_rate[k] += w[k] * t.coef[p] * g;
+      const double flow = w[k] * t.coef[p] * g;
+      mass_rate[k] += flow;
+      total += flow;
       c_max[k] = std::max(c_max[k], incremental_coefficient(g_, t.s[p], u[k], t.b[p], g));
     }
+    return total;
   }
 
   double physical(double s, double u) const override { return s * g_.flux.f(u); }

@@ -31,7 +31,8 @@ class FluxKernel {
                      double* c_max) const = 0;
 
   // mass_rate[k] += w_k coef g(s, u_k, b); c_max[k] = max(c_max[k], C(s, u_k, b)).
-  virtual void one_sided(const OneSidedTerms& terms, const double* w, const double* u,
+  // Returns Σ w_k coef g, the total rate of mass the boundary terms remove.
+  virtual double one_sided(const OneSidedTerms& terms, const double* w, const double* u,
                          double* mass_rate, double* c_max) const = 0;
 
   // s f(u), the physical flux along a direction.

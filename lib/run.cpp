@@ -8,9 +8,12 @@
 #include <fstream>
 #include <limits>
 
+#include "lib/boundary_data.hpp"
+#include "lib/domain.hpp"
 #include "lib/json.hpp"
 #include "lib/model_fields.hpp"
 #include "lib/solver.hpp"
+#include "lib/vtk.hpp"
 #include "reference/quadrature.hpp"
 
 namespace sphconv {
@@ -90,8 +93,21 @@ RunResult run_in(const Scene& s, const Progress& progress) {
                                         : "fixed particles and neighbour data (no advection)");
   r.modelled.push_back(fields.source ? "source " + s.model.source.kind : "no source term");
   r.modelled.push_back(fields.velocity->depends_on_x() ? "space-dependent flux velocity" : "constant flux velocity");
-  r.modelled.push_back(s.domain.periodic ? "periodic domain, no boundary model"
-                                         : "no boundary model (data away from the boundary)");
+  std::shared_ptr<const reference::Field<dim>> exact_field;
+  if (s.exact) exact_field = reference::make_exact<dim>(*s.exact, problem_of(s));
+  if (s.boundary.method != "none") {
+    auto domain = std::make_shared<BoxDomain<dim>>(box);
+    const Kernel<dim> kernel(c.kernel, c.eps);
+    auto data = make_boundary_data<dim>(s, exact_field);
+    if (s.boundary.method == "forces")
+      c.boundary = std::make_shared<BoundaryForces<dim>>(domain, kernel, z.kappa_prime, data);
+    else
+      c.boundary = std::make_shared<GhostParticles<dim>>(domain, kernel, data);
+    r.modelled.push_back("boundary " + s.boundary.method + " with data " + s.boundary.data.kind);
+  } else {
+    r.modelled.push_back(s.domain.periodic ? "periodic domain, no boundary model"
+                                           : "no boundary model (data away from the boundary)");
+  }
 
   std::unique_ptr<Solver<dim>> solver;
   try {
@@ -104,6 +120,7 @@ RunResult run_in(const Scene& s, const Progress& progress) {
   r.data_hi = solver->data_hi();
   r.tau_min = std::numeric_limits<double>::infinity();
   solver->run(s.t_end, [&](const Solver<dim>& sv, const StepReport& rep) {
+    r.boundary_outflow += rep.boundary_outflow;
     // The last step, cut to land on t_end, says nothing of the CFL bound.
     if (!rep.clipped || sv.steps() == 1) {
       r.tau_min = std::min(r.tau_min, rep.tau);
@@ -126,10 +143,13 @@ RunResult run_in(const Scene& s, const Progress& progress) {
   r.u_min = *mn;
   r.u_max = *mx;
   r.max_principle_violation = std::max({0.0, r.u_max - r.data_hi, r.data_lo - r.u_min});
+  if (c.boundary) {
+    r.boundary_terms = solver->boundary_terms().size();
+    r.equilibrium_defect = c.boundary->equilibrium_defect();
+  }
 
-  std::unique_ptr<reference::Field<dim>> exact;
-  if (s.exact) {
-    exact = reference::make_exact<dim>(*s.exact, problem_of(s));
+  const std::shared_ptr<const reference::Field<dim>>& exact = exact_field;
+  if (exact) {
     const auto cells = cells_at_final_time(q, w0, static_cast<bool>(fields.advection));
     r.errors = error_norms(cells, *exact, r.t_end, box, s.errors.loc_distance);
     Vec<dim> klo = box.lo, khi = box.hi;
@@ -227,6 +247,11 @@ std::string summary_json(const Scene& s, const RunResult& r) {
       .num("mass_initial", r.mass_initial)
       .num("mass_final", r.mass_final)
       .num("mass_defect", r.mass_final - r.mass_initial)
+      .num("boundary_outflow", r.boundary_outflow)
+      .num("mass_balance_defect", r.mass_final - r.mass_initial + r.boundary_outflow)
+      .str("boundary", s.boundary.method)
+      .integer("boundary_terms", static_cast<long long>(r.boundary_terms))
+      .num("equilibrium_defect", r.equilibrium_defect)
       .num("data_min", r.data_lo)
       .num("data_max", r.data_hi)
       .num("u_min", r.u_min)
@@ -262,6 +287,7 @@ void write_run_outputs(const Scene& s, const RunResult& r, const std::string& di
     csv << "\n";
   }
   write_atomically(d / "particles.csv", csv.str());
+  write_atomically(d / "particles.vtk", vtk_particles(r, "sphconv " + s.file + ", t = " + std::to_string(r.t_end)));
   write_atomically(d / "summary.json", summary_json(s, r));
 }
 

@@ -32,6 +32,11 @@ struct RunResult {
   // max(0, u_max − data_hi, data_lo − u_min): zero to round-off where the
   // paper proves (75 i), O(τ h/ε²) elsewhere (DESIGN.md).
   double max_principle_violation = 0.0;
+  // Σ over steps of τ Σ_k w_k coef g(s, u_k, b): the discrete boundary flux.
+  // Without a source, mass_final − mass_initial + boundary_outflow is round-off.
+  double boundary_outflow = 0.0;
+  std::size_t boundary_terms = 0;   // one-sided terms at the end (θ_k > 0, or real–ghost pairs)
+  double equilibrium_defect = 0.0;  // BoundaryModel::equilibrium_defect()
   std::optional<ErrorNorms> errors;
   std::vector<double> lp_loc;  // (Σ_k ∫_{B_k ∩ K_δ} |u_k − u|^p)^{1/p} for each p of [errors]
   // Final particles, in creation order: positions (dimension columns), w, u, exact u.

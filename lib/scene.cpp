@@ -358,10 +358,26 @@ Scene parse_scene(toml::table table, const std::string& file) {
 
   Section boundary = section(table, "boundary", file);
   s.boundary.method = boundary.string("method", "none", "none | forces | ghost");
-  if (s.boundary.method != "none")
-    boundary.fail("method", "none (boundary forces and ghost particles are not implemented yet)", '"' + s.boundary.method + '"');
-  s.boundary.data.kind = boundary.string("data", "problem", "problem | exact-trace");
-  s.boundary.data.params = boundary.remaining_as_params();
+  if (s.boundary.method != "none" && s.boundary.method != "forces" && s.boundary.method != "ghost")
+    boundary.fail("method", "none | forces | ghost", '"' + s.boundary.method + '"');
+  if (s.boundary.method != "none" && s.domain.periodic)
+    boundary.fail("method", "none for a periodic domain (it has no boundary)", '"' + s.boundary.method + '"');
+  s.boundary.data.kind = boundary.string("data", "problem", "problem | exact-trace | constant | ends");
+  {
+    const auto& kind = s.boundary.data.kind;
+    if (kind != "problem" && kind != "exact-trace" && kind != "constant" && kind != "ends")
+      boundary.fail("data", "problem | exact-trace | constant | ends", '"' + kind + '"');
+    auto& params = s.boundary.data.params;
+    if (kind == "constant") params["value"] = boundary.number("value", "a number (the datum b)");
+    if (kind == "ends") {
+      if (D != 1) boundary.fail("data", "problem | exact-trace | constant (ends is 1D)", "\"ends\"");
+      params["b_left"] = boundary.number("b_left", "a number (the datum at lo)");
+      params["b_right"] = boundary.number("b_right", "a number (the datum at hi)");
+    }
+    if (s.boundary.method != "none" && (kind == "problem" || kind == "exact-trace") && !table.get("exact"))
+      boundary.fail("data", "constant | ends, or an [exact] kind whose boundary values serve as data",
+                    '"' + kind + '"');
+  }
 
   Section disc = section(table, "discretization", file);
   if (!disc.exists()) top.fail("discretization", "a table [discretization]");
@@ -422,7 +438,7 @@ Scene parse_scene(toml::table table, const std::string& file) {
     if (!(p >= 1.0)) errors.fail("p", "numbers >= 1");
 
   if (s.domain.shape == "disc" || s.domain.shape == "polygon")
-    domain.fail("shape", "interval | box (discs and polygons need a boundary model: not implemented yet)",
+    domain.fail("shape", "interval | box (discs and polygons are not implemented yet)",
                 '"' + s.domain.shape + '"');
 
   // Unknown keys anywhere are errors.

@@ -38,6 +38,13 @@ Solver<dim>::Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::u
   gamma_.resize(n);
   w_old_.resize(n);
   rebuild_geometry();
+  // (75 i) with boundary data: the bounds are min/max of u⁰ and of b.
+  if (!one_sided_.b.empty()) {
+    const auto [blo, bhi] = std::minmax_element(one_sided_.b.begin(), one_sided_.b.end());
+    data_lo_ = std::min(data_lo_, *blo);
+    data_hi_ = std::max(data_hi_, *bhi);
+    update_directions(t_);  // the Lax–Friedrichs viscosity over the widened interval
+  }
 }
 
 template <int dim>
@@ -48,15 +55,17 @@ void Solver<dim>::rebuild_geometry() {
   terms_.l.assign(geometry_.list.l.begin(), geometry_.list.l.end());
   terms_.coef.resize(np);
   terms_.s.resize(np);
-  // (35) with χ^κ ≡ 1 (no boundary model in this scheme): coef = 2 |A_kl|.
+  // (35) with χ^κ ≡ 1 unless the boundary model cuts pairs off: coef = 2 χ_kl |A_kl|.
   for (std::size_t p = 0; p < np; ++p) terms_.coef[p] = 2.0 * geometry_.abs_a[p];
-  // Σ_l Γ_kl = Σ_l 2 w_l χ_kl |A_kl| of (54).
+  if (config_.boundary) config_.boundary->build(particles_, geometry_, terms_, one_sided_);
+  // (54): Σ_l Γ_kl = Σ_l 2 w_l χ_kl |A_kl|, plus θ_k (forces) or the ghost Γ_kl.
   std::fill(gamma_.begin(), gamma_.end(), 0.0);
   const auto& w = particles_.w;
   for (std::size_t p = 0; p < np; ++p) {
     gamma_[terms_.k[p]] += w[terms_.l[p]] * terms_.coef[p];
     gamma_[terms_.l[p]] += w[terms_.k[p]] * terms_.coef[p];
   }
+  for (std::size_t i = 0; i < one_sided_.size(); ++i) gamma_[one_sided_.k[i]] += one_sided_.coef[i];
   update_directions(t_);
 }
 
@@ -68,6 +77,10 @@ void Solver<dim>::update_directions(double t) {
     // (29): the flux of a pair is evaluated at its midpoint x_kl.
     terms_.s[p] = V(geometry_.mid[p], t).dot(geometry_.n[p]);
     s_max = std::max(s_max, std::abs(terms_.s[p]));
+  }
+  if (config_.boundary) {
+    config_.boundary->update(V, t, one_sided_);
+    for (double s : one_sided_.s) s_max = std::max(s_max, std::abs(s));
   }
   // Global Lax–Friedrichs: α = sup_n |V·n| sup_{[data]} |f'|.
   flux_->set_global_viscosity(s_max * flux_->max_abs_df(data_lo_, data_hi_));
@@ -100,11 +113,16 @@ StepReport Solver<dim>::step(double t_max) {
   const std::size_t n = particles_.size();
   auto& u = particles_.u;
   const auto& w = particles_.w;
-  if (config_.velocity->depends_on_t() && steps_ > 0) update_directions(t_);
+  if (steps_ > 0) {
+    if (config_.velocity->depends_on_t()) update_directions(t_);
+    else if (config_.boundary) config_.boundary->update(*config_.velocity, t_, one_sided_);  // b(x̄, t)
+  }
 
   std::fill(mass_rate_.begin(), mass_rate_.end(), 0.0);
   std::fill(c_max_.begin(), c_max_.end(), 0.0);
   flux_->pairs(terms_, w.data(), u.data(), mass_rate_.data(), c_max_.data());
+  const double boundary_rate =
+      one_sided_.size() ? flux_->one_sided(one_sided_, w.data(), u.data(), mass_rate_.data(), c_max_.data()) : 0.0;
 
   // The local CFL bound of (46)/(54).
   double bound = 0.0;
@@ -119,6 +137,7 @@ StepReport Solver<dim>::step(double t_max) {
   }
   report.cfl_number = report.tau * bound;
   const double tau = report.tau;
+  report.boundary_outflow = tau * boundary_rate;
 
   // (36 ii): ũ_k = u_k − τ (1/w_k) Σ_l w_k w_l 2χ|A| g + τ S(u_k^n, x_k^n, t^n).
   if (config_.source) {

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/boundary_model.hpp"
 #include "lib/box.hpp"
 #include "lib/flux_kernel.hpp"
 #include "lib/kernel.hpp"
@@ -44,6 +45,9 @@ struct SolverConfig {
   std::shared_ptr<const Source<dim>> source;          // S of (1); null: none
   // |u| above this (or a non-finite u) is a blow-up: the run stops and reports it.
   double blowup_bound = 1e6;
+  // The boundary model (forces (36) or ghosts (45)); null: none (periodic
+  // domains, or data that stays away from the boundary).
+  std::shared_ptr<BoundaryModel<dim>> boundary;
 };
 
 struct StepReport {
@@ -52,6 +56,9 @@ struct StepReport {
   double cfl_number = 0.0;
   // τ was cut short to land on t_max (the last step): not a CFL step.
   bool clipped = false;
+  // τ Σ_k w_k coef g(s, u_k, b): the mass the boundary terms removed this step
+  // (the discrete boundary flux), so that Σ w u^{n+1} = Σ w u^n − this + τ Σ w S.
+  double boundary_outflow = 0.0;
 };
 
 struct NeighbourStats {
@@ -82,6 +89,10 @@ class Solver {
 
   const ParticleSet<dim>& particles() const { return particles_; }
   const PairGeometry<dim>& pairs() const { return geometry_; }
+  const PairTerms& pair_terms() const { return terms_; }
+  const OneSidedTerms& boundary_terms() const { return one_sided_; }
+  // Σ_l Γ_kl + θ_k (with ghosts: Σ_{l∈K∪G} Γ_kl), the CFL sums of (54).
+  const std::vector<double>& cfl_sums() const { return gamma_; }
   const SolverConfig<dim>& config() const { return config_; }
   double time() const { return t_; }
   long steps() const { return steps_; }
@@ -102,7 +113,8 @@ class Solver {
   CellList<dim> cells_;
   PairGeometry<dim> geometry_;
   PairTerms terms_;
-  std::vector<double> gamma_;  // Σ_l Γ_kl
+  OneSidedTerms one_sided_;
+  std::vector<double> gamma_;  // Σ_l Γ_kl + θ_k
   std::vector<double> mass_rate_, c_max_, w_old_;
   double data_lo_ = 0.0, data_hi_ = 0.0;
   double t_ = 0.0;
