@@ -41,15 +41,17 @@ std::vector<CatalogueEntry> exact_catalogue() {
        {}},
       {"rotation",
        {2},
-       "u_t + div(a u) = 0, a = omega (−(y − c_y), x − c_x), F = 0 ([model] velocity "
-       "[0, 0]): u0 carried rigidly; [initial] slotted-disc, gaussian, affine or a plane "
-       "wave (sine, square, riemann)",
-       {{"omega", "2π", "angular velocity"}, {"center", "[0, 0]", "centre of rotation"}}},
+       "u_t + div(a u) = 0 with the scene's rotation a = omega (−(y − c_y), x − c_x): "
+       "[model] advection = \"rotation\" with velocity [0, 0], or velocity_field = "
+       "\"rotation\" with flux linear (omega, center read there; defaults 1, [0, 0]); "
+       "u0 carried rigidly; [initial] slotted-disc, gaussian, affine or a plane wave "
+       "(sine, square, riemann)",
+       {}},
       {"manufactured",
        {1, 2, 3},
        "u_ex = base + amplitude sin(2π(x_0 − speed t)) Π_{i>=1} cos(π x_i) for F = V(x) "
-       "f(u), V_i = v_i (1 + beta sin(π(x_i + x_{i+1 mod d}))) ([model] velocity_field "
-       "kind \"sine-modulated\" with v, beta; or the constant [model] velocity), a = 0, "
+       "f(u) with V the [model] velocity_field (sine: A sin(2π(x_0 − lo_0)/L_0) e_0; "
+       "rotation) or the constant [model] velocity; advection none; "
        "S(u, x, t) = R(x, t) + lambda (u_ex − u) with R the residual of u_ex "
        "(reference/manufactured.hpp: make_manufactured_source), b = u_ex",
        {{"base", "0.5", ""},

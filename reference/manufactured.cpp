@@ -12,8 +12,8 @@ constexpr double pi = std::numbers::pi;
 }
 
 template <int dim>
-Manufactured<dim>::Manufactured(ManufacturedParams p, ScalarFlux f)
-    : p_(std::move(p)), f_(std::move(f)) {}
+Manufactured<dim>::Manufactured(ManufacturedParams p, ScalarFlux f, VelocityModel<dim> v)
+    : p_(std::move(p)), f_(std::move(f)), v_(std::move(v)) {}
 
 template <int dim>
 double Manufactured<dim>::u(const Point<dim>& x, double t) const {
@@ -45,21 +45,12 @@ std::array<double, dim> Manufactured<dim>::grad_u(const Point<dim>& x, double t)
 
 template <int dim>
 std::array<double, dim> Manufactured<dim>::velocity(const Point<dim>& x) const {
-  std::array<double, dim> V;
-  for (int i = 0; i < dim; ++i)
-    V[i] = p_.v[i] * (1 + p_.beta * std::sin(pi * (x[i] + x[(i + 1) % dim])));
-  return V;
+  return v_.V(x);
 }
 
 template <int dim>
 double Manufactured<dim>::div_velocity(const Point<dim>& x) const {
-  double d = 0.0;
-  for (int i = 0; i < dim; ++i) {
-    // ∂_i sin(π(x_i + x_{i+1})) = π cos(...), twice that when i + 1 ≡ i (1D).
-    const double m = (i + 1) % dim == i ? 2.0 : 1.0;
-    d += p_.v[i] * p_.beta * m * pi * std::cos(pi * (x[i] + x[(i + 1) % dim]));
-  }
-  return d;
+  return v_.div(x);
 }
 
 template <int dim>
@@ -108,6 +99,50 @@ class ManufacturedField final : public Field<dim> {
   bool source_;
 };
 
+// The scene's flux velocity V(x) (see manufactured.hpp for the formulas).
+template <int dim>
+VelocityModel<dim> velocity_model(const Problem& problem) {
+  const Spec& vf = problem.velocity_field;
+  ParamReader q(vf.params);
+  VelocityModel<dim> m;
+  if (vf.kind.empty() || vf.kind == "none") {
+    const auto V = flux_velocity<dim>(problem);
+    m.V = [V](const Point<dim>&) { return V; };
+    m.div = [](const Point<dim>&) { return 0.0; };
+  } else if (vf.kind == "sine") {
+    const double A = q.number("amplitude");
+    double lo = 0.0, L = 1.0;
+    auto it = problem.domain.params.find("lo");
+    auto jt = problem.domain.params.find("hi");
+    if (it != problem.domain.params.end() && jt != problem.domain.params.end()) {
+      const auto* l = std::get_if<std::vector<double>>(&it->second);
+      const auto* h = std::get_if<std::vector<double>>(&jt->second);
+      if (l && h && !l->empty() && !h->empty()) lo = (*l)[0], L = (*h)[0] - lo;
+    }
+    const double k = 2 * pi / L;
+    m.V = [A, lo, k](const Point<dim>& x) {
+      std::array<double, dim> V{};
+      V[0] = A * std::sin(k * (x[0] - lo));
+      return V;
+    };
+    m.div = [A, lo, k](const Point<dim>& x) { return A * k * std::cos(k * (x[0] - lo)); };
+  } else if (vf.kind == "rotation" && dim == 2) {
+    const double w = q.number("omega", 1.0);
+    const auto c = q.point<dim>("center", Point<dim>{});
+    m.V = [w, c](const Point<dim>& x) {
+      std::array<double, dim> V{};
+      V[0] = -w * (x[1] - c[1]);
+      V[1] = w * (x[0] - c[0]);
+      return V;
+    };
+    m.div = [](const Point<dim>&) { return 0.0; };
+  } else {
+    throw ParameterError("velocity_field", "none, sine or rotation (2D) for exact kind manufactured");
+  }
+  q.finish();
+  return m;
+}
+
 template <int dim>
 std::shared_ptr<const Manufactured<dim>> build(const ParamReader& r, const Problem& problem) {
   if (!problem.advection.kind.empty() && problem.advection.kind != "none")
@@ -118,20 +153,10 @@ std::shared_ptr<const Manufactured<dim>> build(const ParamReader& r, const Probl
   p.speed = r.number("speed", p.speed);
   p.lambda = r.number("lambda", p.lambda);
   if (p.lambda < 0) throw ParameterError("lambda", "a number >= 0");
-  if (problem.velocity_field.kind.empty()) {
-    const auto V = flux_velocity<dim>(problem);
-    p.v.assign(V.begin(), V.end());
-    p.beta = 0.0;
-  } else if (problem.velocity_field.kind == "sine-modulated") {
-    ParamReader q(problem.velocity_field.params);
-    p.v = q.vector("v", dim, std::vector<double>(dim, 1.0));
-    p.beta = q.number("beta", 0.5);
-    q.finish();
-  } else {
-    throw ParameterError("velocity_field", "\"sine-modulated\" or none for exact kind manufactured");
-  }
-  return std::make_shared<Manufactured<dim>>(p, make_flux(problem.flux));
+  return std::make_shared<Manufactured<dim>>(p, make_flux(problem.flux),
+                                             velocity_model<dim>(problem));
 }
+
 
 }  // namespace
 

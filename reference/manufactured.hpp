@@ -1,7 +1,11 @@
 // A manufactured solution for (1) with a space-dependent flux and a source:
 //
 //   u_ex(x, t) = base + amplitude sin(2π(x_0 − c t)) Π_{i≥1} cos(π x_i),
-//   F(u, x, t) = V(x) f(u),  V_i(x) = v_i (1 + β sin(π (x_i + x_{i+1 mod d}))),
+//   F(u, x, t) = V(x) f(u), V the scene's flux velocity: [model] velocity
+//     (constant), or velocity_field "sine" (V = A sin(2π(x_0 − lo_0)/L_0) e_0,
+//     lo/L from the domain's first axis, default 0/1) or "rotation"
+//     (V = ω(−(y − c_y), x − c_x), ω default 1, c default 0) — the same
+//     formulas as the scene's fields, re-implemented here,
 //   a = 0,
 //   S(u, x, t) = R(x, t) + λ (u_ex(x, t) − u),
 //   R = ∂_t u_ex + (div V) f(u_ex) + f'(u_ex) V·∇u_ex          (the residual),
@@ -13,6 +17,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <memory>
 
 #include "reference/catalogue.hpp"
@@ -22,14 +27,19 @@ namespace sphconv::reference {
 
 struct ManufacturedParams {
   double base = 0.5, amplitude = 0.25, speed = 1.0, lambda = 0.0;
-  double beta = 0.5;          // modulation of V
-  std::vector<double> v;      // v_i (dim numbers)
+};
+
+// V(x) of F = V(x) f(u) and its divergence.
+template <int dim>
+struct VelocityModel {
+  std::function<std::array<double, dim>(const Point<dim>&)> V;
+  std::function<double(const Point<dim>&)> div;
 };
 
 template <int dim>
 class Manufactured {
  public:
-  Manufactured(ManufacturedParams p, ScalarFlux f);
+  Manufactured(ManufacturedParams p, ScalarFlux f, VelocityModel<dim> v);
   double u(const Point<dim>& x, double t) const;
   std::array<double, dim> grad_u(const Point<dim>& x, double t) const;
   double du_dt(const Point<dim>& x, double t) const;
@@ -48,13 +58,13 @@ class Manufactured {
  private:
   ManufacturedParams p_;
   ScalarFlux f_;
+  VelocityModel<dim> v_;
 };
 
 // The manufactured problem named by an [exact] kind = "manufactured" table
-// and the scene's problem: flux from problem.flux; v from the
-// velocity_field {kind "sine-modulated", v, beta} if given, else from
-// problem.velocity with β = 0 (constant V); exact params base, amplitude,
-// speed, lambda.  Throws ParameterError on bad keys.
+// and the scene's problem: flux from problem.flux, V from
+// problem.velocity_field or problem.velocity (above); exact params base,
+// amplitude, speed, lambda.  Throws ParameterError on bad keys.
 template <int dim>
 std::shared_ptr<const Manufactured<dim>> make_manufactured(const Spec& exact,
                                                            const Problem& problem);

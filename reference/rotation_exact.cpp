@@ -1,11 +1,13 @@
 // Exact kind "rotation" (2D): u_t + div(a u) = 0 with the rigid rotation
 // a = ω (−(y − c_y), x − c_x) (div a = 0, a·n = 0 on any disc centred at c)
-// carries the data rigidly: u(x, t) = u0(R(−ωt)(x − c) + c).  Valid for
-// F ≡ 0 (the scene's flux velocity zero).  Discontinuous data keep exact
+// carries the data rigidly: u(x, t) = u0(R(−ωt)(x − c) + c).  The rotation
+// is the scene's: [model] advection = "rotation" with F ≡ 0 (velocity
+// [0, 0]), or velocity_field = "rotation" with flux "linear" (F = V u,
+// div V = 0: the same equation); ω (default 1) and c (default 0) are read
+// from that table.  Discontinuous data keep exact
 // breaks: slotted discs and plane waves are rotated as such; smooth data
 // (gaussian, affine, constant) are rotated pointwise.
 #include <cmath>
-#include <numbers>
 
 #include "reference/exact_kinds.hpp"
 #include "reference/initial.hpp"
@@ -107,10 +109,25 @@ std::unique_ptr<Field<dim>> make_rotation_exact(const ParamReader& r,
   if constexpr (dim != 2) {
     throw ParameterError("kind", "rotation is 2D only");
   } else {
-    for (double v : problem.velocity)
-      if (v != 0.0) throw ParameterError("velocity", "[0, 0] (F = 0) for exact kind rotation");
-    const double omega = r.number("omega", 2 * std::numbers::pi);
-    const auto c = r.point<2>("center", {0.0, 0.0});
+    (void)r;
+    const Spec* rot = nullptr;
+    if (problem.advection.kind == "rotation") {
+      for (double v : problem.velocity)
+        if (v != 0.0) throw ParameterError("velocity", "[0, 0] (F = 0) with advection rotation");
+      if (!problem.velocity_field.kind.empty() && problem.velocity_field.kind != "none")
+        throw ParameterError("velocity_field", "none with advection rotation");
+      rot = &problem.advection;
+    } else if (problem.velocity_field.kind == "rotation") {
+      if (problem.flux.kind != "linear")
+        throw ParameterError("flux", "\"linear\" with velocity_field rotation");
+      rot = &problem.velocity_field;
+    } else {
+      throw ParameterError("advection", "\"rotation\" (or velocity_field rotation) for exact kind rotation");
+    }
+    ParamReader q(rot->params);
+    const double omega = q.number("omega", 1.0);
+    const auto c = q.point<2>("center", {0.0, 0.0});
+    q.finish();
     if (problem.initial.kind == "slotted-disc") {
       auto u0 = make_initial<2>(problem.initial);
       return std::make_unique<RotatingDisc>(dynamic_cast<const SlottedDisc&>(*u0), omega, c);

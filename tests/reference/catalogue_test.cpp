@@ -57,6 +57,7 @@ Problem problem_for(const std::string& kind) {
   if (kind == "burgers-linear-profile") p.initial = {"affine", {}};
   if (kind == "rotation") {
     p.velocity = {0.0, 0.0};
+    p.advection = {"rotation", {}};
     p.initial = {"slotted-disc", {}};
   }
   return p;

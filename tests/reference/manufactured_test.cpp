@@ -43,11 +43,16 @@ TEST(Manufactured, SourceEqualsFiniteDifferenceResidual) {
   for (const Spec& f : {Spec{"burgers", {}}, Spec{"buckley-leverett", {{"a", 0.5}}}}) {
     Problem p;
     p.flux = f;
-    p.velocity_field = {"sine-modulated", {{"v", std::vector<double>{1.0}}, {"beta", 0.5}}};
+    p.domain = {"interval", {{"lo", std::vector<double>{-0.5}}, {"hi", std::vector<double>{1.5}}}};
+    p.velocity_field = {"sine", {{"amplitude", 0.8}}};  // V = 0.8 sin(2π(x + 0.5)/2) e_0
     check_residual<1>(p, {"manufactured", {}});
-    p.velocity_field = {"sine-modulated", {{"v", std::vector<double>{1.0, 0.5}}}};
+    p.domain = {"box", {{"lo", std::vector<double>{-0.5, 0}}, {"hi", std::vector<double>{1.5, 1}}}};
     check_residual<2>(p, {"manufactured", {{"lambda", 2.0}}});
-    p.velocity_field = {"sine-modulated", {{"v", std::vector<double>{1.0, 0.5, -0.3}}}};
+    p.velocity_field = {"rotation", {{"omega", 1.5}, {"center", std::vector<double>{0.2, 0.1}}}};
+    check_residual<2>(p, {"manufactured", {}});
+    p.velocity_field = {};
+    p.velocity = {1.0, 0.5, -0.3};
+    p.domain = {};
     check_residual<3>(p, {"manufactured", {{"amplitude", 0.1}}});
   }
 }

@@ -41,6 +41,7 @@ TEST(Polar, RotatedSlottedDiscOverRings) {
   Problem p;
   p.flux = {"linear", {}};
   p.velocity = {0.0, 0.0};
+  p.advection = {"rotation", {{"omega", 2 * pi}}};
   p.initial = {"slotted-disc", {}};
   auto u = make_exact<2>({"rotation", {}}, p);
   const double R = 0.3, w = 0.1, d = 0.5, h = w / 2;

@@ -18,6 +18,7 @@ Problem disc_problem(Spec initial) {
   Problem p;
   p.flux = {"linear", {}};
   p.velocity = {0.0, 0.0};
+  p.advection = {"rotation", {{"omega", 2 * pi}}};  // one turn per unit time
   p.initial = std::move(initial);
   p.domain = {"disc", {{"center", std::vector<double>{0, 0}}, {"radius", 1.0}}};
   return p;
@@ -63,6 +64,30 @@ TEST(Rotation, PlaneWaveRotates) {
   const auto b = u->breaks({0.0, 0.0}, 1, -1.0, 1.0, 0.25);
   ASSERT_EQ(b.size(), 1u);
   EXPECT_NEAR(b[0], 0.2, 1e-15);
+}
+
+}  // namespace
+}  // namespace sphconv::reference
+
+namespace sphconv::reference {
+namespace {
+
+TEST(Rotation, VelocityFieldFormAndItsChecks) {
+  Problem p;
+  p.flux = {"linear", {}};
+  p.velocity_field = {"rotation", {{"center", std::vector<double>{0.1, 0.0}}}};  // ω = 1
+  p.initial = {"gaussian", {{"center", std::vector<double>{0.6, 0.0}}, {"width", 0.2}}};
+  auto u = make_exact<2>({"rotation", {}}, p);
+  // After t = π/2 the centre (0.6, 0) has turned about (0.1, 0) to (0.1, 0.5).
+  EXPECT_NEAR((*u)({0.1, 0.5}, std::numbers::pi / 2), 1.0, 1e-14);
+  p.flux = {"burgers", {}};
+  EXPECT_THROW(make_exact<2>({"rotation", {}}, p), ParameterError);
+  Problem q;
+  q.flux = {"linear", {}};
+  q.advection = {"rotation", {}};
+  q.initial = p.initial;  // velocity left empty = all ones: F ≠ 0
+  q.velocity = {1.0, 1.0};
+  EXPECT_THROW(make_exact<2>({"rotation", {}}, q), ParameterError);
 }
 
 }  // namespace
