@@ -140,3 +140,43 @@ TEST(LaxOleinik, SquareWaveShockMeetsFan) {
 
 }  // namespace
 }  // namespace sphconv::reference
+
+namespace sphconv::reference {
+namespace {
+
+// The plane-wave reduction and the reflection used for c = w·V < 0, each
+// checked against a 1D problem built independently.
+TEST(LaxOleinik, PlaneWaveAndReflection) {
+  Problem one = sine_problem();
+  one.velocity = {2.0};  // w·V of the 2D problem below
+  auto u1 = make_exact<1>({"lax-oleinik", {}}, one);
+  Problem two = one;
+  two.velocity = {1.0, 1.0};
+  two.initial = {"sine", {{"offset", 0.5}, {"period", std::vector<double>{2.0, 2.0}},
+                          {"wavenumber", std::vector<double>{1.0, 1.0}}}};
+  two.domain = {"box", {{"lo", std::vector<double>{-1, -1}}, {"hi", std::vector<double>{1, 1}}}};
+  auto u2 = make_exact<2>({"lax-oleinik", {}}, two);
+  // ξ = (x + y)/2 carries period 1 in the 2D data; in 1D ξ = x/2.  So u2 at
+  // (x, y) equals u1 at x + y.
+  const double t = 0.75 / pi;  // after breaking for speed 2
+  for (auto [x, y] : {std::pair{0.1, 0.2}, {-0.4, 0.9}, {0.7, -0.3}})
+    EXPECT_NEAR((*u2)({x, y}, t), (*u1)({x + y}, t), 1e-13);
+  // Reflection: V = −1 with u0 = ½ + sin(πx) equals V = +1 with
+  // u0 = ½ − sin(πx), mirrored.
+  Problem neg = sine_problem();
+  neg.velocity = {-1.0};
+  Problem mir = sine_problem();
+  mir.initial = {"sine", {{"offset", 0.5}, {"period", 2.0}, {"amplitude", -1.0}}};
+  auto un = make_exact<1>({"lax-oleinik", {}}, neg);
+  auto um = make_exact<1>({"lax-oleinik", {}}, mir);
+  for (double x : {-0.9, -0.3, 0.2, 0.8})
+    EXPECT_NEAR((*un)({x}, 1.5 / pi), (*um)({-x}, 1.5 / pi), 1e-13) << x;
+  const auto bn = un->breaks({0.0}, 0, -1.0, 1.0, 1.5 / pi);
+  const auto bm = um->breaks({0.0}, 0, -1.0, 1.0, 1.5 / pi);
+  ASSERT_EQ(bn.size(), 1u);
+  ASSERT_EQ(bm.size(), 1u);
+  EXPECT_NEAR(bn[0], -bm[0], 1e-13);
+}
+
+}  // namespace
+}  // namespace sphconv::reference
