@@ -26,13 +26,25 @@ class FieldProfile final : public Profile {
   std::shared_ptr<const Field<1>> u_;
 };
 
-// Bounds of the data by sampling (exact for the piecewise-constant and sine
-// data, whose extremes the samples hit or are given in closed form).
+// Bounds of data without closed-form ones, by sampling.  Piecewise-constant
+// data are hit exactly; a smooth extremum between samples is underestimated
+// by about |u''| h²/2, so the range is widened by 5% (a wider range only
+// widens the search for feet, which costs time, not accuracy).
 std::pair<double, double> bounds(const Profile& p, double lo, double hi) {
   double a = INFINITY, b = -INFINITY;
   for (int i = 0; i <= 20000; ++i) {
     const double v = p.value(lo + (hi - lo) * i / 20000, 0.0);
     a = std::min(a, v), b = std::max(b, v);
+  }
+  bool constant_pieces = true;
+  for (int i = 0; i < 200 && constant_pieces; ++i) {
+    const double x = lo + (hi - lo) * (i + 0.5) / 200, dx = 1e-3 * (hi - lo) / 200;
+    if (p.breaks(x - dx, x + dx, 0.0).empty() && p.value(x - dx, 0.0) != p.value(x + dx, 0.0))
+      constant_pieces = false;
+  }
+  if (!constant_pieces) {
+    const double pad = 0.05 * (b - a);
+    a -= pad, b += pad;
   }
   return {a, b};
 }

@@ -180,3 +180,30 @@ TEST(LaxOleinik, PlaneWaveAndReflection) {
 
 }  // namespace
 }  // namespace sphconv::reference
+
+namespace sphconv::reference {
+namespace {
+
+// A narrow Gaussian on the line (data without closed-form bounds): before
+// breaking (t < t_b = 1/max(−u0') = w √(e/2) / A) it equals characteristics,
+// solved here by bisection on u = u0(x − u t) (monotone in u for t < t_b).
+TEST(LaxOleinik, NarrowGaussianOnTheLine) {
+  const double A = 1.0, w = 0.05, tb = w * std::sqrt(std::exp(1.0) / 2) / A;
+  Problem p;
+  p.flux = {"burgers", {}};
+  p.velocity = {1.0};
+  p.initial = {"gaussian", {{"width", w}, {"amplitude", A}}};
+  auto u = make_exact<1>({"lax-oleinik", {}}, p);
+  const double t = 0.8 * tb;
+  for (double x : {-0.05, 0.0, 0.02, 0.04, 0.06, 0.1}) {
+    double lo = 0.0, hi = 1.0;  // g(u) = u − u0(x − ut) increases in u
+    for (int k = 0; k < 200; ++k) {
+      const double m = 0.5 * (lo + hi), y = x - m * t;
+      (m - A * std::exp(-y * y / (w * w)) > 0 ? hi : lo) = m;
+    }
+    EXPECT_NEAR((*u)({x}, t), 0.5 * (lo + hi), 1e-13) << x;
+  }
+}
+
+}  // namespace
+}  // namespace sphconv::reference
