@@ -1,5 +1,7 @@
-// Exact kind "boundary-riemann" (1D): constant interior data u0 on [lo, hi]
-// with BLN data b_left at lo and/or b_right at hi.  Near each end the
+// Exact kind "boundary-riemann": constant interior data u0 on [lo, hi] with
+// BLN data b_left at lo and/or b_right at hi.  In 2D/3D on a box with
+// V = (v, 0, ...) it is the same solution in x_0: the other walls carry no
+// flux (F·n = 0), so BLN is vacuous there and nothing varies across them.  Near each end the
 // solution is the restriction of the boundary Riemann problem (bln.hpp) to
 // the domain; it is exact until waves from the two ends meet, and evaluating
 // it later is an error (std::domain_error), not a silently wrong value.
@@ -69,27 +71,48 @@ class BoundaryRiemannField final : public Field<1> {
   double reach_left_ = 0.0, reach_right_ = 0.0, t_meet_ = INFINITY;
 };
 
+// A 1D field read along x_0 (constant across the other axes).
+template <int dim>
+class AlongAxis0 final : public Field<dim> {
+ public:
+  explicit AlongAxis0(std::shared_ptr<const Field<1>> u) : u_(std::move(u)) {}
+  double operator()(const Point<dim>& x, double t) const override { return (*u_)({x[0]}, t); }
+  std::vector<double> breaks(const Point<dim>& x0, int axis, double a, double b,
+                             double t) const override {
+    if (axis != 0) return {};
+    return u_->breaks({x0[0]}, 0, a, b, t);
+  }
+
+ private:
+  std::shared_ptr<const Field<1>> u_;
+};
+
 }  // namespace
 
 template <int dim>
 std::unique_ptr<Field<dim>> make_boundary_riemann_exact(const ParamReader& r,
                                                         const Problem& problem) {
-  if constexpr (dim != 1) {
-    throw ParameterError("kind", "boundary-riemann is 1D only");
+  if (problem.initial.kind != "constant")
+    throw ParameterError("kind", "[initial] kind = \"constant\" for boundary-riemann");
+  ParamReader ir(problem.initial.params);
+  const double u0 = ir.number("value");
+  ir.finish();
+  const auto d = read_domain(problem.domain, dim);
+  if (d.shape != "interval" && d.shape != "box") throw ParameterError("shape", "an interval or a box");
+  const auto V = flux_velocity<dim>(problem);
+  for (int i = 1; i < dim; ++i)
+    if (V[i] != 0.0)
+      throw ParameterError("velocity", "[v, 0, ...] for boundary-riemann in 2D/3D (data on the x_0 faces only)");
+  const auto f = scaled(make_flux(problem.flux), V[0]);
+  std::optional<RiemannSolution> left, right;
+  if (r.has("b_left")) left = boundary_riemann(f, r.number("b_left"), u0, Side::left);
+  if (r.has("b_right")) right = boundary_riemann(f, r.number("b_right"), u0, Side::right);
+  if (!left && !right) throw ParameterError("b_left", "b_left and/or b_right");
+  auto one = std::make_shared<BoundaryRiemannField>(d.lo[0], d.hi[0], u0, left, right);
+  if constexpr (dim == 1) {
+    return std::make_unique<BoundaryRiemannField>(*one);
   } else {
-    if (problem.initial.kind != "constant")
-      throw ParameterError("kind", "[initial] kind = \"constant\" for boundary-riemann");
-    ParamReader ir(problem.initial.params);
-    const double u0 = ir.number("value");
-    ir.finish();
-    const auto d = read_domain(problem.domain, 1);
-    if (d.shape != "interval") throw ParameterError("shape", "an interval");
-    const auto f = scaled(make_flux(problem.flux), flux_velocity<1>(problem)[0]);
-    std::optional<RiemannSolution> left, right;
-    if (r.has("b_left")) left = boundary_riemann(f, r.number("b_left"), u0, Side::left);
-    if (r.has("b_right")) right = boundary_riemann(f, r.number("b_right"), u0, Side::right);
-    if (!left && !right) throw ParameterError("b_left", "b_left and/or b_right");
-    return std::make_unique<BoundaryRiemannField>(d.lo[0], d.hi[0], u0, left, right);
+    return std::make_unique<AlongAxis0<dim>>(one);
   }
 }
 

@@ -26,11 +26,13 @@ std::vector<CatalogueEntry> exact_catalogue() {
        "with flux (w·V) f",
        {}},
       {"boundary-riemann",
-       {1},
+       {1, 2, 3},
        "[initial] constant u0 on the [domain] interval with BLN data b_left at lo and/or "
        "b_right at hi: near each end the restriction of the boundary Riemann problem "
        "(Dubois–LeFloch); exact until waves from the two ends meet (evaluating later "
-       "throws). Buckley–Leverett injection: flux buckley-leverett, u0 = 0, b_left = 1",
+       "throws). On a box (2D/3D) the same in x_0, for velocity [v, 0, ...] (data on the "
+       "x_0 faces; the other walls carry no flux). Buckley–Leverett injection: flux "
+       "buckley-leverett, u0 = 0, b_left = 1",
        {{"b_left", "none", "BLN datum at lo (at least one of b_left, b_right)"},
         {"b_right", "none", "BLN datum at hi"}}},
       {"burgers-linear-profile",

@@ -116,3 +116,21 @@ TEST(BurgersLinearProfile, ClosedFormAndResidual) {
 
 }  // namespace
 }  // namespace sphconv::reference
+
+namespace sphconv::reference {
+namespace {
+
+TEST(BoundaryRiemann, BoxIn2DIsTheSameSolutionInX0) {
+  Problem p = interval_problem({"burgers", {}}, 0.0);
+  auto u1 = make_exact<1>({"boundary-riemann", {{"b_left", 1.0}}}, p);
+  p.domain = {"box", {{"lo", std::vector<double>{0.0, 0.0}}, {"hi", std::vector<double>{1.0, 2.0}}}};
+  p.velocity = {1.0, 0.0};
+  auto u2 = make_exact<2>({"boundary-riemann", {{"b_left", 1.0}}}, p);
+  for (double x : {0.1, 0.19, 0.21, 0.7})
+    EXPECT_EQ((*u2)({x, 1.3}, 0.4), (*u1)({x}, 0.4));
+  p.velocity = {1.0, 1.0};  // the y walls would carry flux: not this solution
+  EXPECT_THROW(make_exact<2>({"boundary-riemann", {{"b_left", 1.0}}}, p), ParameterError);
+}
+
+}  // namespace
+}  // namespace sphconv::reference

@@ -46,14 +46,19 @@ namespace sphconv::reference {
 namespace {
 
 // A problem each documented exact kind accepts (the kinds' docs say which).
-Problem problem_for(const std::string& kind) {
+Problem problem_for(const std::string& kind, int dim = 1) {
   Problem p;
-  p.domain = {"interval", {{"lo", std::vector<double>{0.0}}, {"hi", std::vector<double>{1.0}}}};
+  const std::vector<double> lo(dim, 0.0), hi(dim, 1.0);
+  p.domain = {dim == 1 ? "interval" : "box", {{"lo", lo}, {"hi", hi}}};
   p.flux = {"burgers", {}};
   p.initial = {"sine", {}};
   if (kind == "linear-advection") p.flux = {"linear", {}};
   if (kind == "riemann") p.initial = {"riemann", {{"u_left", 1.0}, {"u_right", 0.0}}};
-  if (kind == "boundary-riemann") p.initial = {"constant", {{"value", 0.0}}};
+  if (kind == "boundary-riemann") {
+    p.initial = {"constant", {{"value", 0.0}}};
+    p.velocity.assign(dim, 0.0);
+    p.velocity[0] = 1.0;
+  }
   if (kind == "burgers-linear-profile") p.initial = {"affine", {}};
   if (kind == "rotation") {
     p.velocity = {0.0, 0.0};
@@ -65,18 +70,13 @@ Problem problem_for(const std::string& kind) {
 
 TEST(Catalogue, EveryDocumentedExactKindBuilds) {
   for (const auto& e : exact_catalogue()) {
-    const Problem p = problem_for(e.name);
     Params params;
     if (e.name == "boundary-riemann") params = {{"b_left", 1.0}};
     for (int dim : e.dimensions) {
+      const Problem p = problem_for(e.name, dim);
       if (dim == 1) { EXPECT_NO_THROW(make_exact<1>({e.name, params}, p)) << e.name; }
-      if (dim == 2 && e.name != "linear-advection" && e.name != "rotation") {
-        Problem q = p;
-        q.initial = e.name == "riemann" ? Spec{"riemann", {{"u_left", 1.0}, {"u_right", 0.0}}}
-                                        : Spec{"sine", {}};
-        EXPECT_NO_THROW(make_exact<2>({e.name, params}, q)) << e.name;
-      }
-      if (dim == 2 && e.name == "rotation") { EXPECT_NO_THROW(make_exact<2>({e.name, params}, p)); }
+      if (dim == 2) { EXPECT_NO_THROW(make_exact<2>({e.name, params}, p)) << e.name; }
+      if (dim == 3) { EXPECT_NO_THROW(make_exact<3>({e.name, params}, p)) << e.name; }
     }
   }
 }
