@@ -60,6 +60,17 @@ std::shared_ptr<const PlaneWave<dim>> square(const ParamReader& r) {
       std::make_shared<PeriodicProfile>(base, s, L), n, 0.0);
 }
 
+template <int dim>
+std::shared_ptr<const PlaneWave<dim>> piecewise(const ParamReader& r) {
+  const auto x = r.vector("points");
+  const auto v = r.vector("values");
+  if (v.size() != x.size() + 1) throw ParameterError("values", "one more entry than points");
+  for (std::size_t i = 1; i < x.size(); ++i)
+    if (!(x[i] > x[i - 1])) throw ParameterError("points", "increasing numbers");
+  const Point<dim> n = dim == 1 ? unit0<dim>() : r.direction<dim>("normal");
+  return std::make_shared<PlaneWave<dim>>(std::make_shared<PiecewiseConstantProfile>(x, v), n, 0.0);
+}
+
 }  // namespace
 
 template <int dim>
@@ -72,6 +83,8 @@ std::shared_ptr<const PlaneWave<dim>> make_plane_initial(const Spec& initial) {
     out = riemann<dim>(r);
   else if (initial.kind == "square")
     out = square<dim>(r);
+  else if (initial.kind == "piecewise-constant")
+    out = piecewise<dim>(r);
   else if (initial.kind == "constant")
     out = std::make_shared<PlaneWave<dim>>(
         std::make_shared<StepProfile>(r.number("value"), r.number("value")),
@@ -147,6 +160,13 @@ std::vector<CatalogueEntry> initial_catalogue() {
         {"end", "0.75", "start < end <= start + period"},
         {"period", "1", "> 0"},
         {"direction", "[1, 0, ...]", "2D/3D only; normalised"}}},
+      {"piecewise-constant",
+       {1, 2, 3},
+       "u0 = values[i] between points[i−1] and points[i] along normal (values has one "
+       "entry more than points)",
+       {{"points", "", "increasing positions of the jumps"},
+        {"values", "", "the states, left to right"},
+        {"normal", "[1, 0, ...]", "2D/3D only; normalised"}}},
       {"gaussian",
        {1, 2, 3},
        "u0 = base + amplitude exp(−|x − center|² / width²)",

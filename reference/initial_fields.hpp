@@ -55,6 +55,23 @@ class IndicatorProfile final : public Profile {
   double s_, e_, lo_, hi_;
 };
 
+// values[i] on (points[i−1], points[i]) (points sorted; values has one more
+// entry), the value to the right at a point.
+class PiecewiseConstantProfile final : public Profile {
+ public:
+  PiecewiseConstantProfile(std::vector<double> points, std::vector<double> values)
+      : x_(std::move(points)), v_(std::move(values)) {}
+  double value(double xi, double) const override {
+    return v_[std::upper_bound(x_.begin(), x_.end(), xi) - x_.begin()];
+  }
+  std::vector<double> breaks(double a, double b, double) const override {
+    return clip_sorted(x_, a, b);
+  }
+
+ private:
+  std::vector<double> x_, v_;
+};
+
 template <int dim>
 class ConstantField final : public Field<dim> {
  public:

@@ -31,6 +31,8 @@ TEST(Catalogue, EveryDocumentedInitialKindBuildsWithDefaults) {
     for (const auto& d : e.parameters)
       if (d.default_value.empty()) p[d.name] = 0.5;
     if (e.name == "riemann") p = {{"u_left", 1.0}, {"u_right", 0.0}};
+    if (e.name == "piecewise-constant")
+      p = {{"points", std::vector<double>{0.0}}, {"values", std::vector<double>{1.0, 0.0}}};
     for (int dim : e.dimensions) {
       if (dim == 1) { EXPECT_NO_THROW(make_initial<1>({e.name, p})) << e.name; }
       if (dim == 2) { EXPECT_NO_THROW(make_initial<2>({e.name, p})) << e.name; }

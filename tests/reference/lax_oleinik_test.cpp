@@ -207,3 +207,32 @@ TEST(LaxOleinik, NarrowGaussianOnTheLine) {
 
 }  // namespace
 }  // namespace sphconv::reference
+
+namespace sphconv::reference {
+namespace {
+
+// Two Burgers shocks merging: 2 | 1 | 0 with jumps at 0 and 1/2.  Speeds 3/2
+// and 1/2 meet at t = 1/2, x = 3/4; the merged shock 2 | 0 moves at speed 1.
+TEST(LaxOleinik, ShocksMerge) {
+  Problem p;
+  p.flux = {"burgers", {}};
+  p.velocity = {1.0};
+  p.initial = {"piecewise-constant", {{"points", std::vector<double>{0.0, 0.5}},
+                                      {"values", std::vector<double>{2.0, 1.0, 0.0}}}};
+  auto u = make_exact<1>({"lax-oleinik", {}}, p);
+  const auto b0 = u->breaks({0.0}, 0, -1.0, 3.0, 0.25);
+  ASSERT_EQ(b0.size(), 2u);
+  EXPECT_NEAR(b0[0], 0.375, 1e-13);
+  EXPECT_NEAR(b0[1], 0.625, 1e-13);
+  const auto b1 = u->breaks({0.0}, 0, -1.0, 3.0, 1.0);
+  ASSERT_EQ(b1.size(), 1u);
+  EXPECT_NEAR(b1[0], 1.25, 1e-13);
+  EXPECT_EQ((*u)({1.2}, 1.0), 2.0);
+  EXPECT_EQ((*u)({1.3}, 1.0), 0.0);
+  // Conservation on [−1, 3]: the initial mass 2·1 + 1·½ plus the inflow
+  // f(2)·t = 2 at x = −1 (no wave reaches either end by t = 1).
+  EXPECT_NEAR(cell_integral<1>(*u, {{-1.0}, {3.0}}, 1.0), 2.5 + 2.0, 1e-13);
+}
+
+}  // namespace
+}  // namespace sphconv::reference
