@@ -1,4 +1,4 @@
-// Exact kind "lax-oleinik": the [initial] data (sine, square, riemann,
+// Exact kind "lax-oleinik": the [initial] data (sine, square, riemann, piecewise-constant,
 // constant; in 1D also gaussian) evolved by Lax–Oleinik (lax_oleinik.hpp) for
 // a flux convex on the data's range, as a plane wave along the data's
 // direction in 2D/3D with flux (w·V) f.
@@ -64,7 +64,7 @@ std::unique_ptr<Field<dim>> make_lax_oleinik_exact(const ParamReader&,
     u0 = std::make_shared<FieldProfile>(make_initial<1>(problem.initial));
     w[0] = 1.0;
   } else {
-    throw ParameterError("kind", "plane-wave [initial] data (sine, square, riemann, constant) "
+    throw ParameterError("kind", "plane-wave [initial] data (sine, square, riemann, piecewise-constant, constant) "
                                  "for lax-oleinik in 2D/3D");
   }
   double period = 0.0, p0 = 0.0, umin, umax;
