@@ -248,12 +248,12 @@ Study parse_study(toml::table table, const std::string& file) {
   table.erase("sweep");
   s.scene_table = table;
   static const std::set<std::string> keys{"regime", "h",     "values", "eps0",         "h0",   "alpha",
-                                          "kappa_ratio", "tau0", "gamma", "quick_points", "title"};
+                                          "kappa_ratio", "tau0", "gamma", "quick_points", "norm", "title"};
   for (const auto& [k, v] : t)
     if (!keys.count(std::string(k.str())))
       throw SceneError(file + ":" + std::to_string(v.source().begin.line) + ": [sweep] " + std::string(k.str()) +
                        ": unknown key (this section takes: regime h values eps0 h0 alpha kappa_ratio tau0 gamma "
-                       "quick_points title)");
+                       "quick_points norm title)");
   s.regime = t["regime"].value_or(std::string());
   if (!s.along_h() && !is_one_parameter(s.regime))
     sweep_fail(file, t.get("regime"), "regime",
@@ -307,6 +307,9 @@ Study parse_study(toml::table table, const std::string& file) {
   const double q = sweep_number(t, file, "quick_points", 3.0, "an integer >= 1");
   if (!(q >= 1.0) || q != std::floor(q)) sweep_fail(file, t.get("quick_points"), "quick_points", "an integer >= 1");
   s.quick_points = static_cast<int>(q);
+  s.norm = t["norm"].value_or(std::string("L1"));
+  if (s.norm != "L1" && s.norm != "L2" && s.norm != "L1_loc")
+    sweep_fail(file, t.get("norm"), "norm", "\"L1\", \"L2\" or \"L1_loc\" (the headline norm of the tables)");
   s.title = t["title"].value_or(std::string());
   // Every point must be a valid scene: check them all before anything runs.
   sweep_points(s);
@@ -438,9 +441,15 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
         o.stable = false;
         o.unstable_step = e.step;
         o.reason = e.what();
+      } catch (const SceneError&) {
+        throw;
+      } catch (const std::exception& e) {
+        o.stable = false;
+        o.failed = true;
+        o.reason = e.what();
       }
       std::lock_guard lock(io);
-      if (!stem.empty()) {
+      if (!stem.empty() && !o.failed) {
         std::ostringstream text;
         text << point_record(pt, o) << "\n";
         write_text(stem.string() + ".toml", text.str());

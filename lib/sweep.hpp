@@ -39,6 +39,7 @@ struct Study {
   double eps0 = 0.0, h0 = 0.0, alpha = 0.0, kappa_ratio = 0.0;
   std::optional<TauSchedule> schedule;
   int quick_points = 3;  // how many leading (coarsest) points --quick runs
+  std::string norm = "L1";  // the headline norm of table.md's rate columns, table.tex and the plots: L1 | L2 | L1_loc
   std::string title;
 
   bool along_h() const { return regime == "theory" || regime == "fixed-neighbours"; }
@@ -70,6 +71,7 @@ struct PointOutcome {
   bool stable = true;
   long unstable_step = -1;  // for an unstable point: the step where it blew up
   std::string reason;       // and why
+  bool failed = false;      // the run threw something else than BlowUp (reason says what); not stored, so a rerun retries it
   bool reused = false;      // read back from a finished record instead of run
   std::optional<RunResult> result;
   // The value of a rate axis ("h", "eps", "kappa_ratio", "cfl").

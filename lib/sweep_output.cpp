@@ -106,9 +106,10 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
   if (!s.title.empty()) m << "### " << s.title << "\n\n";
   m << regime_line(s) << "\n\n";
   const auto axes = s.rate_axes();
-  m << "| h | ε | κ' | cfl | τ | h/ε² | ε/√τ | κ'/ε | N | neighbours | steps | wall s | CPU s | L¹ |";
-  for (const auto& a : axes) m << " rate(" << axis_symbol(a) << ") |";
-  m << " L² | L¹_loc |\n|";
+  const std::string headline = s.norm == "L1" ? "L¹" : s.norm == "L2" ? "L²" : "L¹_loc";
+  m << "| h | ε | κ' | cfl | τ | h/ε² | ε/√τ | κ'/ε | N | neighbours | steps | wall s | CPU s | L¹ | L² | L¹_loc |";
+  for (const auto& a : axes) m << " rate " << headline << "(" << axis_symbol(a) << ") |";
+  m << "\n|";
   for (std::size_t c = 0; c < 16 + axes.size(); ++c) m << "---|";
   m << "\n";
   for (std::size_t i = 0; i < o.points.size(); ++i) {
@@ -118,16 +119,18 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
       << fmt(tau) << " | " << fmt(p.h / (p.eps * p.eps)) << " | " << fmt(p.eps / std::sqrt(tau)) << " | "
       << fmt(p.kappa_prime / p.eps) << " | ";
     if (!p.stable || !p.result) {
-      m << "**unstable** at step " << p.unstable_step << ": " << one_line(p.reason) << " |";
+      if (p.failed) m << "**failed**: " << one_line(p.reason) << " |";
+      else m << "**unstable** at step " << p.unstable_step << ": " << one_line(p.reason) << " |";
       for (std::size_t c = 0; c < 7 + axes.size(); ++c) m << " |";
       m << "\n";
       continue;
     }
     const auto& r = *p.result;
     m << r.particles << " | " << fmt(r.mean_neighbours, 3) << " | " << r.steps << " | " << fmt(r.wall_seconds, 3)
-      << " | " << fmt(r.cpu_seconds, 3) << " | " << fmt(norm_of(p, "L1")) << " |";
-    for (const auto& a : axes) m << " " << fmt(find_rate(o, "L1", a)->successive[i], 3) << " |";
-    m << " " << fmt(norm_of(p, "L2")) << " | " << fmt(norm_of(p, "L1_loc")) << " |\n";
+      << " | " << fmt(r.cpu_seconds, 3) << " | " << fmt(norm_of(p, "L1")) << " | " << fmt(norm_of(p, "L2")) << " | "
+      << fmt(norm_of(p, "L1_loc")) << " |";
+    for (const auto& a : axes) m << " " << fmt(find_rate(o, s.norm, a)->successive[i], 3) << " |";
+    m << "\n";
   }
   m << "\nleast-squares rates (± 95% CI):";
   for (const auto& r : o.rates)
@@ -154,7 +157,8 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
         << csv_number(p.h / (p.eps * p.eps)) << "," << csv_number(p.eps / std::sqrt(tau)) << ","
         << csv_number(p.kappa_prime / p.eps) << ",";
     if (!ok) {
-      csv << ",,,,,,,,,,,,,,,unstable," << p.unstable_step << ",\"" << one_line(p.reason) << "\"\n";
+      csv << ",,,,,,,,,,,,,,," << (p.failed ? "failed," : "unstable,") << (p.failed ? "" : std::to_string(p.unstable_step))
+          << ",\"" << one_line(p.reason) << "\"\n";
       continue;
     }
     csv << r.particles << "," << csv_number(r.mean_neighbours) << "," << r.min_neighbours << "," << r.max_neighbours
@@ -180,24 +184,26 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
 
   // booktabs: the regime's columns, the L¹ error and its rate along the first axis.
   const auto axis = s.rate_axes().front();
-  const Rate* rate = find_rate(o, "L1", axis);
+  const Rate* rate = find_rate(o, s.norm, axis);
+  const std::string tex_norm = s.norm == "L1" ? "$L^1$" : s.norm == "L2" ? "$L^2$" : "$L^1_{loc}$";
   std::ostringstream tex;
   tex << "% " << regime_line(s) << "\n\\begin{tabular}{rrrrrrrrrr}\n\\toprule\n"
       << "$h$ & $\\varepsilon$ & $\\tau$ & $h/\\varepsilon^2$ & $\\varepsilon/\\sqrt{\\tau}$ & $N$ & steps & CPU s & "
-         "$L^1$ error & rate \\\\\n\\midrule\n";
+      << tex_norm << " error & rate \\\\\n\\midrule\n";
   for (std::size_t i = 0; i < o.points.size(); ++i) {
     const auto& p = o.points[i];
     const double tau = p.tau();
     tex << fmt(p.h) << " & " << fmt(p.eps) << " & " << fmt(tau) << " & " << fmt(p.h / (p.eps * p.eps)) << " & "
         << fmt(p.eps / std::sqrt(tau)) << " & ";
     if (!p.stable || !p.result) {
-      tex << "\\multicolumn{5}{l}{unstable at step " << p.unstable_step << "} \\\\\n";
+      if (p.failed) tex << "\\multicolumn{5}{l}{failed (see table.md)} \\\\\n";
+      else tex << "\\multicolumn{5}{l}{unstable at step " << p.unstable_step << "} \\\\\n";
       continue;
     }
     tex << p.result->particles << " & " << p.result->steps << " & " << fmt(p.result->cpu_seconds, 3) << " & "
-        << fmt(norm_of(p, "L1")) << " & " << fmt(rate->successive[i], 3) << " \\\\\n";
+        << fmt(norm_of(p, s.norm)) << " & " << fmt(rate->successive[i], 3) << " \\\\\n";
   }
-  tex << "\\midrule\n\\multicolumn{10}{l}{least squares: $L^1$ rate against "
+  tex << "\\midrule\n\\multicolumn{10}{l}{least squares: " << tex_norm << " rate against "
       << (axis == "eps" ? "$\\varepsilon$" : axis == "kappa_ratio" ? "$\\kappa'/\\varepsilon$" : axis) << " "
       << fmt(rate->slope, 3) << " $\\pm$ " << fmt(rate->ci95, 2) << " (95\\%)} \\\\\n";
   tex << "\\bottomrule\n\\end{tabular}\n";
