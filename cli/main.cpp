@@ -56,9 +56,13 @@ int cmd_list() {
                "  none\n"
                "  linear     S = −rate u + production;  rate (default 0), production (default 0)\n"
                "domains ([domain] shape): interval (1D), box (2D, 3D), with lo, hi, periodic;\n"
-               "  disc, polygon: not yet (they need a boundary model)\n"
+               "  disc, polygon: not yet\n"
                "particle sets ([discretization] particles): lattice, jittered (jitter, seed)\n"
-               "boundary models ([boundary] method): none (forces, ghost: not yet)\n"
+               "boundary models ([boundary] method, non-periodic interval or box):\n"
+               "  none\n"
+               "  forces     scheme (36): cut-off chi(25) of width kappa_prime at pair midpoints, theta_k n_k from (32)\n"
+               "  ghost      scheme (45): mirrored particles within eps of the walls (corners: images across both walls)\n"
+               "boundary data ([boundary] data): problem | exact-trace | constant (value) | ends (1D: b_left, b_right)\n"
                "sweep regimes ([sweep] regime): theory (eps0, h0, alpha < 1/2), fixed-neighbours (eps0, h0)\n";
   print_entries("initial data ([initial] kind)", reference::initial_catalogue());
   print_entries("exact solutions ([exact] kind)", reference::exact_catalogue());

@@ -262,11 +262,13 @@ std::string summary_json(const Scene& s, const RunResult& r) {
     e.num("L1", r.errors->l1).num("L2", r.errors->l2).num("Linf_at_particles", r.errors->linf)
         .num("loc_distance", r.errors->loc_distance).num("L1_loc", r.errors->l1_loc)
         .num("L1_boundary_strip", r.errors->l1 - r.errors->l1_loc);
+    JsonObject lp;
     for (std::size_t i = 0; i < s.errors.p.size(); ++i) {
       char key[32];
-      std::snprintf(key, sizeof key, "L%g_loc", s.errors.p[i]);
-      e.num(key, r.lp_loc[i]);
+      std::snprintf(key, sizeof key, "%g", s.errors.p[i]);
+      lp.num(key, r.lp_loc[i]);
     }
+    e.add("Lp_loc", lp.dump(4));
     o.add("errors", e.dump(2));
   }
   return o.dump() + "\n";
