@@ -2,58 +2,95 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "reference/polar.hpp"
 #include "reference/quadrature.hpp"
 
 namespace sphconv {
 
+namespace {
+
+// One particle's cell: a box, or (ring sets) an annular sector.
+template <int dim>
+struct Cell {
+  const ParticleSet<dim>& p;
+  std::size_t k;
+
+  reference::PolarCell polar(double r_max) const {
+    reference::PolarCell c;
+    c.center = {p.polar_center[0], p.polar_center[1]};
+    c.r0 = p.polar_cell[k][0];
+    c.r1 = std::min(p.polar_cell[k][1], r_max);
+    c.theta0 = p.polar_cell[k][2];
+    c.theta1 = p.polar_cell[k][3];
+    return c;
+  }
+  double average(const reference::Field<dim>& u, double t) const {
+    if constexpr (dim == 2)
+      if (!p.polar_cell.empty()) return reference::cell_average_polar(u, polar(p.polar_cell[k][1]), t);
+    return reference::cell_average(u, to_reference_box(p.cell_lo[k], p.cell_hi[k]), t);
+  }
+  // ∫_{B_k ∩ K} |c − u|^q with K = the box [klo, khi] or the disc r ≤ r_max;
+  // 0 if the intersection is empty.
+  double deviation(const reference::Field<dim>& u, double t, double c, double q, const Vec<dim>& klo,
+                   const Vec<dim>& khi, double r_max) const {
+    if constexpr (dim == 2)
+      if (!p.polar_cell.empty()) {
+        const auto cell = polar(r_max);
+        return cell.r1 > cell.r0 ? reference::cell_deviation_polar(u, cell, t, c, q) : 0.0;
+      }
+    const Vec<dim> lo = p.cell_lo[k].cwiseMax(klo), hi = p.cell_hi[k].cwiseMin(khi);
+    if ((hi - lo).minCoeff() <= 0.0) return 0.0;
+    return reference::cell_deviation(u, to_reference_box(lo, hi), t, c, q);
+  }
+};
+
+}  // namespace
+
 template <int dim>
 void set_cell_averages(ParticleSet<dim>& p, const reference::Field<dim>& u0, double t) {
-  for (std::size_t k = 0; k < p.size(); ++k)
-    p.u[k] = reference::cell_average(u0, to_reference_box(p.cell_lo[k], p.cell_hi[k]), t);
+  for (std::size_t k = 0; k < p.size(); ++k) p.u[k] = Cell<dim>{p, k}.average(u0, t);
 }
 
 template <int dim>
 ErrorNorms error_norms(const ParticleSet<dim>& p, const reference::Field<dim>& exact, double t,
-                       const PeriodicBox<dim>& box, double delta) {
+                       const PeriodicBox<dim>& box, double delta, const std::vector<double>& p_loc) {
   ErrorNorms e;
   e.loc_distance = delta;
-  Vec<dim> klo = box.lo, khi = box.hi;
+  const double inf = std::numeric_limits<double>::infinity();
+  // The whole domain, and K_δ.
+  Vec<dim> lo = Vec<dim>::Constant(-inf), hi = Vec<dim>::Constant(inf), klo = box.lo, khi = box.hi;
   for (int i = 0; i < dim; ++i)
-    if (!box.periodic[i]) {
-      klo[i] += delta;
-      khi[i] -= delta;
-    }
+    if (!box.periodic[i]) klo[i] += delta, khi[i] -= delta;
+  double R = 0.0;
+  for (const auto& c : p.polar_cell) R = std::max(R, c[1]);
   double l2sq = 0.0, l2sq_loc = 0.0;
+  std::vector<double> lp(p_loc.size(), 0.0);
   for (std::size_t k = 0; k < p.size(); ++k) {
-    const auto cell = to_reference_box(p.cell_lo[k], p.cell_hi[k]);
-    const double d1 = reference::cell_deviation(exact, cell, t, p.u[k], 1.0);
-    const double d2 = reference::cell_deviation(exact, cell, t, p.u[k], 2.0);
-    e.l1 += d1;
-    l2sq += d2;
+    const Cell<dim> cell{p, k};
+    e.l1 += cell.deviation(exact, t, p.u[k], 1.0, lo, hi, R);
+    l2sq += cell.deviation(exact, t, p.u[k], 2.0, lo, hi, R);
     e.linf = std::max(e.linf, std::abs(p.u[k] - exact(to_reference_point(p.x[k]), t)));
-    // The part of the cell in K_δ.
-    const Vec<dim> lo = p.cell_lo[k].cwiseMax(klo), hi = p.cell_hi[k].cwiseMin(khi);
-    if ((hi - lo).minCoeff() <= 0.0) continue;
-    if (lo == p.cell_lo[k] && hi == p.cell_hi[k]) {
-      e.l1_loc += d1;
-      l2sq_loc += d2;
-    } else {
-      const auto part = to_reference_box(lo, hi);
-      e.l1_loc += reference::cell_deviation(exact, part, t, p.u[k], 1.0);
-      l2sq_loc += reference::cell_deviation(exact, part, t, p.u[k], 2.0);
-    }
+    e.l1_loc += cell.deviation(exact, t, p.u[k], 1.0, klo, khi, R - delta);
+    l2sq_loc += cell.deviation(exact, t, p.u[k], 2.0, klo, khi, R - delta);
+    for (std::size_t i = 0; i < p_loc.size(); ++i)
+      lp[i] += cell.deviation(exact, t, p.u[k], p_loc[i], klo, khi, R - delta);
   }
   e.l2 = std::sqrt(l2sq);
   e.l2_loc = std::sqrt(l2sq_loc);
+  for (std::size_t i = 0; i < p_loc.size(); ++i) e.lp_loc.push_back(std::pow(lp[i], 1.0 / p_loc[i]));
   return e;
 }
 
 template void set_cell_averages(ParticleSet<1>&, const reference::Field<1>&, double);
 template void set_cell_averages(ParticleSet<2>&, const reference::Field<2>&, double);
 template void set_cell_averages(ParticleSet<3>&, const reference::Field<3>&, double);
-template ErrorNorms error_norms(const ParticleSet<1>&, const reference::Field<1>&, double, const PeriodicBox<1>&, double);
-template ErrorNorms error_norms(const ParticleSet<2>&, const reference::Field<2>&, double, const PeriodicBox<2>&, double);
-template ErrorNorms error_norms(const ParticleSet<3>&, const reference::Field<3>&, double, const PeriodicBox<3>&, double);
+template ErrorNorms error_norms(const ParticleSet<1>&, const reference::Field<1>&, double, const PeriodicBox<1>&, double,
+                                const std::vector<double>&);
+template ErrorNorms error_norms(const ParticleSet<2>&, const reference::Field<2>&, double, const PeriodicBox<2>&, double,
+                                const std::vector<double>&);
+template ErrorNorms error_norms(const ParticleSet<3>&, const reference::Field<3>&, double, const PeriodicBox<3>&, double,
+                                const std::vector<double>&);
 
 }  // namespace sphconv

@@ -38,14 +38,17 @@ void set_cell_averages(ParticleSet<dim>& particles, const reference::Field<dim>&
 //   jump crosses is half the jump whatever the scheme does),
 //   and the same L¹, L² on K_δ = {x : dist(x, ∂Ω) ≥ δ} (box domains: the box
 //   shrunk by δ on non-periodic axes, each cell clipped to it exactly).
+//   Ring cells (discs): K_δ = {r ≤ R − δ}, each sector clipped in r exactly.
+//   lp_loc[i] = (Σ_k ∫_{B_k ∩ K_δ} |u_k − u|^{p_i})^{1/p_i} for the requested p.
 struct ErrorNorms {
   double l1 = 0.0, l2 = 0.0, linf = 0.0;
   double l1_loc = 0.0, l2_loc = 0.0;
   double loc_distance = 0.0;
+  std::vector<double> lp_loc;
 };
 
 template <int dim>
 ErrorNorms error_norms(const ParticleSet<dim>& particles, const reference::Field<dim>& exact, double t,
-                       const PeriodicBox<dim>& box, double loc_distance);
+                       const PeriodicBox<dim>& box, double loc_distance, const std::vector<double>& p_loc = {});
 
 }  // namespace sphconv

@@ -64,6 +64,53 @@ Vec<dim> BoxDomain<dim>::fold_back(const Vec<dim>& x) const {
   return y;
 }
 
+template <int dim>
+DiscDomain<dim>::DiscDomain(const Vec<dim>& center, double radius) : c_(center), R_(radius) {
+  box_.lo = c_ - Vec<dim>::Constant(R_);
+  box_.hi = c_ + Vec<dim>::Constant(R_);
+  box_.periodic.fill(false);
+}
+
+template <int dim>
+double DiscDomain<dim>::volume() const {
+  return dim == 2 ? 3.14159265358979323846 * R_ * R_ : 0.0;
+}
+
+template <int dim>
+BoundaryPoint<dim> DiscDomain<dim>::nearest_boundary(const Vec<dim>& x) const {
+  BoundaryPoint<dim> b;
+  const Vec<dim> d = x - c_;
+  const double r = d.norm();
+  b.normal = r > 0.0 ? Vec<dim>(d / r) : Vec<dim>::UnitX();  // the centre: any direction
+  b.y = R_ - r;
+  b.xbar = c_ + R_ * b.normal;
+  return b;
+}
+
+template <int dim>
+void DiscDomain<dim>::mirror_images(const Vec<dim>& x, double radius, std::vector<MirrorImage<dim>>& out) const {
+  const Vec<dim> d = x - c_;
+  const double r = d.norm();
+  if (!(R_ - r < radius) || r <= 0.0) return;
+  MirrorImage<dim> m;
+  m.x = c_ + ((2.0 * R_ - r) / r) * d;
+  m.jacobian = (2.0 * R_ - r) / r;
+  m.xbar = c_ + (R_ / r) * d;
+  out.push_back(m);
+}
+
+template <int dim>
+Vec<dim> DiscDomain<dim>::fold_back(const Vec<dim>& x) const {
+  const Vec<dim> d = x - c_;
+  const double r = d.norm();
+  if (r <= R_) return x;
+  return c_ + ((2.0 * R_ - r) / r) * d;  // M⁻¹ = M: the same radial reflection
+}
+
+// Only 2D discs are reachable from a scene; 1D and 3D exist for the dimension-generic solver setup.
+template class DiscDomain<1>;
+template class DiscDomain<2>;
+template class DiscDomain<3>;
 template class BoxDomain<1>;
 template class BoxDomain<2>;
 template class BoxDomain<3>;

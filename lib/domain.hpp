@@ -64,4 +64,26 @@ class BoxDomain final : public Domain<dim> {
   PeriodicBox<dim> box_;
 };
 
+// A disc of radius R about c (2D), a curved wall.  The mirror of (19) is
+// M(x) = x̄ + y n = c + (2R − r)(x − c)/r with r = |x − c|; its Jacobian at the
+// real particle is |det DM| = (2R − r)/r (the radial factor is 1, the
+// tangential one (2R − r)/r), so a ghost's weight is w (2R − r)/r (20).
+template <int dim>
+class DiscDomain final : public Domain<dim> {
+ public:
+  DiscDomain(const Vec<dim>& center, double radius);
+  const PeriodicBox<dim>& bounding_box() const override { return box_; }
+  double volume() const override;
+  BoundaryPoint<dim> nearest_boundary(const Vec<dim>& x) const override;
+  void mirror_images(const Vec<dim>& x, double radius, std::vector<MirrorImage<dim>>& out) const override;
+  Vec<dim> fold_back(const Vec<dim>& x) const override;
+  const Vec<dim>& center() const { return c_; }
+  double radius() const { return R_; }
+
+ private:
+  Vec<dim> c_;
+  double R_;
+  PeriodicBox<dim> box_;
+};
+
 }  // namespace sphconv

@@ -38,6 +38,7 @@ void ParticleSet<dim>::permute(const std::vector<std::uint32_t>& order) {
   apply(cell_lo, order);
   apply(cell_hi, order);
   apply(id, order);
+  apply(polar_cell, order);
 }
 
 template <int dim>
@@ -91,6 +92,54 @@ ParticleSet<dim> make_jittered_lattice(const PeriodicBox<dim>& box, double h, do
   return p;
 }
 
+template <int dim>
+ParticleSet<dim> make_rings(const Vec<dim>& center, double radius, double h) {
+  static_assert(dim >= 1);
+  if constexpr (dim != 2) {
+    throw std::invalid_argument("ring particle sets are 2D");
+  } else {
+    if (!(h > 0.0 && radius > 0.0)) throw std::invalid_argument("rings need h > 0 and R > 0");
+    const long m = std::max(1L, std::lround(radius / h));
+    const double dr = radius / static_cast<double>(m);
+    constexpr double pi = 3.14159265358979323846;
+    ParticleSet<dim> p;
+    p.polar_center = center;
+    auto add = [&](const Vec<dim>& x, double w, std::array<double, 4> cell) {
+      p.id.push_back(static_cast<std::uint32_t>(p.x.size()));
+      p.x.push_back(x);
+      p.w.push_back(w);
+      p.u.push_back(0.0);
+      // The bounding box of the sector (for output only: the cell is polar).
+      p.cell_lo.push_back(x);
+      p.cell_hi.push_back(x);
+      p.polar_cell.push_back(cell);
+    };
+    add(center, pi * dr * dr, {0.0, dr, 0.0, 2.0 * pi});
+    for (long j = 1; j < m; ++j) {
+      const double r0 = dr * static_cast<double>(j), r1 = r0 + dr;
+      const long n = std::max(1L, std::lround(2.0 * pi * 0.5 * (r0 + r1) / dr));
+      const double dth = 2.0 * pi / static_cast<double>(n);
+      const double area = 0.5 * dth * (r1 * r1 - r0 * r0);
+      // Centroid radius of an annular sector: (2/3)(r1³ − r0³)/(r1² − r0²) · sin(Δθ/2)/(Δθ/2).
+      const double rc = 2.0 / 3.0 * (r1 * r1 * r1 - r0 * r0 * r0) / (r1 * r1 - r0 * r0) *
+                        std::sin(0.5 * dth) / (0.5 * dth);
+      // Alternate rings are offset by half a sector, as in common ring sets.
+      const double offset = (j % 2) * 0.5 * dth;
+      for (long i = 0; i < n; ++i) {
+        const double th0 = offset + dth * static_cast<double>(i), th = th0 + 0.5 * dth;
+        Vec<dim> x = center;
+        x[0] += rc * std::cos(th);
+        x[1] += rc * std::sin(th);
+        add(x, area, {r0, r1, th0, th0 + dth});
+      }
+    }
+    return p;
+  }
+}
+
+template ParticleSet<1> make_rings(const Vec<1>&, double, double);
+template ParticleSet<2> make_rings(const Vec<2>&, double, double);
+template ParticleSet<3> make_rings(const Vec<3>&, double, double);
 template struct ParticleSet<1>;
 template struct ParticleSet<2>;
 template struct ParticleSet<3>;

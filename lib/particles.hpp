@@ -7,6 +7,7 @@
 // cell order.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct ParticleSet {
   std::vector<double> u;
   std::vector<Vec<dim>> cell_lo, cell_hi;  // B_k = [cell_lo, cell_hi] (lattice cells)
   std::vector<std::uint32_t> id;
+  // Ring sets on discs: B_k is the annular sector {c + r(cos θ, sin θ) :
+  // r0 < r < r1, θ0 < θ < θ1}, stored as (r0, r1, θ0, θ1); empty otherwise.
+  std::vector<std::array<double, 4>> polar_cell;
+  Vec<dim> polar_center = Vec<dim>::Zero();
 
   std::size_t size() const { return x.size(); }
   double total_weight() const;
@@ -43,5 +48,13 @@ ParticleSet<dim> make_lattice(const PeriodicBox<dim>& box, double h, Vec<dim>* s
 template <int dim>
 ParticleSet<dim> make_jittered_lattice(const PeriodicBox<dim>& box, double h, double jitter,
                                        std::uint64_t seed, Vec<dim>* spacing = nullptr);
+
+// Rings of cells of exact area on the disc of radius R about c (2D): m =
+// round(R/h) rings of width Δr = R/m; the innermost is one cell (the disc of
+// radius Δr, particle at c); ring j ≥ 1 has n_j = round(2π r_mid/Δr) sectors
+// of area (r_{j+1}² − r_j²) π/n_j, each particle at its sector's centroid.
+// The rings' areas telescope, so Σ w_k = π R² to round-off.
+template <int dim>
+ParticleSet<dim> make_rings(const Vec<dim>& center, double radius, double h);
 
 }  // namespace sphconv

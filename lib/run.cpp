@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <numbers>
 
 #include "lib/boundary_data.hpp"
 #include "lib/domain.hpp"
@@ -30,11 +31,23 @@ template <int dim>
 PeriodicBox<dim> box_of(const Scene& s) {
   PeriodicBox<dim> b;
   for (int i = 0; i < dim; ++i) {
-    b.lo[i] = s.domain.lo[i];
-    b.hi[i] = s.domain.hi[i];
+    if (s.domain.shape == "disc") {
+      b.lo[i] = s.domain.center[i] - s.domain.radius;
+      b.hi[i] = s.domain.center[i] + s.domain.radius;
+    } else {
+      b.lo[i] = s.domain.lo[i];
+      b.hi[i] = s.domain.hi[i];
+    }
     b.periodic[i] = s.domain.periodic;
   }
   return b;
+}
+
+template <int dim>
+Vec<dim> disc_center(const Scene& s) {
+  Vec<dim> c = Vec<dim>::Zero();
+  for (int i = 0; i < dim && i < static_cast<int>(s.domain.center.size()); ++i) c[i] = s.domain.center[i];
+  return c;
 }
 
 FluxChoice flux_choice(const Scene& s) {
@@ -47,13 +60,30 @@ FluxChoice flux_choice(const Scene& s) {
 }
 
 // The cell of a moving particle at time t.  Without advection it is the
-// initial cell.  With advection B_k(t) is approximated by the initial cell's
-// box translated to x_k(t) and scaled isotropically to volume w_k(t): exact
-// for translations, first order in the cell size otherwise (README.md).
+// initial cell.  With advection: a ring cell (disc) is turned by the angle its
+// particle turned about the centre — exact for the rigid rotations a disc
+// admits with a·n = 0; a box cell is approximated by the initial cell's box
+// translated to x_k(t) and scaled isotropically to volume w_k(t): exact for
+// translations, first order in the cell size otherwise (README.md).
 template <int dim>
-ParticleSet<dim> cells_at_final_time(ParticleSet<dim> p, const std::vector<double>& w0, bool moved) {
+ParticleSet<dim> cells_at_final_time(ParticleSet<dim> p, const std::vector<double>& w0,
+                                     const std::vector<Vec<dim>>& x0, bool moved) {
   if (!moved) return p;
   for (std::size_t k = 0; k < p.size(); ++k) {
+    if (!p.polar_cell.empty()) {
+      if constexpr (dim == 2) {
+        const Vec<dim> a = x0[p.id[k]] - p.polar_center, b = p.x[k] - p.polar_center;
+        if (a.norm() > 0.0) {
+          const double turn = std::atan2(a[0] * b[1] - a[1] * b[0], a.dot(b));
+          // Keep θ0 in [0, 2π): the sector is the same set.
+          const double two_pi = 2.0 * std::numbers::pi;
+          const double th0 = std::fmod(p.polar_cell[k][2] + turn + two_pi, two_pi);
+          p.polar_cell[k][3] = th0 + (p.polar_cell[k][3] - p.polar_cell[k][2]);
+          p.polar_cell[k][2] = th0;
+        }
+      }
+      continue;
+    }
     const double scale = std::pow(p.w[k] / w0[p.id[k]], 1.0 / dim);
     const Vec<dim> half = 0.5 * scale * (p.cell_hi[k] - p.cell_lo[k]);
     p.cell_lo[k] = p.x[k] - half;
@@ -72,12 +102,15 @@ RunResult run_in(const Scene& s, const Progress& progress) {
   const PeriodicBox<dim> box = box_of<dim>(s);
 
   Vec<dim> spacing;
-  ParticleSet<dim> p = z.particles == "jittered" ? make_jittered_lattice(box, z.h, z.jitter, z.seed, &spacing)
-                                                 : make_lattice(box, z.h, &spacing);
+  ParticleSet<dim> p = z.particles == "rings"      ? make_rings(disc_center<dim>(s), s.domain.radius, z.h)
+                       : z.particles == "jittered" ? make_jittered_lattice(box, z.h, z.jitter, z.seed, &spacing)
+                                                   : make_lattice(box, z.h, &spacing);
+  if (z.particles == "rings") spacing = Vec<dim>::Constant(s.domain.radius / std::max(1L, std::lround(s.domain.radius / z.h)));
   r.spacing.assign(spacing.data(), spacing.data() + dim);
   const auto u0 = reference::make_initial<dim>(s.initial);
   set_cell_averages(p, *u0);
   std::vector<double> w0(p.w);
+  std::vector<Vec<dim>> x0(p.x);
 
   const ModelFields<dim> fields = make_model_fields<dim>(s);
   SolverConfig<dim> c;
@@ -96,7 +129,9 @@ RunResult run_in(const Scene& s, const Progress& progress) {
   std::shared_ptr<const reference::Field<dim>> exact_field;
   if (s.exact) exact_field = reference::make_exact<dim>(*s.exact, problem_of(s));
   if (s.boundary.method != "none") {
-    auto domain = std::make_shared<BoxDomain<dim>>(box);
+    std::shared_ptr<const Domain<dim>> domain;
+    if (s.domain.shape == "disc") domain = std::make_shared<DiscDomain<dim>>(disc_center<dim>(s), s.domain.radius);
+    else domain = std::make_shared<BoxDomain<dim>>(box);
     const Kernel<dim> kernel(c.kernel, c.eps);
     auto data = make_boundary_data<dim>(s, exact_field);
     if (s.boundary.method == "forces")
@@ -150,20 +185,9 @@ RunResult run_in(const Scene& s, const Progress& progress) {
 
   const std::shared_ptr<const reference::Field<dim>>& exact = exact_field;
   if (exact) {
-    const auto cells = cells_at_final_time(q, w0, static_cast<bool>(fields.advection));
-    r.errors = error_norms(cells, *exact, r.t_end, box, s.errors.loc_distance);
-    Vec<dim> klo = box.lo, khi = box.hi;
-    for (int i = 0; i < dim; ++i)
-      if (!box.periodic[i]) klo[i] += s.errors.loc_distance, khi[i] -= s.errors.loc_distance;
-    for (double pp : s.errors.p) {
-      double sum = 0.0;
-      for (std::size_t k = 0; k < cells.size(); ++k) {
-        const Vec<dim> lo = cells.cell_lo[k].cwiseMax(klo), hi = cells.cell_hi[k].cwiseMin(khi);
-        if ((hi - lo).minCoeff() > 0.0)
-          sum += reference::cell_deviation(*exact, to_reference_box(lo, hi), r.t_end, cells.u[k], pp);
-      }
-      r.lp_loc.push_back(std::pow(sum, 1.0 / pp));
-    }
+    const auto cells = cells_at_final_time(q, w0, x0, static_cast<bool>(fields.advection));
+    r.errors = error_norms(cells, *exact, r.t_end, box, s.errors.loc_distance, s.errors.p);
+    r.lp_loc = r.errors->lp_loc;
   }
   // Output in creation order.
   std::vector<std::size_t> at(q.size());

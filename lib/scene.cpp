@@ -413,9 +413,9 @@ Scene parse_scene(toml::table table, const std::string& file) {
   } catch (const std::invalid_argument&) {
     disc.fail("numerical_flux", join(numerical_flux_names()), '"' + z.numerical_flux + '"');
   }
-  z.particles = disc.string("particles", "lattice", "lattice | jittered");
-  if (z.particles != "lattice" && z.particles != "jittered")
-    disc.fail("particles", "lattice | jittered", '"' + z.particles + '"');
+  z.particles = disc.string("particles", s.domain.shape == "disc" ? "rings" : "lattice", "lattice | jittered | rings");
+  if (z.particles != "lattice" && z.particles != "jittered" && z.particles != "rings")
+    disc.fail("particles", "lattice | jittered | rings", '"' + z.particles + '"');
   z.jitter = disc.number("jitter", 0.5, "a number in [0, 1]");
   if (!(z.jitter >= 0.0 && z.jitter <= 1.0)) disc.fail("jitter", "a number in [0, 1]");
   const double seed = disc.number("seed", 1.0, "an integer >= 0");
@@ -437,9 +437,12 @@ Scene parse_scene(toml::table table, const std::string& file) {
   for (double p : s.errors.p)
     if (!(p >= 1.0)) errors.fail("p", "numbers >= 1");
 
-  if (s.domain.shape == "disc" || s.domain.shape == "polygon")
-    domain.fail("shape", "interval | box (discs and polygons are not implemented yet)",
-                '"' + s.domain.shape + '"');
+  if (s.domain.shape == "polygon")
+    domain.fail("shape", "interval | box | disc (convex polygons are not implemented yet)", "\"polygon\"");
+  if (s.domain.shape == "disc" && z.particles != "rings")
+    disc.fail("particles", "rings on a disc (lattice cells clipped to the disc are not implemented)", '"' + z.particles + '"');
+  if (s.domain.shape != "disc" && z.particles == "rings")
+    disc.fail("particles", "lattice | jittered (rings are for discs)", "\"rings\"");
 
   // Unknown keys anywhere are errors.
   for (const auto& [k, v] : table) {

@@ -88,23 +88,34 @@ void Solver<dim>::update_directions(double t) {
 
 template <int dim>
 void Solver<dim>::move_particles(double t, double tau) {
-  // (37)/(38) by one classical RK4 step for (x, log w): dx/dt = a, d(log w)/dt = div a.
+  // (37)/(38) by classical RK4 for (x, log w): dx/dt = a, d(log w)/dt = div a.
+  // The flux CFL bound does not see a (with F = 0 it is infinite), so each
+  // particle takes as many RK4 substeps as keep its motion per substep below
+  // ε/20: the flow is then integrated to ~(ε/20)^4 per substep.
   const VectorField<dim>& a = *config_.advection;
+  const double max_move = 0.05 * config_.eps;
   for (std::size_t k = 0; k < particles_.size(); ++k) {
-    const Vec<dim> x0 = particles_.x[k];
-    const Vec<dim> k1 = a(x0, t);
-    const double d1 = a.divergence(x0, t);
-    const Vec<dim> x1 = x0 + 0.5 * tau * k1;
-    const Vec<dim> k2 = a(x1, t + 0.5 * tau);
-    const double d2 = a.divergence(x1, t + 0.5 * tau);
-    const Vec<dim> x2 = x0 + 0.5 * tau * k2;
-    const Vec<dim> k3 = a(x2, t + 0.5 * tau);
-    const double d3 = a.divergence(x2, t + 0.5 * tau);
-    const Vec<dim> x3 = x0 + tau * k3;
-    const Vec<dim> k4 = a(x3, t + tau);
-    const double d4 = a.divergence(x3, t + tau);
-    particles_.x[k] = config_.box.wrap(x0 + tau / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4));
-    particles_.w[k] *= std::exp(tau / 6.0 * (d1 + 2.0 * d2 + 2.0 * d3 + d4));
+    Vec<dim> x = particles_.x[k];
+    const int substeps = std::max(1, static_cast<int>(std::ceil(tau * a(x, t).norm() / max_move)));
+    const double dt = tau / substeps;
+    double log_w = 0.0, s = t;
+    for (int i = 0; i < substeps; ++i, s += dt) {
+      const Vec<dim> k1 = a(x, s);
+      const double d1 = a.divergence(x, s);
+      const Vec<dim> x1 = x + 0.5 * dt * k1;
+      const Vec<dim> k2 = a(x1, s + 0.5 * dt);
+      const double d2 = a.divergence(x1, s + 0.5 * dt);
+      const Vec<dim> x2 = x + 0.5 * dt * k2;
+      const Vec<dim> k3 = a(x2, s + 0.5 * dt);
+      const double d3 = a.divergence(x2, s + 0.5 * dt);
+      const Vec<dim> x3 = x + dt * k3;
+      const Vec<dim> k4 = a(x3, s + dt);
+      const double d4 = a.divergence(x3, s + dt);
+      x += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      log_w += dt / 6.0 * (d1 + 2.0 * d2 + 2.0 * d3 + d4);
+    }
+    particles_.x[k] = config_.box.wrap(x);
+    particles_.w[k] *= std::exp(log_w);
   }
 }
 
