@@ -377,6 +377,19 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
   if (!opt.out_dir.empty()) {
     dir = opt.out_dir;
     if (!opt.collect_only) std::filesystem::create_directories(dir / "points");
+    // Records of points the study no longer has (a shorter h list) would be
+    // taken for its output by the plots: remove them on a full run.
+    if (!opt.collect_only && opt.only_point < 0 && opt.first_points < 0)
+      for (const auto& e : std::filesystem::directory_iterator(dir / "points")) {
+        const std::string n = e.path().filename().string();
+        std::size_t used = 0;
+        if (n.rfind("point-", 0) != 0) continue;
+        try {
+          const unsigned long i = std::stoul(n.substr(6), &used);
+          if (i >= points.size()) std::filesystem::remove(e.path());
+        } catch (const std::exception&) {
+        }
+      }
   }
   // Progress: work done (finished points, and the finished fraction of
   // running ones) against work left, both by work_estimate.

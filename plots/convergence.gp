@@ -17,11 +17,12 @@ axes = one_parameter ? (strstrt(regime_line, "eps-alone") ? "eps" : strstrt(regi
 label(a) = a eq "h" ? "h" : a eq "eps" ? "ε (support radius)" : a eq "cfl" ? "CFL number" : "κ'/ε"
 rate_axis(a) = a eq "kappa_over_eps" ? "kappa_ratio" : a
 set logscale xy
-set format x "%g"; set format y "10^{%L}"
+set format x "%.3g"; set format y "%.3g"
 set grid
 set key bottom right font ",9" spacing 1.1
 set ylabel "error at t_{end}"
-set offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1
+set autoscale fix
+set offsets graph 0.06, graph 0.06, graph 0.08, graph 0.08
 do for [term in "png pdf"] {
   if (term eq "png") { set terminal pngcairo size (one_parameter ? 700 : 1200),540 font "sans,10"; set output out.".png" }
   else { set terminal pdfcairo size (one_parameter ? 7 : 12)in,5.4in font "sans,10"; set output out.".pdf" }
@@ -31,6 +32,13 @@ do for [term in "png pdf"] {
     x0 = real(system(sprintf("awk -F, 'NR==1{for(i=1;i<=NF;i++)c[$i]=i} NR>1 && $c[\"L1\"]!=\"\"{print $c[\"%s\"]; exit}' %s", a, f)))
     e0 = real(system(sprintf("awk -F, 'NR==1{for(i=1;i<=NF;i++)c[$i]=i} NR>1 && $c[\"L1\"]!=\"\"{print $c[\"L1\"]; exit}' %s", f)))
     set xlabel label(a)
+    # Tics a factor 2 apart when the data span less than two decades.
+    stats f using (column(a)):(column("L1")) nooutput
+    ratio_x = STATS_max_x / STATS_min_x
+    stats f using (column("L2") > column("L1") ? column("L2") : column("L1")):(column("L1") < column("L1_loc") ? column("L1") : column("L1_loc")) nooutput
+    ratio_y = STATS_max_x / STATS_min_y
+    if (ratio_x < 100) { set xtics 2 } else { set xtics autofreq }
+    if (ratio_y < 100) { set ytics 2 } else { set ytics autofreq }
     plot f using (column(a)):(column("L1")) with linespoints pt 7 lw 2 title "L¹ (fit ".rate("L1", rate_axis(a)).")", \
          f using (column(a)):(column("L2")) with linespoints pt 5 title "L² (fit ".rate("L2", rate_axis(a)).")", \
          f using (column(a)):(column("L1_loc")) with linespoints pt 9 dt 2 title "L¹_{loc} (fit ".rate("L1_loc", rate_axis(a)).")", \

@@ -1,11 +1,12 @@
 # 2D maps at t_end of u and of the error u_k − u(x_k) at the particles of the
-# finest finished point of one study.  Reads DIR/points/point-I.particles.csv
+# finest finished point of one study.  Reads DIR/errors.csv, DIR/points/point-I.particles.csv
 # and DIR/table.md only.
 #   gnuplot -e "dir='studies/results/NAME'" plots/map.gp   → DIR/map.png
 if (!exists("dir")) dir = "."
 set datafile separator ","
 title_line = system("sed -n '1s/^### //p' ".dir."/table.md")
-files = system("ls ".dir."/points/ | grep -E '^point-[0-9]+\\.particles\\.csv$' | sort -t- -k2 -n")
+# The finished points of errors.csv (status ok), coarsest first.
+files = system("awk -F, 'NR > 1 && $0 ~ /,ok,/ {printf \"point-%s.particles.csv \", $1}' ".dir."/errors.csv")
 last = dir."/points/".word(files, words(files))
 N = system("wc -l < ".last) - 1
 set terminal pngcairo size 1300,560 font "sans,10"

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Prints the README's study catalogue (the text between the studies markers)
+# from the study files' header comments and the committed results in
+# studies/results/: for each study its question, the command, a compact
+# table (from errors.csv) and its least-squares rates (from rates.csv).
+#   studies/catalogue.sh > /tmp/catalogue.md
+set -euo pipefail
+cd "$(dirname "$0")/.."
+R=studies/results
+compact() {  # $1 = results dir, $2 = headline norm column
+  awk -F, -v norm="$2" '
+    NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i
+              printf "| h | ε | κ'"'"'/ε | cfl | τ | h/ε² | ε/√τ | N | neighbours | steps | CPU s | %s |\n", norm
+              print "|---|---|---|---|---|---|---|---|---|---|---|---|"; next }
+    function g(k, f) { v = $c[k]; return v == "" ? "–" : sprintf(f, v) }
+    { if ($c["status"] == "ok")
+        printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", g("h","%.4g"), g("eps","%.4g"), g("kappa_over_eps","%.3g"), g("cfl","%.3g"), g("tau","%.3g"), g("h_over_eps2","%.3g"), g("eps_over_sqrt_tau","%.3g"), $c["N"], g("mean_neighbours","%.3g"), $c["steps"], g("cpu_seconds","%.3g"), g(norm,"%.4g")
+      else
+        printf "| %s | %s | %s | %s | %s | %s | %s | **%s** at step %s | | | | |\n", g("h","%.4g"), g("eps","%.4g"), g("kappa_over_eps","%.3g"), g("cfl","%.3g"), g("tau","%.3g"), g("h_over_eps2","%.3g"), g("eps_over_sqrt_tau","%.3g"), $c["status"], $c["unstable_step"] }
+  ' "$1/errors.csv"
+}
+rates() {  # $1 = results dir, $2 = headline norm: its rates and those of L2
+  awk -F, -v norm="$2" '$1 != norm && $1 != "L2" { next } $3 == "lsq" { k = $1 "," $2; if (!(k in s)) order[++n] = k; s[k] = $4 } $3 == "lsq_ci95" { c[$1 "," $2] = $4 }
+    END { for (i = 1; i <= n; i++) { split(order[i], p, ","); a = p[2] == "eps" ? "ε" : p[2] == "kappa_ratio" ? "κ'"'"'/ε" : p[2]
+            if (s[order[i]] != "") printf "%s%s vs %s %.3g ± %.2g", (i > 1 ? "; " : ""), p[1], a, s[order[i]], c[order[i]] } }' "$1/rates.csv"
+}
+for f in studies/*.toml; do
+  name=$(basename "$f" .toml)
+  d=$R/$name
+  [ -f "$d/errors.csv" ] || continue
+  title=$(sed -n '1s/^### //p' "$d/table.md")
+  regime=$(grep -m1 -E '^(regime|one-parameter)' "$d/table.md")
+  norm=$(sed -n 's/^norm = "\(.*\)"/\1/p' "$f"); norm=${norm:-L1}
+  echo "#### $name"
+  echo
+  sed -n '/^#/!q; s/^# \{0,1\}//p' "$f" | sed -n '/^Question/,$p' | awk 'BEGIN{p=1} /^$/{p=0} p' | sed 's/^Question:/**Question:**/'
+  echo
+  echo "\`make -f Makefile.studies $d/table.md\` (or \`build/cli/sphconv sweep $f --out $d\`) — $title; $regime."
+  echo "Full table: [$d/table.md]($d/table.md); plots: [convergence]($d/convergence.png), [diagnostics]($d/diagnostics.png)."
+  echo
+  compact "$d" "$norm"
+  echo
+  echo "Least-squares rates (± 95% CI): $(rates "$d" "$norm")."
+  echo
+  echo "![$name: error against h and ε]($d/convergence.png)"
+  echo
+done
