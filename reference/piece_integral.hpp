@@ -6,6 +6,11 @@
 // bisection would need ~30 levels.  Slivers (pieces shorter than
 // sliver·scale, artefacts of splitting points that agree to round-off) take
 // the midpoint rule: their integral is far below the tolerance.
+//
+// A piece has converged when its error estimate is below rel_tol × its L1
+// norm or below abs_tol (absolute, for the whole piece: callers pass the
+// accuracy their cell asks for on the piece's share of it), whichever is
+// larger; an integrand ≡ 0 up to round-off meets only the latter, at once.
 #pragma once
 
 #include <boost/math/quadrature/tanh_sinh.hpp>
@@ -22,14 +27,16 @@ struct PieceRule {
 
 template <class F>
 double piece_integral(const F& f, double a, double b, double scale,
-                      const PieceRule& rule, double* error) {
+                      const PieceRule& rule, double* error,
+                      double abs_tol = 0.0) {
   if (b - a < rule.sliver * scale) {
     *error = 0.0;
     return (b - a) * f(0.5 * (a + b));
   }
   double err = 0.0, L1 = 0.0;
-  double v = gauss_kronrod_unit(f, a, b, rule.max_depth, rule.rel_tol, &err, &L1);
-  if (err > rule.rel_tol * L1 && err > 1e-300) {
+  double v = gauss_kronrod_unit(f, a, b, rule.max_depth, rule.rel_tol, &err,
+                                &L1, abs_tol);
+  if (err > rule.rel_tol * L1 && err > abs_tol && err > 1e-300) {
     // Boost builds its abscissa tables lazily under a mutex: one shared
     // instance is safe from several threads.
     static boost::math::quadrature::tanh_sinh<double> ts;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -14,6 +15,8 @@ namespace sphconv::reference {
 namespace {
 
 constexpr PieceRule kRule{0.1 * kCellTolerance, 8, 1e-14};
+// As in quadrature.cpp: round-off of u − c relative to |c| (roots.hpp).
+constexpr double kLevelNoise = 8 * std::numeric_limits<double>::epsilon();
 
 std::vector<double> with_ends(std::vector<double> s, double a, double b) {
   s.push_back(a);
@@ -27,10 +30,10 @@ std::vector<double> with_ends(std::vector<double> s, double a, double b) {
 
 // Adds the roots of h on each piece of s (the kinks of |c − u|^p).
 template <class H>
-std::vector<double> add_roots(std::vector<double> s, const H& h) {
+std::vector<double> add_roots(std::vector<double> s, const H& h, double noise) {
   std::vector<double> extra;
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
-    const auto r = sampled_roots(h, s[i], s[i + 1], 16);
+    const auto r = sampled_roots(h, s[i], s[i + 1], 16, noise);
     extra.insert(extra.end(), r.begin(), r.end());
   }
   s.insert(s.end(), extra.begin(), extra.end());
@@ -47,13 +50,20 @@ double polar_run(const Field<2>& u, const PolarCell& cell, double t,
   auto at = [&](double r, double th) {
     return Point<2>{c[0] + r * std::cos(th), c[1] + r * std::sin(th)};
   };
+  // Absolute accuracy per piece, kRule.rel_tol per unit of the cell's area
+  // it stands for (quadrature.cpp): it ends the bisection of integrands ≡ 0
+  // up to round-off.  The arc integral at r is ∫ g dθ (times r).
+  const double noise = level ? kLevelNoise * std::abs(*level) : 0.0;
+  const double dr = cell.r1 - cell.r0;
   auto inner = [&](double r) {
     auto s = with_ends(u.arc_breaks(c, r, cell.theta0, cell.theta1, t), cell.theta0, cell.theta1);
-    if (level) s = add_roots(s, [&](double th) { return u(at(r, th), t) - *level; });
+    if (level)
+      s = add_roots(s, [&](double th) { return u(at(r, th), t) - *level; }, noise);
     double sum = 0.0, err = 0.0;
     for (std::size_t i = 0; i + 1 < s.size(); ++i)
       sum += piece_integral([&](double th) { return g(u(at(r, th), t)); }, s[i], s[i + 1],
-                            cell.theta1 - cell.theta0, kRule, &err);
+                            cell.theta1 - cell.theta0, kRule, &err,
+                            kRule.rel_tol * (s[i + 1] - s[i]) * dr);
     return r * sum;
   };
   std::vector<double> s = u.radial_breaks(c, cell.r0, cell.r1, t);
@@ -65,11 +75,14 @@ double polar_run(const Field<2>& u, const PolarCell& cell, double t,
   s = with_ends(s, cell.r0, cell.r1);
   if (level)
     for (double th : {cell.theta0, cell.theta1})
-      s = add_roots(s, [&](double r) { return u(at(r, th), t) - *level; });
+      s = add_roots(s, [&](double r) { return u(at(r, th), t) - *level; }, noise);
   double sum = 0.0, error = 0.0;
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
     double err = 0.0;
-    sum += piece_integral(inner, s[i], s[i + 1], cell.r1 - cell.r0, kRule, &err);
+    const double mid = 0.5 * (s[i] + s[i + 1]);
+    sum += piece_integral(inner, s[i], s[i + 1], cell.r1 - cell.r0, kRule, &err,
+                          kRule.rel_tol * (s[i + 1] - s[i]) * mid *
+                              (cell.theta1 - cell.theta0));
     error += err;
   }
   const double bound = 1e3 * kCellTolerance * std::max(std::abs(sum), polar_area(cell));

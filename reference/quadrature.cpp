@@ -5,12 +5,15 @@
 // 1D integral is split at the points where its integrand is not smooth
 // (Field::breaks on the innermost axis, Field::section_breaks on the outer
 // ones) so that every piece is integrated by Gauss–Kronrod at its spectral
-// rate; for ∫|c − u|^p the pieces are also split at the roots of u = c.
+// rate; for ∫|c − u|^p the pieces are also split at the roots of u = c (not
+// inside runs where u = c: a piece on which u ≡ c is no root, and costs one
+// Gauss–Kronrod rule per level, whose absolute tolerance it meets at once).
 #include "reference/quadrature.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,6 +34,9 @@ constexpr unsigned kMaxDepth = 8;
 // splitting points that agree to round-off (a root of u = c refined onto a
 // jump, say): Gauss–Kronrod on them would only chase the jump at their end.
 constexpr double kSliver = 1e-14;
+// Round-off of u − c relative to |c|: sign changes of u − c between samples
+// both within it are not level crossings but noise (roots.hpp).
+constexpr double kLevelNoise = 8 * std::numeric_limits<double>::epsilon();
 
 template <int dim>
 class Integrator {
@@ -84,7 +90,8 @@ class Integrator {
           p[axis] = v;
           return u_(p, t_) - *level_;
         };
-        const auto r = sampled_roots(h, s[i], s[i + 1], 16);
+        const auto r = sampled_roots(h, s[i], s[i + 1], 16,
+                                     kLevelNoise * std::abs(*level_));
         extra.insert(extra.end(), r.begin(), r.end());
       }
     }
@@ -98,6 +105,13 @@ class Integrator {
     const auto s = splits(x, axis);
     double sum = 0.0;
     const double width = cell_.hi[axis] - cell_.lo[axis];
+    // The absolute accuracy asked of a piece: kRelTol per unit of the cell's
+    // measure it stands for (the piece times the inner axes' widths), so that
+    // the pieces of all levels add up to kCellTolerance·|B| at most.  It is
+    // what ends the bisection of an integrand ≡ 0 up to round-off (|c − u|
+    // where u = c on a constant piece), which no relative tolerance can.
+    double inner = 1.0;
+    for (int j = axis + 1; j < dim; ++j) inner *= cell_.hi[j] - cell_.lo[j];
     for (std::size_t i = 0; i + 1 < s.size(); ++i) {
       auto f = [&, axis](double v) {
         Point<dim> p = x;
@@ -106,8 +120,9 @@ class Integrator {
         return integrate_axis(axis + 1, p);
       };
       double err = 0.0;
-      const double v = piece_integral(f, s[i], s[i + 1], width,
-                                      {kRelTol, kMaxDepth, kSliver}, &err);
+      const double v =
+          piece_integral(f, s[i], s[i + 1], width, {kRelTol, kMaxDepth, kSliver},
+                         &err, kRelTol * (s[i + 1] - s[i]) * inner);
       sum += v;
       // Only the outermost estimate is accumulated: inner errors are already
       // part of the outer integrand's noise, which the outer estimate sees.

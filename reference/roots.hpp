@@ -37,19 +37,34 @@ double bracketed_root(H&& h, double a, double b) {
 // (b − a)/n to each other, or where h touches zero without changing sign, may
 // be missed: callers use it where such roots do not matter (a double root of
 // u − c is not a kink of |c − u|).
+//
+// Where h vanishes on a run of samples (u ≡ c on a constant piece, the normal
+// case of an error norm) only the ends of the run are reported, not every
+// sample inside it: those would be no kinks, only useless splits that the
+// nested quadrature multiplies (16 per piece and corner line and axis).
+// Samples with |h| <= noise count as zero for that purpose, and a sign change
+// between two such samples is not refined: it is round-off of u − c, whose
+// kink changes ∫|c − u|^p by at most noise^p per unit length.  noise = 0
+// (the default) keeps every sign change.
 template <class H>
-std::vector<double> sampled_roots(H&& h, double a, double b, int n) {
+std::vector<double> sampled_roots(H&& h, double a, double b, int n,
+                                  double noise = 0.0) {
   std::vector<double> roots;
-  double x0 = a, h0 = h(a);
-  for (int i = 1; i <= n; ++i) {
-    const double x1 = i == n ? b : a + (b - a) * i / n;
-    const double h1 = h(x1);
-    if (h0 == 0.0) {
-      if (x0 > a) roots.push_back(x0);
-    } else if (h1 != 0.0 && (h0 > 0) != (h1 > 0)) {
-      roots.push_back(bracketed_root(h, x0, x1, h0, h1));
-    }
-    x0 = x1, h0 = h1;
+  std::vector<double> xs(n + 1), hs(n + 1);
+  for (int i = 0; i <= n; ++i) {
+    xs[i] = i == n ? b : a + (b - a) * i / n;
+    hs[i] = h(xs[i]);
+  }
+  auto quiet = [&](int i) { return std::abs(hs[i]) <= noise; };
+  for (int i = 0; i < n; ++i) {
+    // An exact zero at an interior sample is a root unless both neighbours
+    // are zero (or noise) as well: then it lies inside a run where u = c.
+    if (i > 0 && hs[i] == 0.0 && !(quiet(i - 1) && quiet(i + 1)))
+      roots.push_back(xs[i]);
+    const double h0 = hs[i], h1 = hs[i + 1];
+    if (h0 != 0.0 && h1 != 0.0 && (h0 > 0) != (h1 > 0) &&
+        !(quiet(i) && quiet(i + 1)))
+      roots.push_back(bracketed_root(h, xs[i], xs[i + 1], h0, h1));
   }
   return roots;
 }
