@@ -15,16 +15,37 @@ namespace sphconv::reference {
 
 // The root of h in [a, b], given h(a) and h(b) of opposite signs (or one of
 // them zero), to within a few ulps.  Throws if the bracket is not one.
+//
+// TOMS 748 finds a smooth root in a few steps, but a sign change at a jump
+// (the common case here: u − c across a discontinuity) gives it nothing to
+// interpolate, and with values of very different size (c near one state)
+// it creeps along at ~3 evaluations per halving.  After kToms steps the
+// bracket is finished by bisection down to adjacent doubles instead.
 template <class H>
 double bracketed_root(H&& h, double a, double b, double ha, double hb) {
   if (ha == 0.0) return a;
   if (hb == 0.0) return b;
   if ((ha > 0) == (hb > 0))
     throw std::runtime_error("bracketed_root: no sign change");
-  std::uintmax_t iters = 200;
-  const auto r = boost::math::tools::toms748_solve(
-      h, a, b, ha, hb, boost::math::tools::eps_tolerance<double>(52), iters);
-  return 0.5 * (r.first + r.second);
+  constexpr std::uintmax_t kToms = 12;
+  std::uintmax_t iters = kToms;
+  boost::math::tools::eps_tolerance<double> tol(52);
+  const auto r = boost::math::tools::toms748_solve(h, a, b, ha, hb, tol, iters);
+  double lo = r.first, hi = r.second;
+  if (iters < kToms || tol(lo, hi)) return 0.5 * (lo + hi);
+  double hlo = h(lo);
+  if (hlo == 0.0) return lo;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi) || tol(lo, hi)) break;
+    const double hm = h(mid);
+    if (hm == 0.0) return mid;
+    if ((hm > 0) == (hlo > 0))
+      lo = mid, hlo = hm;
+    else
+      hi = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 template <class H>
