@@ -1,5 +1,6 @@
 #include "lib/model_fields.hpp"
 
+#include "reference/manufactured.hpp"
 #include "reference/params.hpp"
 
 namespace sphconv {
@@ -43,6 +44,21 @@ ModelFields<dim> make_model_fields(const Scene& scene) {
                    ? std::make_shared<ConstantField<dim>>(to_vec<dim>(model.velocity))
                    : make_field<dim>(model.velocity_field, scene);
   if (model.advection.kind != "none") m.advection = make_field<dim>(model.advection, scene);
+  if (model.source.kind == "manufactured") {
+    // S = R + λ(u_ex − u): the source that makes the [exact] manufactured
+    // solution exact (reference/manufactured.hpp), evaluated at (u_k, x_k, t).
+    if (!scene.exact || scene.exact->kind != "manufactured")
+      throw reference::ParameterError("source", "an [exact] kind = \"manufactured\" for source \"manufactured\"");
+    if (!model.source.params.empty())
+      throw reference::ParameterError("source_parameters", "none (the parameters are those of [exact])");
+    std::shared_ptr<const reference::Manufactured<dim>> m_ex =
+        reference::make_manufactured<dim>(*scene.exact, problem_of(scene));
+    m.source = std::make_shared<FunctionSource<dim>>([m_ex](double u, const Vec<dim>& x, double t) {
+      reference::Point<dim> p;
+      for (int i = 0; i < dim; ++i) p[i] = x[i];
+      return m_ex->source(u, p, t);
+    });
+  }
   if (model.source.kind == "linear") {
     reference::ParamReader r(model.source.params);
     m.source = std::make_shared<LinearSource<dim>>(r.number("rate", 0.0), r.number("production", 0.0));

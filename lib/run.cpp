@@ -93,7 +93,7 @@ ParticleSet<dim> cells_at_final_time(ParticleSet<dim> p, const std::vector<doubl
 }
 
 template <int dim>
-RunResult run_in(const Scene& s, const Progress& progress) {
+RunResult run_in(const Scene& s, const RunOptions& options, const Progress& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = thread_cpu_seconds();
   RunResult r;
@@ -107,8 +107,13 @@ RunResult run_in(const Scene& s, const Progress& progress) {
                                                    : make_lattice(box, z.h, &spacing);
   if (z.particles == "rings") spacing = Vec<dim>::Constant(s.domain.radius / std::max(1L, std::lround(s.domain.radius / z.h)));
   r.spacing.assign(spacing.data(), spacing.data() + dim);
-  const auto u0 = reference::make_initial<dim>(s.initial);
-  set_cell_averages(p, *u0);
+  std::shared_ptr<const reference::Field<dim>> exact_field;
+  if (s.exact) exact_field = reference::make_exact<dim>(*s.exact, problem_of(s));
+  if (s.initial.kind == "exact") {
+    set_cell_averages(p, *exact_field, 0.0);  // u0 = the exact solution at t = 0
+  } else {
+    set_cell_averages(p, *reference::make_initial<dim>(s.initial));
+  }
   std::vector<double> w0(p.w);
   std::vector<Vec<dim>> x0(p.x);
 
@@ -126,8 +131,6 @@ RunResult run_in(const Scene& s, const Progress& progress) {
                                         : "fixed particles and neighbour data (no advection)");
   r.modelled.push_back(fields.source ? "source " + s.model.source.kind : "no source term");
   r.modelled.push_back(fields.velocity->depends_on_x() ? "space-dependent flux velocity" : "constant flux velocity");
-  std::shared_ptr<const reference::Field<dim>> exact_field;
-  if (s.exact) exact_field = reference::make_exact<dim>(*s.exact, problem_of(s));
   if (s.boundary.method != "none") {
     std::shared_ptr<const Domain<dim>> domain;
     if (s.domain.shape == "disc") domain = std::make_shared<DiscDomain<dim>>(disc_center<dim>(s), s.domain.radius);
@@ -154,7 +157,7 @@ RunResult run_in(const Scene& s, const Progress& progress) {
   r.data_lo = solver->data_lo();
   r.data_hi = solver->data_hi();
   r.tau_min = std::numeric_limits<double>::infinity();
-  solver->run(s.t_end, [&](const Solver<dim>& sv, const StepReport& rep) {
+  const auto on_step = [&](const Solver<dim>& sv, const StepReport& rep) {
     r.boundary_outflow += rep.boundary_outflow;
     // The last step, cut to land on t_end, says nothing of the CFL bound.
     if (!rep.clipped || sv.steps() == 1) {
@@ -163,7 +166,18 @@ RunResult run_in(const Scene& s, const Progress& progress) {
     }
     r.cfl_max = std::max(r.cfl_max, rep.cfl_number);
     if (progress) progress(sv.time(), s.t_end, sv.steps());
-  });
+  };
+  // Snapshots for the space–time L¹_loc (RunOptions): the run stops at each
+  // time (the step before it is cut to land on it) and measures L¹(K_δ) there.
+  for (double ts : options.snapshot_times) {
+    if (!exact_field || !(ts < s.t_end)) break;
+    solver->run(ts, on_step);
+    const auto cells = cells_at_final_time(solver->particles(), w0, x0, static_cast<bool>(fields.advection));
+    r.snapshot_t.push_back(solver->time());
+    r.snapshot_l1_loc.push_back(
+        error_norms(cells, *exact_field, solver->time(), box, s.errors.loc_distance, s.errors.p).l1_loc);
+  }
+  solver->run(s.t_end, on_step);
   const auto& q = solver->particles();
   r.particles = q.size();
   r.eps = z.eps;
@@ -188,6 +202,14 @@ RunResult run_in(const Scene& s, const Progress& progress) {
     const auto cells = cells_at_final_time(q, w0, x0, static_cast<bool>(fields.advection));
     r.errors = error_norms(cells, *exact, r.t_end, box, s.errors.loc_distance, s.errors.p);
     r.lp_loc = r.errors->lp_loc;
+    if (!r.snapshot_t.empty()) {  // trapezoid rule over the snapshots and t_end
+      r.l1_loc_spacetime = 0.0;
+      for (std::size_t i = 0; i < r.snapshot_t.size(); ++i) {
+        const double t1 = i + 1 < r.snapshot_t.size() ? r.snapshot_t[i + 1] : r.t_end;
+        const double e1 = i + 1 < r.snapshot_t.size() ? r.snapshot_l1_loc[i + 1] : r.errors->l1_loc;
+        r.l1_loc_spacetime += 0.5 * (t1 - r.snapshot_t[i]) * (r.snapshot_l1_loc[i] + e1);
+      }
+    }
   }
   // Output in creation order.
   std::vector<std::size_t> at(q.size());
@@ -217,13 +239,15 @@ void write_atomically(const std::filesystem::path& path, const std::string& text
 
 }  // namespace
 
-RunResult run_scene(const Scene& s, const Progress& progress) {
+RunResult run_scene(const Scene& s, const RunOptions& options, const Progress& progress) {
   switch (s.dimension) {
-    case 1: return run_in<1>(s, progress);
-    case 2: return run_in<2>(s, progress);
-    default: return run_in<3>(s, progress);
+    case 1: return run_in<1>(s, options, progress);
+    case 2: return run_in<2>(s, options, progress);
+    default: return run_in<3>(s, options, progress);
   }
 }
+
+RunResult run_scene(const Scene& s, const Progress& progress) { return run_scene(s, RunOptions{}, progress); }
 
 std::string summary_json(const Scene& s, const RunResult& r) {
   const auto& z = s.discretization;

@@ -203,7 +203,14 @@ void with_reference_checks(Section& s, F&& build) {
 template <int dim>
 void check_specs(const Scene& scene, Section& model, Section& initial, Section& exact) {
   with_reference_checks(model, [&] { make_model_fields<dim>(scene); });
-  with_reference_checks(initial, [&] { reference::make_initial<dim>(scene.initial); });
+  // kind = "exact": u0 is the exact solution at t = 0 (for exact solutions
+  // that do not take their data from [initial], e.g. manufactured ones).
+  if (scene.initial.kind == "exact") {
+    if (!scene.exact) initial.fail("kind", "an [exact] table for initial data \"exact\"");
+    if (!scene.initial.params.empty()) initial.fail(scene.initial.params.begin()->first, "no parameters for kind \"exact\"");
+  } else {
+    with_reference_checks(initial, [&] { reference::make_initial<dim>(scene.initial); });
+  }
   if (scene.exact)
     with_reference_checks(exact, [&] { reference::make_exact<dim>(*scene.exact, problem_of(scene)); });
 }
@@ -338,13 +345,13 @@ Scene parse_scene(toml::table table, const std::string& file) {
   s.model.velocity = model.vector("velocity", D, std::vector<double>(D, 1.0), "an array of " + dims);
   s.model.velocity_field = named_with_parameters(model, "velocity_field", "", "sine | rotation", file);
   s.model.advection = named_with_parameters(model, "advection", "none", "none | sine | rotation", file);
-  s.model.source = named_with_parameters(model, "source", "none", "none | linear", file);
+  s.model.source = named_with_parameters(model, "source", "none", "none | linear | manufactured", file);
   for (const auto* f : {&s.model.velocity_field, &s.model.advection})
     if (!(f->kind.empty() || f->kind == "none" || f->kind == "sine" || (f->kind == "rotation" && D >= 2)))
       model.fail(f == &s.model.advection ? "advection" : "velocity_field", D >= 2 ? "none | sine | rotation" : "none | sine",
                  '"' + f->kind + '"');
-  if (!(s.model.source.kind == "none" || s.model.source.kind == "linear"))
-    model.fail("source", "none | linear", '"' + s.model.source.kind + '"');
+  if (!(s.model.source.kind == "none" || s.model.source.kind == "linear" || s.model.source.kind == "manufactured"))
+    model.fail("source", "none | linear | manufactured", '"' + s.model.source.kind + '"');
 
   Section initial = section(table, "initial", file);
   if (!initial.exists()) top.fail("initial", "a table [initial]");

@@ -2,6 +2,8 @@
 // the stepper then skips the source term altogether.
 #pragma once
 
+#include <functional>
+
 #include "lib/vector.hpp"
 
 namespace sphconv {
@@ -24,6 +26,18 @@ class LinearSource final : public Source<dim> {
 
  private:
   double rate_, production_;
+};
+
+// S given by a function (the manufactured source of reference/).
+template <int dim>
+class FunctionSource final : public Source<dim> {
+ public:
+  using Function = std::function<double(double, const Vec<dim>&, double)>;
+  explicit FunctionSource(Function f) : f_(std::move(f)) {}
+  double operator()(double u, const Vec<dim>& x, double t) const override { return f_(u, x, t); }
+
+ private:
+  Function f_;
 };
 
 }  // namespace sphconv

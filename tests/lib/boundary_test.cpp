@@ -278,3 +278,54 @@ TEST(Boundary, ComputedTraceIsTheBlnTraceNotTheDatum) {
 
 }  // namespace
 }  // namespace sphconv
+
+namespace sphconv {
+namespace {
+
+// A 2D box problem with boundary data, a space-dependent flux and a source:
+// reference/'s manufactured solution (b = u_ex on ∂Ω), both models; the
+// L¹_loc error decreases under refinement in the theory regime.
+TEST(Boundary, ManufacturedBoxProblemConvergesForBothModels) {
+  const char* scene = R"(dimension = 2
+t_end = 0.2
+[domain]
+shape = "box"
+lo = [0.0, 0.0]
+hi = [1.0, 1.0]
+[model]
+flux = "burgers"
+velocity_field = "sine"
+velocity_field_parameters = { amplitude = 1.0 }
+source = "manufactured"
+[initial]
+kind = "exact"
+[boundary]
+data = "exact-trace"
+[discretization]
+h = 0.04
+eps = 0.16
+[exact]
+kind = "manufactured"
+[errors]
+loc_distance = 0.1
+)";
+  for (const std::string method : {"forces", "ghost"}) {
+    double previous = 1e9;
+    for (double h : {0.04, 0.02}) {
+      toml::table t = toml::parse(scene);
+      const double eps = 0.16 * std::pow(h / 0.04, 0.4);
+      for (const std::string& a : {"boundary.method=\"" + method + "\"", "discretization.h=" + std::to_string(h),
+                                   "discretization.eps=" + std::to_string(eps),
+                                   "discretization.kappa_prime=" + std::to_string(eps)})
+        apply_override(t, a, "<manufactured>");
+      const RunResult r = run_scene(parse_scene(std::move(t), "<manufactured>"));
+      ASSERT_TRUE(r.errors);
+      EXPECT_LT(r.errors->l1_loc, 0.75 * previous) << method << " h = " << h;
+      previous = r.errors->l1_loc;
+    }
+    EXPECT_LT(previous, 0.01) << method;
+  }
+}
+
+}  // namespace
+}  // namespace sphconv
