@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,11 @@ struct RunResult {
   double equilibrium_defect = 0.0;  // BoundaryModel::equilibrium_defect()
   std::optional<ErrorNorms> errors;
   std::vector<double> lp_loc;  // (Σ_k ∫_{B_k ∩ K_δ} |u_k − u|^p)^{1/p} for each p of [errors]
+  // Space–time L¹_loc on K_δ × [t0, t_end], t0 the first snapshot time: the
+  // trapezoid rule over the L¹(K_δ) errors at the snapshots and at t_end
+  // (NaN without snapshots).
+  std::vector<double> snapshot_t, snapshot_l1_loc;
+  double l1_loc_spacetime = std::numeric_limits<double>::quiet_NaN();
   // Final particles, in creation order: positions (dimension columns), w, u, exact u.
   int dimension = 1;
   std::vector<double> x, w, u, u_exact;
@@ -50,6 +56,15 @@ using Progress = std::function<void(double, double, long)>;
 // Throws BlowUp (lib/solver.hpp) if the run blows up, SceneError for a scene
 // the library cannot build.
 RunResult run_scene(const Scene& scene, const Progress& progress = {});
+
+// What a run measures besides the final state: snapshot times (increasing,
+// in (0, t_end)) at which the run stops to measure L¹(K_δ) for the space–time
+// norm.  Landing on a snapshot cuts one step short, so a run with snapshots
+// takes up to one more step per snapshot than the same run without.
+struct RunOptions {
+  std::vector<double> snapshot_times;
+};
+RunResult run_scene(const Scene& scene, const RunOptions& options, const Progress& progress = {});
 
 // DIR/summary.json and DIR/particles.csv, each written to a temporary file
 // and renamed, so that an interrupted write leaves no partial result.

@@ -97,6 +97,7 @@ toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
       t.insert("L2", r.errors->l2);
       t.insert("Linf", r.errors->linf);
       t.insert("L1_loc", r.errors->l1_loc);
+      if (std::isfinite(r.l1_loc_spacetime)) t.insert("L1_loc_spacetime", r.l1_loc_spacetime);
       t.insert("loc_distance", r.errors->loc_distance);
     }
   }
@@ -144,6 +145,7 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
       e.linf = t["Linf"].value_or(kNaN);
       e.l1_loc = t["L1_loc"].value_or(kNaN);
       e.loc_distance = t["loc_distance"].value_or(kNaN);
+      r.l1_loc_spacetime = t["L1_loc_spacetime"].value_or(kNaN);
       r.errors = e;
     }
     o.result = r;
@@ -248,12 +250,13 @@ Study parse_study(toml::table table, const std::string& file) {
   table.erase("sweep");
   s.scene_table = table;
   static const std::set<std::string> keys{"regime", "h",     "values", "eps0",         "h0",   "alpha",
-                                          "kappa_ratio", "tau0", "gamma", "quick_points", "norm", "title"};
+                                          "kappa_ratio", "tau0", "gamma", "quick_points", "norm", "title",
+                                          "spacetime_t0", "spacetime_snapshots"};
   for (const auto& [k, v] : t)
     if (!keys.count(std::string(k.str())))
       throw SceneError(file + ":" + std::to_string(v.source().begin.line) + ": [sweep] " + std::string(k.str()) +
                        ": unknown key (this section takes: regime h values eps0 h0 alpha kappa_ratio tau0 gamma "
-                       "quick_points norm title)");
+                       "quick_points norm title spacetime_t0 spacetime_snapshots)");
   s.regime = t["regime"].value_or(std::string());
   if (!s.along_h() && !is_one_parameter(s.regime))
     sweep_fail(file, t.get("regime"), "regime",
@@ -307,9 +310,19 @@ Study parse_study(toml::table table, const std::string& file) {
   const double q = sweep_number(t, file, "quick_points", 3.0, "an integer >= 1");
   if (!(q >= 1.0) || q != std::floor(q)) sweep_fail(file, t.get("quick_points"), "quick_points", "an integer >= 1");
   s.quick_points = static_cast<int>(q);
+  if (t.contains("spacetime_snapshots") || t.contains("spacetime_t0")) {
+    const double n = sweep_number(t, file, "spacetime_snapshots", std::nullopt, "an integer >= 1");
+    if (!(n >= 1.0) || n != std::floor(n)) sweep_fail(file, t.get("spacetime_snapshots"), "spacetime_snapshots", "an integer >= 1");
+    s.spacetime_snapshots = static_cast<int>(n);
+    s.spacetime_t0 = sweep_number(t, file, "spacetime_t0", std::nullopt, "a number in [0, t_end)");
+    if (!(s.spacetime_t0 >= 0.0 && s.spacetime_t0 < base.t_end))
+      sweep_fail(file, t.get("spacetime_t0"), "spacetime_t0", "a number in [0, t_end)");
+    if (!base.exact) sweep_fail(file, t.get("spacetime_t0"), "spacetime_t0", "a scene with an [exact] solution");
+  }
   s.norm = t["norm"].value_or(std::string("L1"));
-  if (s.norm != "L1" && s.norm != "L2" && s.norm != "L1_loc")
-    sweep_fail(file, t.get("norm"), "norm", "\"L1\", \"L2\" or \"L1_loc\" (the headline norm of the tables)");
+  if (s.norm != "L1" && s.norm != "L2" && s.norm != "L1_loc" && !(s.norm == "L1_loc_spacetime" && s.spacetime_snapshots))
+    sweep_fail(file, t.get("norm"), "norm",
+               "\"L1\", \"L2\", \"L1_loc\" or (with spacetime_snapshots) \"L1_loc_spacetime\"");
   s.title = t["title"].value_or(std::string());
   // Every point must be a valid scene: check them all before anything runs.
   sweep_points(s);
@@ -360,6 +373,10 @@ std::vector<SweepPoint> sweep_points(const Study& s) {
     for (const auto& a : p.sets) apply_override(t, a, s.file);
     std::ostringstream fp;
     fp << t;
+    // Snapshots: times t0 + j (T − t0)/n, j = 0..n−1 (t0 = 0 is no snapshot: the error there is that of the data).
+    for (int j = 0; j < s.spacetime_snapshots; ++j)
+      p.run_options.snapshot_times.push_back(s.spacetime_t0 + j * (base.t_end - s.spacetime_t0) / s.spacetime_snapshots);
+    if (s.spacetime_snapshots) fp << "\n# spacetime t0 = " << exact_number(s.spacetime_t0) << ", snapshots = " << s.spacetime_snapshots;
     p.fingerprint = fp.str();
     p.scene = parse_scene(std::move(t), s.file);
     pts.push_back(std::move(p));
@@ -447,7 +464,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
           print_progress(i, steps, false);
         };
       try {
-        o.result = run_scene(pt.scene, progress);
+        o.result = run_scene(pt.scene, pt.run_options, progress);
         if (!stem.empty() && opt.keep_particles) write_text(stem.string() + ".particles.csv", particles_csv(*o.result));
         o.result->x.clear(), o.result->w.clear(), o.result->u.clear(), o.result->u_exact.clear();
       } catch (const BlowUp& e) {
@@ -488,7 +505,9 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
   }
   if (opt.only_point >= 0) return out;
 
-  for (const char* norm : {"L1", "L2", "L1_loc"})
+  std::vector<std::string> norms{"L1", "L2", "L1_loc"};
+  if (study.spacetime_snapshots) norms.push_back("L1_loc_spacetime");
+  for (const auto& norm : norms)
     for (const auto& against : study.rate_axes()) {
       Rate r;
       r.norm = norm;
@@ -499,7 +518,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
         double v = kNaN;
         if (p.stable && p.result && p.result->errors) {
           const auto& n = *p.result->errors;
-          v = r.norm == "L1" ? n.l1 : r.norm == "L2" ? n.l2 : n.l1_loc;
+          v = r.norm == "L1" ? n.l1 : r.norm == "L2" ? n.l2 : r.norm == "L1_loc" ? n.l1_loc : p.result->l1_loc_spacetime;
         }
         e.push_back(v);
       }

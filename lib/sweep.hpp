@@ -39,7 +39,11 @@ struct Study {
   double eps0 = 0.0, h0 = 0.0, alpha = 0.0, kappa_ratio = 0.0;
   std::optional<TauSchedule> schedule;
   int quick_points = 3;  // how many leading (coarsest) points --quick runs
-  std::string norm = "L1";  // the headline norm of table.md's rate columns, table.tex and the plots: L1 | L2 | L1_loc
+  // Space–time L¹_loc on K_δ × [spacetime_t0, t_end] from spacetime_snapshots
+  // equally spaced snapshots (0: not measured).
+  double spacetime_t0 = 0.0;
+  int spacetime_snapshots = 0;
+  std::string norm = "L1";  // the headline norm of table.md's rate columns, table.tex and the plots: L1 | L2 | L1_loc | L1_loc_spacetime
   std::string title;
 
   bool along_h() const { return regime == "theory" || regime == "fixed-neighbours"; }
@@ -58,8 +62,9 @@ std::string regime_line(const Study& study);
 struct SweepPoint {
   int index = 0;
   std::vector<std::string> sets;  // the --set assignments that make this point
-  std::string fingerprint;        // the full resolved scene of the point, as TOML
+  std::string fingerprint;        // the full resolved scene of the point, as TOML, and its snapshots
   Scene scene;
+  RunOptions run_options;         // snapshot times of the space–time norm
 };
 
 std::vector<SweepPoint> sweep_points(const Study& study);
@@ -81,7 +86,7 @@ struct PointOutcome {
 };
 
 struct Rate {
-  std::string norm;
+  std::string norm;               // L1, L2, L1_loc or L1_loc_spacetime
   std::string against;            // a rate axis of the study
   std::vector<double> successive; // between points i-1 and i (NaN where undefined)
   double slope = 0.0, ci95 = 0.0; // least squares over the stable points, ± its 95% half-width

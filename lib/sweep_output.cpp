@@ -68,6 +68,7 @@ double norm_of(const PointOutcome& p, const std::string& norm) {
   if (norm == "L1") return e.l1;
   if (norm == "L2") return e.l2;
   if (norm == "Linf") return e.linf;
+  if (norm == "L1_loc_spacetime") return p.result->l1_loc_spacetime;
   return e.l1_loc;
 }
 
@@ -93,6 +94,8 @@ std::string regime_line(const Study& s) {
   else
     m << "one-parameter sweep cfl-alone: the CFL number swept at fixed h = " << s.h0 << ", ε = " << s.eps0;
   if (s.regime != "kappa-alone") m << "; κ' = " << s.kappa_ratio << " ε";
+  if (s.spacetime_snapshots)
+    m << "; space–time L¹_loc on K_δ × [" << s.spacetime_t0 << ", T] from " << s.spacetime_snapshots << " snapshots + t_end (trapezoid)";
   if (s.schedule)
     m << "; time-step schedule τ = " << s.schedule->tau0 << " (ε/" << s.eps0 << ")^" << s.schedule->gamma
       << (s.schedule->gamma > 2.0 ? " (γ > 2: ε/√τ grows as ε → 0)" : s.schedule->gamma == 2.0 ? " (γ = 2: ε/√τ constant)" : "");
@@ -106,11 +109,13 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
   if (!s.title.empty()) m << "### " << s.title << "\n\n";
   m << regime_line(s) << "\n\n";
   const auto axes = s.rate_axes();
-  const std::string headline = s.norm == "L1" ? "L¹" : s.norm == "L2" ? "L²" : "L¹_loc";
+  const std::string headline = s.norm == "L1" ? "L¹" : s.norm == "L2" ? "L²" : s.norm == "L1_loc" ? "L¹_loc" : "L¹_loc(K_δ×[t0,T])";
+  const bool st = s.spacetime_snapshots > 0;
   m << "| h | ε | κ' | cfl | τ | h/ε² | ε/√τ | κ'/ε | N | neighbours | steps | wall s | CPU s | L¹ | L² | L¹_loc |";
+  if (st) m << " L¹_loc(K_δ×[t0,T]) |";
   for (const auto& a : axes) m << " rate " << headline << "(" << axis_symbol(a) << ") |";
   m << "\n|";
-  for (std::size_t c = 0; c < 16 + axes.size(); ++c) m << "---|";
+  for (std::size_t c = 0; c < 16 + axes.size() + st; ++c) m << "---|";
   m << "\n";
   for (std::size_t i = 0; i < o.points.size(); ++i) {
     const auto& p = o.points[i];
@@ -121,7 +126,7 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
     if (!p.stable || !p.result) {
       if (p.failed) m << "**failed**: " << one_line(p.reason) << " |";
       else m << "**unstable** at step " << p.unstable_step << ": " << one_line(p.reason) << " |";
-      for (std::size_t c = 0; c < 7 + axes.size(); ++c) m << " |";
+      for (std::size_t c = 0; c < 7 + axes.size() + st; ++c) m << " |";
       m << "\n";
       continue;
     }
@@ -129,6 +134,7 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
     m << r.particles << " | " << fmt(r.mean_neighbours, 3) << " | " << r.steps << " | " << fmt(r.wall_seconds, 3)
       << " | " << fmt(r.cpu_seconds, 3) << " | " << fmt(norm_of(p, "L1")) << " | " << fmt(norm_of(p, "L2")) << " | "
       << fmt(norm_of(p, "L1_loc")) << " |";
+    if (st) m << " " << fmt(norm_of(p, "L1_loc_spacetime")) << " |";
     for (const auto& a : axes) m << " " << fmt(find_rate(o, s.norm, a)->successive[i], 3) << " |";
     m << "\n";
   }
@@ -145,7 +151,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
   std::ostringstream csv;
   csv << "index,h,eps,kappa_prime,cfl,tau,tau_min,tau_max,h_over_eps2,eps_over_sqrt_tau,kappa_over_eps,N,"
          "mean_neighbours,min_neighbours,max_neighbours,steps,cfl_number_max,wall_seconds,cpu_seconds,"
-         "L1,L2,Linf,L1_loc,L1_strip,mass_defect,max_principle_violation,status,unstable_step,reason\n";
+         "L1,L2,Linf,L1_loc,L1_strip,L1_loc_spacetime,mass_defect,max_principle_violation,status,unstable_step,reason\n";
   for (std::size_t i = 0; i < o.points.size(); ++i) {
     const auto& p = o.points[i];
     const double tau = p.tau();
@@ -157,7 +163,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
         << csv_number(p.h / (p.eps * p.eps)) << "," << csv_number(p.eps / std::sqrt(tau)) << ","
         << csv_number(p.kappa_prime / p.eps) << ",";
     if (!ok) {
-      csv << ",,,,,,,,,,,,,,," << (p.failed ? "failed," : "unstable,") << (p.failed ? "" : std::to_string(p.unstable_step))
+      csv << ",,,,,,,,,,,,,,,," << (p.failed ? "failed," : "unstable,") << (p.failed ? "" : std::to_string(p.unstable_step))
           << ",\"" << one_line(p.reason) << "\"\n";
       continue;
     }
@@ -165,7 +171,8 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
         << "," << r.steps << "," << csv_number(r.cfl_max) << "," << csv_number(r.wall_seconds) << ","
         << csv_number(r.cpu_seconds) << "," << csv_number(norm_of(p, "L1")) << "," << csv_number(norm_of(p, "L2"))
         << "," << csv_number(norm_of(p, "Linf")) << "," << csv_number(norm_of(p, "L1_loc")) << ","
-        << csv_number(norm_of(p, "L1") - norm_of(p, "L1_loc")) << "," << csv_number(r.mass_final - r.mass_initial)
+        << csv_number(norm_of(p, "L1") - norm_of(p, "L1_loc")) << "," << csv_number(norm_of(p, "L1_loc_spacetime")) << ","
+        << csv_number(r.mass_final - r.mass_initial)
         << "," << csv_number(r.max_principle_violation) << ",ok,,\n";
   }
   write_text(dir / "errors.csv", csv.str());
@@ -185,7 +192,10 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
   // booktabs: the regime's columns, the L¹ error and its rate along the first axis.
   const auto axis = s.rate_axes().front();
   const Rate* rate = find_rate(o, s.norm, axis);
-  const std::string tex_norm = s.norm == "L1" ? "$L^1$" : s.norm == "L2" ? "$L^2$" : "$L^1_{loc}$";
+  const std::string tex_norm = s.norm == "L1"       ? "$L^1$"
+                               : s.norm == "L2"     ? "$L^2$"
+                               : s.norm == "L1_loc" ? "$L^1_{loc}$"
+                                                    : "$L^1(K_\\delta \\times [t_0, T])$";
   std::ostringstream tex;
   tex << "% " << regime_line(s) << "\n\\begin{tabular}{rrrrrrrrrr}\n\\toprule\n"
       << "$h$ & $\\varepsilon$ & $\\tau$ & $h/\\varepsilon^2$ & $\\varepsilon/\\sqrt{\\tau}$ & $N$ & steps & CPU s & "

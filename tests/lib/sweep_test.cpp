@@ -280,3 +280,30 @@ TEST(Vtk, LegacyPolydataHasOneVertexAndFourArraysPerParticle) {
 
 }  // namespace
 }  // namespace sphconv
+
+namespace sphconv {
+namespace {
+
+// The space–time norm: the L¹(K_δ) error at a snapshot is that of a run that
+// ends there (both land on it with the same cut step), and the trapezoid rule
+// combines the snapshots with t_end.
+TEST(Sweep, SpaceTimeNormIsTheTrapezoidOfSnapshotErrors) {
+  const Study s = study_of("regime = \"fixed-neighbours\"\nh = [0.02]\neps0 = 0.08\nspacetime_t0 = 0.01\n"
+                           "spacetime_snapshots = 2\nnorm = \"L1_loc_spacetime\"\n");
+  const auto pts = sweep_points(s);
+  ASSERT_EQ(pts[0].run_options.snapshot_times, (std::vector<double>{0.01, 0.03}));
+  const RunResult r = run_scene(pts[0].scene, pts[0].run_options);
+  ASSERT_EQ(r.snapshot_t.size(), 2u);
+  Scene early = pts[0].scene;
+  early.t_end = 0.01;
+  const double e1 = run_scene(early).errors->l1_loc;
+  EXPECT_NEAR(r.snapshot_l1_loc[0], e1, 1e-12 * e1);
+  const double e2 = r.snapshot_l1_loc[1], e3 = r.errors->l1_loc;
+  EXPECT_NEAR(r.l1_loc_spacetime, 0.5 * 0.02 * (e1 + e2) + 0.5 * 0.02 * (e2 + e3), 1e-14);
+  const SweepOutcome o = run_sweep(s, {});
+  EXPECT_NEAR(o.points[0].result->l1_loc_spacetime, r.l1_loc_spacetime, 1e-15);
+  EXPECT_NE(sweep_table_markdown(s, o).find("L¹_loc(K_δ×[t0,T])"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sphconv
