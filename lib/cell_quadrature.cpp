@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <stdexcept>
 
 #include "reference/polar.hpp"
 #include "reference/quadrature.hpp"
@@ -38,7 +40,16 @@ struct Cell {
     if constexpr (dim == 2)
       if (!p.polar_cell.empty()) {
         const auto cell = polar(r_max);
-        return cell.r1 > cell.r0 ? reference::cell_deviation_polar(u, cell, t, c, q) : 0.0;
+        if (!(cell.r1 > cell.r0)) return 0.0;
+        try {
+          return reference::cell_deviation_polar(u, cell, t, c, q);
+        } catch (const std::runtime_error& e) {
+          std::ostringstream m;
+          m.precision(17);
+          m << e.what() << " [ring cell of particle " << p.id[k] << ": r in (" << cell.r0 << ", " << cell.r1
+            << "), theta in (" << cell.theta0 << ", " << cell.theta1 << "), c = " << c << ", p = " << q << ", t = " << t << "]";
+          throw std::runtime_error(m.str());
+        }
       }
     const Vec<dim> lo = p.cell_lo[k].cwiseMax(klo), hi = p.cell_hi[k].cwiseMin(khi);
     if ((hi - lo).minCoeff() <= 0.0) return 0.0;
