@@ -23,7 +23,7 @@ hi = [1.0]
 periodic = true
 
 [model]
-flux = "burgers"
+flux = "linear"
 
 [initial]
 kind = "sine"
@@ -60,20 +60,20 @@ TEST(Scene, AGoodSceneLoads) {
 
 TEST(Scene, UnknownKeyNamesFileLineAndKey) {
   const auto m = message_of(replaced(kGood, "h = 0.01\n", "h = 0.01\nepsilon = 0.1\n"));
-  EXPECT_NE(m.find("sphconv_scene_test.toml:19: [discretization] epsilon: unknown key"), std::string::npos) << m;
+  EXPECT_NE(m.find("sphconv_scene_test.toml:18: [discretization] epsilon: unknown key"), std::string::npos) << m;
 }
 
 TEST(Scene, MissingKeyNamesItsSection) {
   const auto m = message_of(replaced(kGood, "h = 0.01\n", ""));
-  EXPECT_NE(m.find(":17: [discretization] h: missing; expected a number > 0"), std::string::npos) << m;
+  EXPECT_NE(m.find(":16: [discretization] h: missing; expected a number > 0"), std::string::npos) << m;
 }
 
 TEST(Scene, OutOfRangeAndWrongType) {
-  EXPECT_NE(message_of(replaced(kGood, "h = 0.01", "h = -0.01")).find(":18: [discretization] h: expected a number > 0"),
+  EXPECT_NE(message_of(replaced(kGood, "h = 0.01", "h = -0.01")).find(":17: [discretization] h: expected a number > 0"),
             std::string::npos);
   EXPECT_NE(message_of(replaced(kGood, "eps = 0.05", "eps = 0.001")).find("eps >= h"), std::string::npos);
   EXPECT_NE(message_of(replaced(kGood, "h = 0.01", "h = \"small\"")).find("got \"small\""), std::string::npos);
-  EXPECT_NE(message_of(replaced(kGood, "flux = \"burgers\"", "flux = \"burger\"")).find("[model] flux: expected linear | burgers"),
+  EXPECT_NE(message_of(replaced(kGood, "flux = \"linear\"", "flux = \"burger\"")).find("[model] flux: expected linear | burgers"),
             std::string::npos);
   EXPECT_NE(message_of(replaced(kGood, "lo = [0.0]", "lo = [0.0, 1.0]")).find("[domain] lo: expected an array of 1 numbers"),
             std::string::npos);
@@ -103,8 +103,7 @@ TEST(Scene, NSphMapsToTheSupportRadius) {
 
 TEST(Scene, ABlownUpRunThrowsWithStepAndParticleAndWritesNothing) {
   // Linear advection of a square wave at 4× the CFL bound grows without limit.
-  std::string text = replaced(kGood, "flux = \"burgers\"", "flux = \"linear\"");
-  text = replaced(text, "kind = \"sine\"", "kind = \"square\"");
+  std::string text = replaced(kGood, "kind = \"sine\"", "kind = \"square\"");
   text = replaced(text, "numerical_flux = \"godunov\"", "numerical_flux = \"godunov\"\ncfl = 4.0");
   text = replaced(text, "t_end = 0.1", "t_end = 10.0");
   const auto path = std::filesystem::temp_directory_path() / "sphconv_scene_blowup.toml";
