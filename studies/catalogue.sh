@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Prints the README's study catalogue (the text between the studies markers)
-# from the study files' header comments and the committed results in
-# studies/results/: for each study its question, the command, a compact
-# table (from errors.csv) and its least-squares rates (from rates.csv).
+# Prints the README's study catalogue (the text between the studies markers):
+# studies/catalogue-head.md (keys, summary and findings, written by hand from
+# the results), then from the study files' header comments and the committed
+# results in studies/results/: for each study its question, the command, a
+# compact table (from errors.csv), its least-squares rates (from rates.csv)
+# and its convergence plot.
 #   studies/catalogue.sh > /tmp/catalogue.md
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,6 +26,7 @@ rates() {  # $1 = results dir, $2 = headline norm: its rates and those of L2
     END { for (i = 1; i <= n; i++) { split(order[i], p, ","); a = p[2] == "eps" ? "ε" : p[2] == "kappa_ratio" ? "κ'"'"'/ε" : p[2]
             if (s[order[i]] != "") printf "%s%s vs %s %.3g ± %.2g", (i > 1 ? "; " : ""), p[1], a, s[order[i]], c[order[i]] } }' "$1/rates.csv"
 }
+cat studies/catalogue-head.md
 for f in studies/*.toml; do
   name=$(basename "$f" .toml)
   d=$R/$name
