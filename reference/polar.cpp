@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "reference/level_tangency.hpp"
 #include "reference/piece_integral.hpp"
 #include "reference/quadrature.hpp"
 #include "reference/roots.hpp"
@@ -28,12 +30,13 @@ std::vector<double> with_ends(std::vector<double> s, double a, double b) {
   return s;
 }
 
-// Adds the roots of h on each piece of s (the kinks of |c − u|^p).
+// Adds the roots of h on each piece of s (the kinks of |c − u|^p), root pairs
+// closer than the sampling step included (level_tangency.hpp).
 template <class H>
 std::vector<double> add_roots(std::vector<double> s, const H& h, double noise) {
   std::vector<double> extra;
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
-    const auto r = sampled_roots(h, s[i], s[i + 1], 16, noise);
+    const auto r = extremum_roots(h, s[i], s[i + 1], 16, noise);
     extra.insert(extra.end(), r.begin(), r.end());
   }
   s.insert(s.end(), extra.begin(), extra.end());
@@ -55,8 +58,11 @@ double polar_run(const Field<2>& u, const PolarCell& cell, double t,
   // up to round-off.  The arc integral at r is ∫ g dθ (times r).
   const double noise = level ? kLevelNoise * std::abs(*level) : 0.0;
   const double dr = cell.r1 - cell.r0;
+  auto arc_pieces = [&](double r) {
+    return with_ends(u.arc_breaks(c, r, cell.theta0, cell.theta1, t), cell.theta0, cell.theta1);
+  };
   auto inner = [&](double r) {
-    auto s = with_ends(u.arc_breaks(c, r, cell.theta0, cell.theta1, t), cell.theta0, cell.theta1);
+    auto s = arc_pieces(r);
     if (level)
       s = add_roots(s, [&](double th) { return u(at(r, th), t) - *level; }, noise);
     double sum = 0.0, err = 0.0;
@@ -73,9 +79,21 @@ double polar_run(const Field<2>& u, const PolarCell& cell, double t,
     s.insert(s.end(), b.begin(), b.end());
   }
   s = with_ends(s, cell.r0, cell.r1);
-  if (level)
+  if (level) {
     for (double th : {cell.theta0, cell.theta1})
       s = add_roots(s, [&](double r) { return u(at(r, th), t) - *level; }, noise);
+    // Radii where the level curve u = c is tangent to an arc: the outer
+    // integrand has a square-root-type singularity there (level_tangency.hpp).
+    std::vector<double> extra;
+    auto h = [&](double r, double th) { return u(at(r, th), t) - *level; };
+    for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+      const auto tg = level_tangencies(h, arc_pieces, s[i], s[i + 1], 16, 16, noise);
+      extra.insert(extra.end(), tg.begin(), tg.end());
+    }
+    s.insert(s.end(), extra.begin(), extra.end());
+    std::sort(s.begin(), s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+  }
   double sum = 0.0, error = 0.0;
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
     double err = 0.0;
@@ -87,8 +105,14 @@ double polar_run(const Field<2>& u, const PolarCell& cell, double t,
   }
   const double bound = 1e3 * kCellTolerance * std::max(std::abs(sum), polar_area(cell));
   if (!(error <= bound))
-    throw std::runtime_error("polar cell quadrature did not converge: error estimate " +
-                             std::to_string(error) + " (a field without arc breaks?)");
+  {
+    char msg[160];
+    std::snprintf(msg, sizeof msg,
+                  "polar cell quadrature did not converge: error estimate %g > bound %g "
+                  "(integral %g; a field without arc breaks?)",
+                  error, bound, sum);
+    throw std::runtime_error(msg);
+  }
   return sum;
 }
 

@@ -12,12 +12,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "reference/level_tangency.hpp"
 #include "reference/piece_integral.hpp"
 #include "reference/roots.hpp"
 
@@ -90,8 +92,41 @@ class Integrator {
           p[axis] = v;
           return u_(p, t_) - *level_;
         };
-        const auto r = sampled_roots(h, s[i], s[i + 1], 16,
-                                     kLevelNoise * std::abs(*level_));
+        const auto r = extremum_roots(h, s[i], s[i + 1], 16,
+                                      kLevelNoise * std::abs(*level_));
+        extra.insert(extra.end(), r.begin(), r.end());
+      }
+    }
+    // On the axis just outside the innermost: where the level curve u = c
+    // (in the plane of the last two axes at x) is tangent to the inner
+    // lines, the integrand of this axis has a square-root-type singularity
+    // (level_tangency.hpp).  (In 3D, tangencies of the level surface to the
+    // planes of axis 0 are not searched.)
+    if (axis == dim - 2) {
+      const int in = dim - 1;
+      const double lo = cell_.lo[in], hi = cell_.hi[in];
+      auto h = [&](double o, double v) {
+        Point<dim> p = x;
+        p[axis] = o;
+        p[in] = v;
+        return u_(p, t_) - *level_;
+      };
+      auto pieces = [&](double o) {
+        Point<dim> p = x;
+        p[axis] = o;
+        std::vector<double> b = u_.breaks(p, in, lo, hi, t_);
+        b.push_back(lo);
+        b.push_back(hi);
+        std::sort(b.begin(), b.end());
+        b.erase(std::remove_if(b.begin(), b.end(),
+                               [&](double v) { return !(v >= lo && v <= hi); }),
+                b.end());
+        b.erase(std::unique(b.begin(), b.end()), b.end());
+        return b;
+      };
+      for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+        const auto r = level_tangencies(h, pieces, s[i], s[i + 1], 16, 16,
+                                        kLevelNoise * std::abs(*level_));
         extra.insert(extra.end(), r.begin(), r.end());
       }
     }
@@ -153,10 +188,14 @@ template <int dim>
 double checked(double value, double error, double scale,
                const Box<dim>& cell) {
   const double bound = 1e3 * kCellTolerance * std::max(scale, volume(cell));
-  if (!(error <= bound))
-    throw std::runtime_error(
-        "cell quadrature did not converge: error estimate " +
-        std::to_string(error) + " (a field with unlisted breaks?)");
+  if (!(error <= bound)) {
+    char msg[160];
+    std::snprintf(msg, sizeof msg,
+                  "cell quadrature did not converge: error estimate %g > bound %g "
+                  "(integral %g; a field with unlisted breaks?)",
+                  error, bound, value);
+    throw std::runtime_error(msg);
+  }
   return value;
 }
 
