@@ -214,10 +214,14 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
         << fmt(norm_of(p, s.norm)) << " & " << fmt(rate->successive[i], 3) << " \\\\\n";
   }
   tex << "\\midrule\n\\multicolumn{10}{l}{least squares: " << tex_norm << " rate against "
-      << (axis == "eps" ? "$\\varepsilon$" : axis == "kappa_ratio" ? "$\\kappa'/\\varepsilon$" : axis) << " "
+      << (axis == "eps" ? "$\\varepsilon$" : axis == "kappa_ratio" ? "$\\kappa'/\\varepsilon$" : axis == "h" ? "$h$" : "the CFL number") << " "
       << fmt(rate->slope, 3) << " $\\pm$ " << fmt(rate->ci95, 2) << " (95\\%)} \\\\\n";
   tex << "\\bottomrule\n\\end{tabular}\n";
-  write_text(dir / "table.tex", tex.str());
+  // "–" (no value) as the TeX en-dash, so the body is ASCII.
+  std::string tex_text = tex.str();
+  const auto body = tex_text.find('\n');
+  for (std::size_t at; (at = tex_text.find("–", body)) != std::string::npos;) tex_text.replace(at, std::string("–").size(), "--");
+  write_text(dir / "table.tex", tex_text);
 
   JsonObject prov;
   std::time_t now = std::time(nullptr);

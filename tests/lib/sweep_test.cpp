@@ -307,3 +307,23 @@ TEST(Sweep, SpaceTimeNormIsTheTrapezoidOfSnapshotErrors) {
 
 }  // namespace
 }  // namespace sphconv
+
+namespace sphconv {
+namespace {
+
+// The progress line goes to stderr only when asked for (the CLI asks only
+// when stderr is a terminal), and says how many points are done.
+TEST(Sweep, ProgressLineOnlyWhenAskedFor) {
+  const Study s = study_of("regime = \"fixed-neighbours\"\nh = [0.02, 0.01]\neps0 = 0.06\n");
+  testing::internal::CaptureStderr();
+  run_sweep(s, {});
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  SweepOptions opt;
+  opt.progress = true;
+  testing::internal::CaptureStderr();
+  run_sweep(s, opt);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("[2/2 points]"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sphconv
