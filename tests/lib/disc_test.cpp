@@ -65,3 +65,61 @@ TEST(Disc, LocalCoordinates) {
 
 }  // namespace
 }  // namespace sphconv
+
+#include "lib/run.hpp"
+
+namespace sphconv {
+namespace {
+
+// Rotation a = ω(−y, x) on the unit disc (a·n = 0), a Gaussian carried rigidly
+// (reference/'s rotation solution), run Lagrangian (a moves the particles,
+// F = 0) and Eulerian (a = 0, F(u, x) = ω(−y, x) u on fixed particles, which
+// exercises the flux across the curved wall), with both boundary models: the
+// L¹ error decreases under refinement and the mass balance holds.
+RunResult run_disc(bool lagrangian, const std::string& method, double h) {
+  std::string text = R"(dimension = 2
+t_end = 0.5
+[domain]
+shape = "disc"
+center = [0.0, 0.0]
+radius = 1.0
+[model]
+flux = "linear"
+)";
+  text += lagrangian ? "velocity = [0.0, 0.0]\nadvection = \"rotation\"\nadvection_parameters = { omega = 1.0 }\n"
+                     : "velocity_field = \"rotation\"\nvelocity_field_parameters = { omega = 1.0 }\n";
+  text += R"([initial]
+kind = "gaussian"
+center = [0.0, 0.5]
+width = 0.2
+[boundary]
+data = "exact-trace"
+[exact]
+kind = "rotation"
+[discretization]
+)";
+  const double eps = 0.18 * std::pow(h / 0.05, 0.4);
+  text += "h = " + std::to_string(h) + "\neps = " + std::to_string(eps) + "\nkappa_prime = " + std::to_string(eps) +
+          "\n[boundary.x]\n";
+  text.resize(text.size() - std::string("[boundary.x]\n").size());
+  toml::table t = toml::parse(text);
+  apply_override(t, "boundary.method=\"" + method + "\"", "<disc>");
+  return run_scene(parse_scene(std::move(t), "<disc>"));
+}
+
+TEST(Disc, RotationConvergesLagrangianAndEulerianForBothModels) {
+  for (bool lagrangian : {true, false})
+    for (const std::string method : {"forces", "ghost"}) {
+      double previous = 1e9;
+      for (double h : {0.05, 0.025}) {
+        const RunResult r = run_disc(lagrangian, method, h);
+        ASSERT_TRUE(r.errors);
+        EXPECT_LT(r.errors->l1, 0.9 * previous) << (lagrangian ? "Lagrangian " : "Eulerian ") << method << " h " << h;
+        previous = r.errors->l1;
+        EXPECT_NEAR(r.mass_final - r.mass_initial + r.boundary_outflow, 0.0, 1e-13);
+      }
+    }
+}
+
+}  // namespace
+}  // namespace sphconv
