@@ -55,15 +55,18 @@ int cmd_list() {
                "sources ([model] source, source_parameters):\n"
                "  none\n"
                "  linear     S = −rate u + production;  rate (default 0), production (default 0)\n"
+               "  manufactured  S = R + λ(u_ex − u) of the [exact] manufactured solution\n"
                "domains ([domain] shape): interval (1D), box (2D, 3D), with lo, hi, periodic;\n"
-               "  disc, polygon: not yet\n"
-               "particle sets ([discretization] particles): lattice, jittered (jitter, seed)\n"
-               "boundary models ([boundary] method, non-periodic interval or box):\n"
+               "  disc (2D) with center, radius; polygon: not yet\n"
+               "particle sets ([discretization] particles): lattice, jittered (jitter, seed), rings (discs)\n"
+               "boundary models ([boundary] method, non-periodic interval or box, or disc):\n"
                "  none\n"
                "  forces     scheme (36): cut-off chi(25) of width kappa_prime at pair midpoints, theta_k n_k from (32)\n"
                "  ghost      scheme (45): mirrored particles within eps of the walls (corners: images across both walls)\n"
                "boundary data ([boundary] data): problem | exact-trace | constant (value) | ends (1D: b_left, b_right)\n"
-               "sweep regimes ([sweep] regime): theory (eps0, h0, alpha < 1/2), fixed-neighbours (eps0, h0)\n";
+               "sweep regimes ([sweep] regime): theory (eps0, h0, alpha < 1/2), fixed-neighbours (eps0, h0),\n"
+               "  eps-alone, kappa-alone, cfl-alone (values); time-step schedule tau0, gamma (README.md)\n"
+               "initial data kind exact: the [exact] solution at t = 0\n";
   print_entries("initial data ([initial] kind)", reference::initial_catalogue());
   print_entries("exact solutions ([exact] kind)", reference::exact_catalogue());
   return 0;
@@ -85,7 +88,7 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
   std::cout << "N = " << r.particles << ", mean neighbours " << r.mean_neighbours << ", steps " << r.steps
             << ", wall " << r.wall_seconds << " s";
   if (r.errors) std::cout << ", L1 error " << r.errors->l1 << ", L2 error " << r.errors->l2;
-  std::cout << "\nwrote " << dir << "/summary.json and " << dir << "/particles.csv\n";
+  std::cout << "\nwrote " << dir << "/summary.json, " << dir << "/particles.csv and " << dir << "/particles.vtk\n";
   return 0;
 }
 

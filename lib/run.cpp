@@ -11,6 +11,7 @@
 
 #include "lib/boundary_data.hpp"
 #include "lib/domain.hpp"
+#include "lib/atomic_file.hpp"
 #include "lib/json.hpp"
 #include "lib/model_fields.hpp"
 #include "lib/solver.hpp"
@@ -227,15 +228,6 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   return r;
 }
 
-void write_atomically(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 }  // namespace
 
@@ -336,9 +328,9 @@ void write_run_outputs(const Scene& s, const RunResult& r, const std::string& di
     if (std::isfinite(r.u_exact[k])) csv << r.u_exact[k];
     csv << "\n";
   }
-  write_atomically(d / "particles.csv", csv.str());
-  write_atomically(d / "particles.vtk", vtk_particles(r, "sphconv " + s.file + ", t = " + std::to_string(r.t_end)));
-  write_atomically(d / "summary.json", summary_json(s, r));
+  write_file_atomically(d / "particles.csv", csv.str());
+  write_file_atomically(d / "particles.vtk", vtk_particles(r, "sphconv " + s.file + ", t = " + std::to_string(r.t_end)));
+  write_file_atomically(d / "summary.json", summary_json(s, r));
 }
 
 }  // namespace sphconv

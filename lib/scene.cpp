@@ -278,7 +278,7 @@ void apply_override(toml::table& table, const std::string& assignment, const std
   }
 }
 
-Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+toml::table read_scene_table(const std::string& path, const std::vector<std::string>& overrides) {
   toml::table table;
   try {
     table = toml::parse_file(path);
@@ -290,7 +290,11 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     throw SceneError(path + ": cannot read: " + e.what());
   }
   for (const auto& o : overrides) apply_override(table, o, path);
-  return parse_scene(std::move(table), path);
+  return table;
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  return parse_scene(read_scene_table(path, overrides), path);
 }
 
 Scene parse_scene(toml::table table, const std::string& file) {

@@ -80,6 +80,10 @@ struct Scene {
 // (e.g. "discretization.h=0.005"), applied before any check.
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 
+// The TOML table of a scene or study file with the overrides applied; a
+// file that cannot be read or parsed is a SceneError naming file and line.
+toml::table read_scene_table(const std::string& path, const std::vector<std::string>& overrides = {});
+
 // The same from a table already in memory (embedded scenes, sweep points).
 Scene parse_scene(toml::table table, const std::string& name);
 

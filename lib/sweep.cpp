@@ -2,6 +2,8 @@
 // tables are written by lib/sweep_output.cpp.
 #include "lib/sweep.hpp"
 
+#include "lib/atomic_file.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -153,15 +155,6 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
   return o;
 }
 
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 // x[,y[,z]],w,u,u_exact of a point's final particles, for the profile and map plots.
 std::string particles_csv(const RunResult& r) {
@@ -330,16 +323,7 @@ Study parse_study(toml::table table, const std::string& file) {
 }
 
 Study load_study(const std::string& path, const std::vector<std::string>& overrides) {
-  toml::table table;
-  try {
-    table = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream m;
-    m << path << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
-    throw SceneError(m.str());
-  }
-  for (const auto& o : overrides) apply_override(table, o, path);
-  return parse_study(std::move(table), path);
+  return parse_study(read_scene_table(path, overrides), path);
 }
 
 std::vector<SweepPoint> sweep_points(const Study& s) {
@@ -465,7 +449,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
         };
       try {
         o.result = run_scene(pt.scene, pt.run_options, progress);
-        if (!stem.empty() && opt.keep_particles) write_text(stem.string() + ".particles.csv", particles_csv(*o.result));
+        if (!stem.empty() && opt.keep_particles) write_file_atomically(stem.string() + ".particles.csv", particles_csv(*o.result));
         o.result->x.clear(), o.result->w.clear(), o.result->u.clear(), o.result->u_exact.clear();
       } catch (const BlowUp& e) {
         o.stable = false;
@@ -482,7 +466,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
       if (!stem.empty() && !o.failed) {
         std::ostringstream text;
         text << point_record(pt, o) << "\n";
-        write_text(stem.string() + ".toml", text.str());
+        write_file_atomically(stem.string() + ".toml", text.str());
       }
       out.points[i] = std::move(o);
       fraction[i] = 1.0;

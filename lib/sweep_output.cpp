@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "lib/atomic_file.hpp"
 #include "lib/json.hpp"
 #include "lib/sweep.hpp"
 
@@ -40,15 +41,6 @@ std::string csv_number(double v) {
   return s.str();
 }
 
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 const Rate* find_rate(const SweepOutcome& o, const std::string& norm, const std::string& against) {
   for (const auto& r : o.rates)
@@ -175,7 +167,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
         << csv_number(r.mass_final - r.mass_initial)
         << "," << csv_number(r.max_principle_violation) << ",ok,,\n";
   }
-  write_text(dir / "errors.csv", csv.str());
+  write_file_atomically(dir / "errors.csv", csv.str());
 
   std::ostringstream rates;
   rates << std::setprecision(6) << "norm,against,point,rate\n";
@@ -186,8 +178,8 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
     rates << r.norm << "," << r.against << ",lsq_ci95," << csv_number(r.ci95) << "\n";
     rates << r.norm << "," << r.against << ",lsq_points," << r.fitted << "\n";
   }
-  write_text(dir / "rates.csv", rates.str());
-  write_text(dir / "table.md", sweep_table_markdown(s, o));
+  write_file_atomically(dir / "rates.csv", rates.str());
+  write_file_atomically(dir / "table.md", sweep_table_markdown(s, o));
 
   // booktabs: the regime's columns, the L¹ error and its rate along the first axis.
   const auto axis = s.rate_axes().front();
@@ -221,7 +213,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
   std::string tex_text = tex.str();
   const auto body = tex_text.find('\n');
   for (std::size_t at; (at = tex_text.find("–", body)) != std::string::npos;) tex_text.replace(at, std::string("–").size(), "--");
-  write_text(dir / "table.tex", tex_text);
+  write_file_atomically(dir / "table.tex", tex_text);
 
   JsonObject prov;
   std::time_t now = std::time(nullptr);
@@ -237,7 +229,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
       .str("date", date)
       .str("regime", regime_line(s))
       .str("scene", scene.str());
-  write_text(dir / "provenance.json", prov.dump() + "\n");
+  write_file_atomically(dir / "provenance.json", prov.dump() + "\n");
 }
 
 }  // namespace sphconv
