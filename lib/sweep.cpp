@@ -94,6 +94,9 @@ toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
     t.insert("mass_initial", r.mass_initial);
     t.insert("mass_final", r.mass_final);
     t.insert("max_principle_violation", r.max_principle_violation);
+    t.insert("boundary_outflow", r.boundary_outflow);
+    t.insert("equilibrium_defect", r.equilibrium_defect);
+    t.insert("boundary_terms", static_cast<int64_t>(r.boundary_terms));
     if (r.errors) {
       t.insert("L1", r.errors->l1);
       t.insert("L2", r.errors->l2);
@@ -140,6 +143,9 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
     r.mass_initial = t["mass_initial"].value_or(kNaN);
     r.mass_final = t["mass_final"].value_or(kNaN);
     r.max_principle_violation = t["max_principle_violation"].value_or(kNaN);
+    r.boundary_outflow = t["boundary_outflow"].value_or(kNaN);
+    r.equilibrium_defect = t["equilibrium_defect"].value_or(kNaN);
+    r.boundary_terms = static_cast<std::size_t>(t["boundary_terms"].value_or(int64_t{0}));
     if (t.contains("L1")) {
       ErrorNorms e;
       e.l1 = t["L1"].value_or(kNaN);
@@ -177,7 +183,11 @@ std::string particles_csv(const RunResult& r) {
 double work_estimate(const Scene& s) {
   const auto& z = s.discretization;
   double cells = 1.0;
-  for (int a = 0; a < s.dimension; ++a) cells *= (s.domain.hi[a] - s.domain.lo[a]) / z.h;
+  for (int a = 0; a < s.dimension; ++a) {
+    // A disc's extent is its diameter (it has no lo/hi).
+    const double extent = s.domain.shape == "disc" ? 2.0 * s.domain.radius : s.domain.hi[a] - s.domain.lo[a];
+    cells *= extent / z.h;
+  }
   const double neighbours = std::pow(z.eps / z.h, s.dimension);
   const double tau = z.tau > 0.0 ? z.tau : z.cfl * z.eps;  // the CFL bound is O(ε/|f'|)
   return cells * neighbours * s.t_end / tau;
