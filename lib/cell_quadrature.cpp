@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lib/domain.hpp"
+#include "reference/clipped.hpp"
 #include "reference/polar.hpp"
 #include "reference/quadrature.hpp"
 
@@ -29,14 +31,28 @@ struct Cell {
     return c;
   }
   double average(const reference::Field<dim>& u, double t) const {
+    if (!p.clip_polygon.empty())
+      return reference::cell_average_clipped(u, to_reference_box(p.cell_lo[k], p.cell_hi[k]), polygon(p.clip_polygon), t);
     if constexpr (dim == 2)
       if (!p.polar_cell.empty()) return reference::cell_average_polar(u, polar(p.polar_cell[k][1]), t);
     return reference::cell_average(u, to_reference_box(p.cell_lo[k], p.cell_hi[k]), t);
   }
-  // ∫_{B_k ∩ K} |c − u|^q with K = the box [klo, khi] or the disc r ≤ r_max;
-  // 0 if the intersection is empty.
+  static reference::DomainShape polygon(const std::vector<double>& vertices) {
+    reference::DomainShape d;
+    d.shape = "polygon";
+    d.vertices = vertices;
+    return d;
+  }
+  // ∫_{B_k ∩ K} |c − u|^q with K = the box [klo, khi], the disc r ≤ r_max or
+  // (clipped cells) the polygon `clip`; 0 if the intersection is empty.
   double deviation(const reference::Field<dim>& u, double t, double c, double q, const Vec<dim>& klo,
-                   const Vec<dim>& khi, double r_max) const {
+                   const Vec<dim>& khi, double r_max, const std::vector<double>& clip = {}) const {
+    if (!p.clip_polygon.empty()) {
+      const auto box = to_reference_box(p.cell_lo[k], p.cell_hi[k]);
+      const auto shape = polygon(clip.empty() ? p.clip_polygon : clip);
+      if (!(reference::clipped_volume(box, shape) > 0.0)) return 0.0;
+      return reference::cell_deviation_clipped(u, box, shape, t, c, q);
+    }
     if constexpr (dim == 2)
       if (!p.polar_cell.empty()) {
         const auto cell = polar(r_max);
@@ -76,6 +92,14 @@ ErrorNorms error_norms(const ParticleSet<dim>& p, const reference::Field<dim>& e
     if (!box.periodic[i]) klo[i] += delta, khi[i] -= delta;
   double R = 0.0;
   for (const auto& c : p.polar_cell) R = std::max(R, c[1]);
+  // K_δ of a polygon: its edges moved inward by δ (convex: the offset polygon).
+  std::vector<double> inner;
+  if (!p.clip_polygon.empty()) {
+    std::vector<std::vector<double>> v;
+    for (std::size_t i = 0; i + 1 < p.clip_polygon.size(); i += 2) v.push_back({p.clip_polygon[i], p.clip_polygon[i + 1]});
+    if constexpr (dim == 2)
+      for (const auto& q : PolygonDomain<2>(v).offset_vertices(delta)) inner.insert(inner.end(), q.begin(), q.end());
+  }
   double l2sq = 0.0, l2sq_loc = 0.0;
   std::vector<double> lp(p_loc.size(), 0.0);
   for (std::size_t k = 0; k < p.size(); ++k) {
@@ -83,10 +107,10 @@ ErrorNorms error_norms(const ParticleSet<dim>& p, const reference::Field<dim>& e
     e.l1 += cell.deviation(exact, t, p.u[k], 1.0, lo, hi, R);
     l2sq += cell.deviation(exact, t, p.u[k], 2.0, lo, hi, R);
     e.linf = std::max(e.linf, std::abs(p.u[k] - exact(to_reference_point(p.x[k]), t)));
-    e.l1_loc += cell.deviation(exact, t, p.u[k], 1.0, klo, khi, R - delta);
-    l2sq_loc += cell.deviation(exact, t, p.u[k], 2.0, klo, khi, R - delta);
+    e.l1_loc += cell.deviation(exact, t, p.u[k], 1.0, klo, khi, R - delta, inner);
+    l2sq_loc += cell.deviation(exact, t, p.u[k], 2.0, klo, khi, R - delta, inner);
     for (std::size_t i = 0; i < p_loc.size(); ++i)
-      lp[i] += cell.deviation(exact, t, p.u[k], p_loc[i], klo, khi, R - delta);
+      lp[i] += cell.deviation(exact, t, p.u[k], p_loc[i], klo, khi, R - delta, inner);
   }
   e.l2 = std::sqrt(l2sq);
   e.l2_loc = std::sqrt(l2sq_loc);

@@ -1,6 +1,8 @@
 #include "lib/domain.hpp"
 
+#include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 namespace sphconv {
 
@@ -106,6 +108,102 @@ Vec<dim> DiscDomain<dim>::fold_back(const Vec<dim>& x) const {
   if (r <= R_) return x;
   return c_ + ((2.0 * R_ - r) / r) * d;  // M⁻¹ = M: the same radial reflection
 }
+
+template <int dim>
+PolygonDomain<dim>::PolygonDomain(const std::vector<std::vector<double>>& vertices) {
+  if (dim != 2) throw std::invalid_argument("a polygon is 2D");
+  const std::size_t m = vertices.size();
+  if (m < 3) throw std::invalid_argument("a polygon needs at least 3 vertices");
+  for (const auto& p : vertices) {
+    Vec<dim> x = Vec<dim>::Zero();
+    x[0] = p[0];
+    if constexpr (dim >= 2) x[1] = p[1];
+    v_.push_back(x);
+  }
+  box_.lo = box_.hi = v_[0];
+  box_.periodic.fill(false);
+  for (std::size_t i = 0; i < m; ++i) {
+    const Vec<dim>& a = v_[i];
+    const Vec<dim>& b = v_[(i + 1) % m];
+    const Vec<dim>& c = v_[(i + 2) % m];
+    box_.lo = box_.lo.cwiseMin(a);
+    box_.hi = box_.hi.cwiseMax(a);
+    if constexpr (dim >= 2) {
+      const double cross = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]);
+      if (!(cross > 0.0)) throw std::invalid_argument("polygon vertices must be convex and counter-clockwise");
+      area_ += 0.5 * (a[0] * b[1] - b[0] * a[1]);
+      Vec<dim> n = Vec<dim>::Zero();
+      const double len = (b - a).norm();
+      n[0] = (b[1] - a[1]) / len;  // outward for a counter-clockwise polygon
+      n[1] = -(b[0] - a[0]) / len;
+      n_.push_back(n);
+      c_.push_back(n.dot(a));
+    }
+  }
+}
+
+template <int dim>
+BoundaryPoint<dim> PolygonDomain<dim>::nearest_boundary(const Vec<dim>& x) const {
+  BoundaryPoint<dim> b;
+  b.y = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n_.size(); ++i) {
+    const double y = c_[i] - n_[i].dot(x);
+    if (y < b.y) {
+      b.y = y;
+      b.normal = n_[i];
+      b.xbar = x + y * n_[i];
+    }
+  }
+  return b;
+}
+
+template <int dim>
+void PolygonDomain<dim>::mirror_images(const Vec<dim>& x, double radius, std::vector<MirrorImage<dim>>& out) const {
+  for (std::size_t i = 0; i < n_.size(); ++i) {
+    const double y = c_[i] - n_[i].dot(x);
+    if (!(y < radius)) continue;
+    MirrorImage<dim> m;
+    m.x = x + 2.0 * y * n_[i];
+    m.xbar = x + y * n_[i];
+    // The foot may lie beyond the edge's ends (near a corner): b is taken
+    // at the nearest point of the edge itself.
+    const Vec<dim>& a = v_[i];
+    const Vec<dim>& e = v_[(i + 1) % v_.size()];
+    const double s = std::clamp((m.xbar - a).dot(e - a) / (e - a).squaredNorm(), 0.0, 1.0);
+    m.xbar = a + s * (e - a);
+    m.jacobian = 1.0;
+    out.push_back(m);
+  }
+}
+
+template <int dim>
+Vec<dim> PolygonDomain<dim>::fold_back(const Vec<dim>& x) const {
+  // Reflect across the edge line that x is farthest beyond.
+  double worst = 0.0;
+  std::size_t at = n_.size();
+  for (std::size_t i = 0; i < n_.size(); ++i) {
+    const double out = n_[i].dot(x) - c_[i];
+    if (out > worst) worst = out, at = i;
+  }
+  return at == n_.size() ? x : Vec<dim>(x - 2.0 * worst * n_[at]);
+}
+
+template <int dim>
+std::vector<std::vector<double>> PolygonDomain<dim>::offset_vertices(double delta) const {
+  std::vector<std::vector<double>> out;
+  const std::size_t m = n_.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    // Vertex i is where edges i−1 and i meet; intersect the shifted lines.
+    const Vec<dim>& n1 = n_[(i + m - 1) % m];
+    const Vec<dim>& n2 = n_[i];
+    const double c1 = c_[(i + m - 1) % m] - delta, c2 = c_[i] - delta;
+    const double det = n1[0] * n2[1] - n1[1] * n2[0];
+    out.push_back({(c1 * n2[1] - c2 * n1[1]) / det, (n1[0] * c2 - n2[0] * c1) / det});
+  }
+  return out;
+}
+
+template class PolygonDomain<2>;
 
 // Only 2D discs are reachable from a scene; 1D and 3D exist for the dimension-generic solver setup.
 template class DiscDomain<1>;

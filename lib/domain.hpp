@@ -86,4 +86,34 @@ class DiscDomain final : public Domain<dim> {
   PeriodicBox<dim> box_;
 };
 
+// A convex polygon (2D), vertices counter-clockwise: the intersection of the
+// half-planes n_i·x ≤ c_i of its edges, so y = min_i (c_i − n_i·x) and x̄ is
+// the foot on the nearest edge.  Ghosts: each particle within reach of an
+// edge line is mirrored across that line (|det DM| = 1), carrying b at its
+// foot.  Corners: no further images — for a corner angle other than 90° the
+// two reflections do not tile the exterior wedge, so the wedge is left empty
+// (a right-angled corner of a box does get its point reflection, see
+// BoxDomain).  The extended rule then has a defect near corners, which is
+// measured (equilibrium_defect), not assumed zero.
+template <int dim>
+class PolygonDomain final : public Domain<dim> {
+ public:
+  // Throws std::invalid_argument unless the vertices form a convex
+  // counter-clockwise polygon (and dim == 2).
+  explicit PolygonDomain(const std::vector<std::vector<double>>& vertices);
+  const PeriodicBox<dim>& bounding_box() const override { return box_; }
+  double volume() const override { return area_; }
+  BoundaryPoint<dim> nearest_boundary(const Vec<dim>& x) const override;
+  void mirror_images(const Vec<dim>& x, double radius, std::vector<MirrorImage<dim>>& out) const override;
+  Vec<dim> fold_back(const Vec<dim>& x) const override;
+  // The polygon shrunk by δ (the edges moved inward): K_δ of the Lᵖ_loc norms.
+  std::vector<std::vector<double>> offset_vertices(double delta) const;
+
+ private:
+  std::vector<Vec<dim>> v_, n_;  // vertices, outward unit normals of edge i = (v_i, v_{i+1})
+  std::vector<double> c_;        // n_i·x = c_i on edge i
+  double area_ = 0.0;
+  PeriodicBox<dim> box_;
+};
+
 }  // namespace sphconv

@@ -137,6 +137,65 @@ ParticleSet<dim> make_rings(const Vec<dim>& center, double radius, double h) {
   }
 }
 
+template <int dim>
+ParticleSet<dim> make_clipped_lattice(const std::vector<std::vector<double>>& vertices, double h) {
+  if constexpr (dim != 2) {
+    throw std::invalid_argument("polygons are 2D");
+  } else {
+    PeriodicBox<2> box;
+    box.lo = box.hi = Vec<2>(vertices[0][0], vertices[0][1]);
+    for (const auto& v : vertices) {
+      box.lo = box.lo.cwiseMin(Vec<2>(v[0], v[1]));
+      box.hi = box.hi.cwiseMax(Vec<2>(v[0], v[1]));
+    }
+    ParticleSet<2> lattice = make_lattice(box, h);
+    ParticleSet<2> p;
+    for (const auto& v : vertices) p.clip_polygon.insert(p.clip_polygon.end(), {v[0], v[1]});
+    const std::size_t m = vertices.size();
+    for (std::size_t k = 0; k < lattice.size(); ++k) {
+      const Vec<2> lo = lattice.cell_lo[k], hi = lattice.cell_hi[k];
+      std::vector<Vec<2>> poly{lo, Vec<2>(hi[0], lo[1]), hi, Vec<2>(lo[0], hi[1])};
+      // Sutherland–Hodgman: clip by each edge's half-plane (left of a→b).
+      for (std::size_t i = 0; i < m && !poly.empty(); ++i) {
+        const Vec<2> a(vertices[i][0], vertices[i][1]), b(vertices[(i + 1) % m][0], vertices[(i + 1) % m][1]);
+        auto side = [&](const Vec<2>& x) { return (b[0] - a[0]) * (x[1] - a[1]) - (b[1] - a[1]) * (x[0] - a[0]); };
+        std::vector<Vec<2>> next;
+        for (std::size_t j = 0; j < poly.size(); ++j) {
+          const Vec<2>& P = poly[j];
+          const Vec<2>& Q = poly[(j + 1) % poly.size()];
+          const double sp = side(P), sq = side(Q);
+          if (sp >= 0.0) next.push_back(P);
+          if ((sp >= 0.0) != (sq >= 0.0)) next.push_back(P + (sp / (sp - sq)) * (Q - P));
+        }
+        poly.swap(next);
+      }
+      if (poly.size() < 3) continue;
+      // Shoelace about the cell's corner: with absolute coordinates the O(1)
+      // cross products cancel to O(h²) and lose ~1e-13 of the centroid.
+      double area = 0.0;
+      Vec<2> c = Vec<2>::Zero();
+      for (std::size_t j = 0; j < poly.size(); ++j) {
+        const Vec<2> P = poly[j] - lo;
+        const Vec<2> Q = poly[(j + 1) % poly.size()] - lo;
+        const double cross = P[0] * Q[1] - Q[0] * P[1];
+        area += 0.5 * cross;
+        c += cross * (P + Q) / 6.0;
+      }
+      if (!(area > 1e-14 * h * h)) continue;  // a cell touching Ω in a point or a segment
+      p.id.push_back(static_cast<std::uint32_t>(p.x.size()));
+      p.x.push_back(lo + c / area);
+      p.w.push_back(area);
+      p.u.push_back(0.0);
+      p.cell_lo.push_back(lo);
+      p.cell_hi.push_back(hi);
+    }
+    return p;
+  }
+}
+
+template ParticleSet<1> make_clipped_lattice(const std::vector<std::vector<double>>&, double);
+template ParticleSet<2> make_clipped_lattice(const std::vector<std::vector<double>>&, double);
+template ParticleSet<3> make_clipped_lattice(const std::vector<std::vector<double>>&, double);
 template ParticleSet<1> make_rings(const Vec<1>&, double, double);
 template ParticleSet<2> make_rings(const Vec<2>&, double, double);
 template ParticleSet<3> make_rings(const Vec<3>&, double, double);

@@ -27,6 +27,9 @@ struct ParticleSet {
   // r0 < r < r1, θ0 < θ < θ1}, stored as (r0, r1, θ0, θ1); empty otherwise.
   std::vector<std::array<double, 4>> polar_cell;
   Vec<dim> polar_center = Vec<dim>::Zero();
+  // Lattice cells clipped to a convex polygon: B_k = [cell_lo, cell_hi] ∩ Ω,
+  // Ω given by these vertices (x0, y0, x1, y1, ...); empty otherwise.
+  std::vector<double> clip_polygon;
 
   std::size_t size() const { return x.size(); }
   double total_weight() const;
@@ -48,6 +51,13 @@ ParticleSet<dim> make_lattice(const PeriodicBox<dim>& box, double h, Vec<dim>* s
 template <int dim>
 ParticleSet<dim> make_jittered_lattice(const PeriodicBox<dim>& box, double h, double jitter,
                                        std::uint64_t seed, Vec<dim>* spacing = nullptr);
+
+// The lattice of spacing h over the polygon's bounding box, each cell clipped
+// to the convex polygon (vertices counter-clockwise): w_k = |B_k ∩ Ω| and
+// x_k its centroid, both exact (Sutherland–Hodgman clipping, shoelace
+// formulas); cells that miss Ω are dropped.  Σ w_k = |Ω| to round-off.
+template <int dim>
+ParticleSet<dim> make_clipped_lattice(const std::vector<std::vector<double>>& vertices, double h);
 
 // Rings of cells of exact area on the disc of radius R about c (2D): m =
 // round(R/h) rings of width Δr = R/m; the innermost is one cell (the disc of

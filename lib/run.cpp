@@ -35,6 +35,9 @@ PeriodicBox<dim> box_of(const Scene& s) {
     if (s.domain.shape == "disc") {
       b.lo[i] = s.domain.center[i] - s.domain.radius;
       b.hi[i] = s.domain.center[i] + s.domain.radius;
+    } else if (s.domain.shape == "polygon") {
+      b.lo[i] = b.hi[i] = s.domain.vertices[0][i];
+      for (const auto& v : s.domain.vertices) b.lo[i] = std::min(b.lo[i], v[i]), b.hi[i] = std::max(b.hi[i], v[i]);
     } else {
       b.lo[i] = s.domain.lo[i];
       b.hi[i] = s.domain.hi[i];
@@ -103,9 +106,11 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   const PeriodicBox<dim> box = box_of<dim>(s);
 
   Vec<dim> spacing;
-  ParticleSet<dim> p = z.particles == "rings"      ? make_rings(disc_center<dim>(s), s.domain.radius, z.h)
+  ParticleSet<dim> p = s.domain.shape == "polygon" ? make_clipped_lattice<dim>(s.domain.vertices, z.h)
+                       : z.particles == "rings"    ? make_rings(disc_center<dim>(s), s.domain.radius, z.h)
                        : z.particles == "jittered" ? make_jittered_lattice(box, z.h, z.jitter, z.seed, &spacing)
                                                    : make_lattice(box, z.h, &spacing);
+  if (s.domain.shape == "polygon") spacing = Vec<dim>::Constant(z.h);  // the clipped lattice's spacing
   if (z.particles == "rings") spacing = Vec<dim>::Constant(s.domain.radius / std::max(1L, std::lround(s.domain.radius / z.h)));
   r.spacing.assign(spacing.data(), spacing.data() + dim);
   std::shared_ptr<const reference::Field<dim>> exact_field;
@@ -134,8 +139,13 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   r.modelled.push_back(fields.velocity->depends_on_x() ? "space-dependent flux velocity" : "constant flux velocity");
   if (s.boundary.method != "none") {
     std::shared_ptr<const Domain<dim>> domain;
-    if (s.domain.shape == "disc") domain = std::make_shared<DiscDomain<dim>>(disc_center<dim>(s), s.domain.radius);
-    else domain = std::make_shared<BoxDomain<dim>>(box);
+    if (s.domain.shape == "disc") {
+      domain = std::make_shared<DiscDomain<dim>>(disc_center<dim>(s), s.domain.radius);
+    } else if (s.domain.shape == "polygon") {
+      if constexpr (dim == 2) domain = std::make_shared<PolygonDomain<dim>>(s.domain.vertices);
+    } else {
+      domain = std::make_shared<BoxDomain<dim>>(box);
+    }
     const Kernel<dim> kernel(c.kernel, c.eps);
     auto data = make_boundary_data<dim>(s, exact_field);
     if (s.boundary.method == "forces")

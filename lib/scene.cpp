@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "lib/domain.hpp"
 #include "lib/kernel.hpp"
 #include "lib/model_fields.hpp"
 #include "lib/numerical_flux.hpp"
@@ -448,8 +449,15 @@ Scene parse_scene(toml::table table, const std::string& file) {
   for (double p : s.errors.p)
     if (!(p >= 1.0)) errors.fail("p", "numbers >= 1");
 
-  if (s.domain.shape == "polygon")
-    domain.fail("shape", "interval | box | disc (convex polygons are not implemented yet)", "\"polygon\"");
+  if (s.domain.shape == "polygon") {
+    try {
+      PolygonDomain<2>{s.domain.vertices};
+    } catch (const std::invalid_argument& e) {
+      domain.fail("vertices", "a convex polygon, vertices counter-clockwise", e.what());
+    }
+    if (z.particles != "lattice")
+      disc.fail("particles", "lattice on a polygon (cells clipped to it)", '"' + z.particles + '"');
+  }
   if (s.domain.shape == "disc" && z.particles != "rings")
     disc.fail("particles", "rings on a disc (lattice cells clipped to the disc are not implemented)", '"' + z.particles + '"');
   if (s.domain.shape != "disc" && z.particles == "rings")
