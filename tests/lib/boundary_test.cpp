@@ -132,13 +132,14 @@ TEST(Boundary, MassBalanceEqualsTheDiscreteBoundaryFlux) {
 // Weak consistency of the boundary term, (34) and Appendix A: with u = b, the
 // discrete boundary sum Σ w_k φ_k coef F(b)·n of the one-sided terms tends to
 // ∮ φ F(b)·n dσ as Δ(ε, h) → 0 and κ' → 0 together (κ' = ε here).
-double boundary_sum_error(Method m, double h, double eps) {
+double boundary_sum_error(Method m, double h, double eps, double kappa_prime = -1.0) {
+  if (kappa_prime < 0.0) kappa_prime = eps;
   const Vec<2> V(1.0, 0.5);
   auto b = [](const Vec<2>& x, double) { return 1.0 + 0.3 * std::sin(x[0] + 2.0 * x[1]); };
   auto phi = [](const Vec<2>& x) { return 1.0 + x[0] * x[1]; };
   auto p = make_lattice(unit_box<2>(), h);
   for (std::size_t k = 0; k < p.size(); ++k) p.u[k] = b(p.x[k], 0.0);
-  auto s = boundary_solver<2>(p, m, V, kBurgersGodunov, eps, eps, 0.5, b);
+  auto s = boundary_solver<2>(p, m, V, kBurgersGodunov, eps, kappa_prime, 0.5, b);
   const auto& t = s.boundary_terms();
   double discrete = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -158,7 +159,7 @@ double boundary_sum_error(Method m, double h, double eps) {
   };
   const double exact = side([](double r) { return Vec<2>(r, 0.0); }, -V[1]) + side([](double r) { return Vec<2>(r, 1.0); }, V[1]) +
                        side([](double r) { return Vec<2>(0.0, r); }, -V[0]) + side([](double r) { return Vec<2>(1.0, r); }, V[0]);
-  return std::abs(discrete - exact) / std::abs(exact);
+  return (discrete - exact) / std::abs(exact);  // signed: the iterated-limit test needs it
 }
 
 TEST(Boundary, BoundaryTermIsWeaklyConsistent) {
@@ -169,7 +170,7 @@ TEST(Boundary, BoundaryTermIsWeaklyConsistent) {
     double previous = 0.0, previous_eps = 0.0;
     for (double h : {1.0 / 20, 1.0 / 40, 1.0 / 80}) {
       const double eps = 0.2 * std::pow(h / 0.05, 0.4);
-      const double e = boundary_sum_error(m, h, eps);
+      const double e = std::abs(boundary_sum_error(m, h, eps));
       std::printf("weak consistency %s h=%g eps=%g rel.err=%g\n", m == Method::forces ? "forces" : "ghost", h, eps, e);
       if (previous > 0.0) {
         const double rate = std::log(e / previous) / std::log(eps / previous_eps);
@@ -180,6 +181,29 @@ TEST(Boundary, BoundaryTermIsWeaklyConsistent) {
       previous_eps = eps;
     }
     EXPECT_LT(previous, m == Method::forces ? 0.3 : 0.1);
+  }
+}
+
+TEST(Boundary, BoundaryForcesTermHasTheIteratedLimitOf34) {
+  // (34) is an iterated limit: Δ(ε, h) → 0 at fixed κ' (the sum tends to
+  // ∫ F(b) ∇(1 − χ^κ) φ, which differs from ∮ φ F(b)·n by O(κ')), then κ' → 0.
+  // At each fixed κ' the refinements settle (the last change is below 1% of
+  // the defect: the inner limit is reached), and the settled defect falls
+  // with κ' at an observed order in [0.5, 1.5] (O(κ') expected).
+  double settled_previous = 0.0, kappa_previous = 0.0;
+  for (double kappa_prime : {0.4, 0.2}) {  // (κ' = 0.1 needs h < 1/160 for its inner limit)
+    std::vector<double> e;
+    for (double h : {1.0 / 40, 1.0 / 80, 1.0 / 160})
+      e.push_back(boundary_sum_error(Method::forces, h, 0.2 * std::pow(h / 0.05, 0.4) * kappa_prime / 0.4, kappa_prime));
+    std::printf("kappa' = %g: relative defects %g %g %g\n", kappa_prime, e[0], e[1], e[2]);
+    EXPECT_LT(std::abs(e[2] - e[1]), 0.01 * std::abs(e[2])) << kappa_prime;
+    if (settled_previous != 0.0) {
+      const double order = std::log(std::abs(e[2]) / settled_previous) / std::log(kappa_prime / kappa_previous);
+      EXPECT_GT(order, 0.5) << kappa_prime;
+      EXPECT_LT(order, 1.5) << kappa_prime;
+    }
+    settled_previous = std::abs(e[2]);
+    kappa_previous = kappa_prime;
   }
 }
 
