@@ -324,9 +324,7 @@ std::string summary_json(const Scene& s, const RunResult& r) {
   return o.dump() + "\n";
 }
 
-void write_run_outputs(const Scene& s, const RunResult& r, const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path d(dir);
+std::string particles_csv(const RunResult& r) {
   std::ostringstream csv;
   csv.precision(17);
   const char* axes[] = {"x", "y", "z"};
@@ -338,7 +336,13 @@ void write_run_outputs(const Scene& s, const RunResult& r, const std::string& di
     if (std::isfinite(r.u_exact[k])) csv << r.u_exact[k];
     csv << "\n";
   }
-  write_file_atomically(d / "particles.csv", csv.str());
+  return csv.str();
+}
+
+void write_run_outputs(const Scene& s, const RunResult& r, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path d(dir);
+  write_file_atomically(d / "particles.csv", particles_csv(r));
   write_file_atomically(d / "particles.vtk", vtk_particles(r, "sphconv " + s.file + ", t = " + std::to_string(r.t_end)));
   write_file_atomically(d / "summary.json", summary_json(s, r));
 }

@@ -72,6 +72,10 @@ void write_run_outputs(const Scene& scene, const RunResult& result, const std::s
 
 std::string summary_json(const Scene& scene, const RunResult& result);
 
+// x[,y[,z]],w,u,u_exact of the final particles (particles.csv, and the
+// per-point files of sweeps that keep particles for plots).
+std::string particles_csv(const RunResult& result);
+
 // Seconds of CPU time of the calling thread (its own, also when several
 // sweep points run side by side).
 double thread_cpu_seconds();

@@ -162,21 +162,6 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
 }
 
 
-// x[,y[,z]],w,u,u_exact of a point's final particles, for the profile and map plots.
-std::string particles_csv(const RunResult& r) {
-  std::ostringstream csv;
-  csv.precision(12);
-  const char* axes[] = {"x", "y", "z"};
-  for (int a = 0; a < r.dimension; ++a) csv << axes[a] << ",";
-  csv << "w,u,u_exact\n";
-  for (std::size_t k = 0; k < r.w.size(); ++k) {
-    for (int a = 0; a < r.dimension; ++a) csv << r.x[k * r.dimension + a] << ",";
-    csv << r.w[k] << "," << r.u[k] << ",";
-    if (std::isfinite(r.u_exact[k])) csv << r.u_exact[k];
-    csv << "\n";
-  }
-  return csv.str();
-}
 
 // A relative amount of work for the progress line's time estimate:
 // particles × neighbours × steps, up to factors common to the whole sweep.
