@@ -23,7 +23,7 @@ struct Cell {
 
   reference::PolarCell polar(double r_max) const {
     reference::PolarCell c;
-    c.center = {p.polar_center[0], p.polar_center[1]};
+    c.center = {p.disc_center[0], p.disc_center[1]};
     c.r0 = p.polar_cell[k][0];
     c.r1 = std::min(p.polar_cell[k][1], r_max);
     c.theta0 = p.polar_cell[k][2];
@@ -31,11 +31,20 @@ struct Cell {
     return c;
   }
   double average(const reference::Field<dim>& u, double t) const {
+    if (p.clip_disc_radius > 0.0)
+      return reference::cell_average_clipped(u, to_reference_box(p.cell_lo[k], p.cell_hi[k]), disc(p.clip_disc_radius), t);
     if (!p.clip_polygon.empty())
       return reference::cell_average_clipped(u, to_reference_box(p.cell_lo[k], p.cell_hi[k]), polygon(p.clip_polygon), t);
     if constexpr (dim == 2)
       if (!p.polar_cell.empty()) return reference::cell_average_polar(u, polar(p.polar_cell[k][1]), t);
     return reference::cell_average(u, to_reference_box(p.cell_lo[k], p.cell_hi[k]), t);
+  }
+  reference::DomainShape disc(double radius) const {
+    reference::DomainShape d;
+    d.shape = "disc";
+    d.center = {p.disc_center[0], p.disc_center[1]};
+    d.radius = radius;
+    return d;
   }
   static reference::DomainShape polygon(const std::vector<double>& vertices) {
     reference::DomainShape d;
@@ -47,6 +56,14 @@ struct Cell {
   // (clipped cells) the polygon `clip`; 0 if the intersection is empty.
   double deviation(const reference::Field<dim>& u, double t, double c, double q, const Vec<dim>& klo,
                    const Vec<dim>& khi, double r_max, const std::vector<double>& clip = {}) const {
+    if constexpr (dim == 2)
+      if (p.clip_disc_radius > 0.0) {
+        if (!(r_max > 0.0)) return 0.0;
+        const auto box = to_reference_box(p.cell_lo[k], p.cell_hi[k]);
+        const auto shape = disc(r_max);
+        if (!(reference::clipped_volume(box, shape) > 0.0)) return 0.0;
+        return reference::cell_deviation_clipped(u, box, shape, t, c, q);
+      }
     if (!p.clip_polygon.empty()) {
       const auto box = to_reference_box(p.cell_lo[k], p.cell_hi[k]);
       const auto shape = polygon(clip.empty() ? p.clip_polygon : clip);
@@ -92,6 +109,7 @@ ErrorNorms error_norms(const ParticleSet<dim>& p, const reference::Field<dim>& e
     if (!box.periodic[i]) klo[i] += delta, khi[i] -= delta;
   double R = 0.0;
   for (const auto& c : p.polar_cell) R = std::max(R, c[1]);
+  if (p.clip_disc_radius > 0.0) R = p.clip_disc_radius;
   // K_δ of a polygon: its edges moved inward by δ (convex: the offset polygon).
   std::vector<double> inner;
   if (!p.clip_polygon.empty()) {

@@ -4,6 +4,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "lib/box_disc_intersection.hpp"
+
 namespace sphconv {
 
 template <int dim>
@@ -103,7 +105,7 @@ ParticleSet<dim> make_rings(const Vec<dim>& center, double radius, double h) {
     const double dr = radius / static_cast<double>(m);
     constexpr double pi = 3.14159265358979323846;
     ParticleSet<dim> p;
-    p.polar_center = center;
+    p.disc_center = center;
     auto add = [&](const Vec<dim>& x, double w, std::array<double, 4> cell) {
       p.id.push_back(static_cast<std::uint32_t>(p.x.size()));
       p.x.push_back(x);
@@ -193,6 +195,38 @@ ParticleSet<dim> make_clipped_lattice(const std::vector<std::vector<double>>& ve
   }
 }
 
+template <int dim>
+ParticleSet<dim> make_disc_lattice(const Vec<dim>& center, double radius, double h, Vec<dim>* spacing) {
+  if constexpr (dim != 2) {
+    throw std::invalid_argument("discs are 2D");
+  } else {
+    if (!(radius > 0.0)) throw std::invalid_argument("disc radius must be > 0");
+    PeriodicBox<2> box;
+    box.lo = center - Vec<2>::Constant(radius);
+    box.hi = center + Vec<2>::Constant(radius);
+    Vec<2> dx;
+    const ParticleSet<2> lattice = make_lattice(box, h, &dx);
+    if (spacing) *spacing = dx;
+    ParticleSet<2> p;
+    p.disc_center = center;
+    p.clip_disc_radius = radius;
+    for (std::size_t k = 0; k < lattice.size(); ++k) {
+      const auto cut = intersect_box_disc(lattice.cell_lo[k], lattice.cell_hi[k], center, radius);
+      if (!(cut.area > 1e-14 * dx.prod())) continue;
+      p.id.push_back(static_cast<std::uint32_t>(p.x.size()));
+      p.x.push_back(cut.whole_box ? lattice.x[k] : cut.centroid);
+      p.w.push_back(cut.whole_box ? lattice.w[k] : cut.area);
+      p.u.push_back(0.0);
+      p.cell_lo.push_back(lattice.cell_lo[k]);
+      p.cell_hi.push_back(lattice.cell_hi[k]);
+    }
+    return p;
+  }
+}
+
+template ParticleSet<1> make_disc_lattice(const Vec<1>&, double, double, Vec<1>*);
+template ParticleSet<2> make_disc_lattice(const Vec<2>&, double, double, Vec<2>*);
+template ParticleSet<3> make_disc_lattice(const Vec<3>&, double, double, Vec<3>*);
 template ParticleSet<1> make_clipped_lattice(const std::vector<std::vector<double>>&, double);
 template ParticleSet<2> make_clipped_lattice(const std::vector<std::vector<double>>&, double);
 template ParticleSet<3> make_clipped_lattice(const std::vector<std::vector<double>>&, double);

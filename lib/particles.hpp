@@ -26,7 +26,10 @@ struct ParticleSet {
   // Ring sets on discs: B_k is the annular sector {c + r(cos θ, sin θ) :
   // r0 < r < r1, θ0 < θ < θ1}, stored as (r0, r1, θ0, θ1); empty otherwise.
   std::vector<std::array<double, 4>> polar_cell;
-  Vec<dim> polar_center = Vec<dim>::Zero();
+  Vec<dim> disc_center = Vec<dim>::Zero();  // ring sets and disc-clipped lattices
+  // Lattice cells clipped to the disc of radius clip_disc_radius about
+  // disc_center: B_k = [cell_lo, cell_hi] ∩ Ω; 0 otherwise.
+  double clip_disc_radius = 0.0;
   // Lattice cells clipped to a convex polygon: B_k = [cell_lo, cell_hi] ∩ Ω,
   // Ω given by these vertices (x0, y0, x1, y1, ...); empty otherwise.
   std::vector<double> clip_polygon;
@@ -58,6 +61,15 @@ ParticleSet<dim> make_jittered_lattice(const PeriodicBox<dim>& box, double h, do
 // formulas); cells that miss Ω are dropped.  Σ w_k = |Ω| to round-off.
 template <int dim>
 ParticleSet<dim> make_clipped_lattice(const std::vector<std::vector<double>>& vertices, double h);
+
+// The lattice of spacing 2R/n, n = round(2R/h), over the disc's bounding box,
+// each cell clipped to the disc of radius R about c (2D): w_k = |B_k ∩ Ω| and
+// x_k its centroid, both in closed form (lib/box_disc_intersection.hpp);
+// cells inside the disc keep their centre, so the interior of the set is a
+// regular lattice.  Cells that meet Ω in less than 1e-14 h² are dropped.
+// Σ w_k = π R² to round-off.
+template <int dim>
+ParticleSet<dim> make_disc_lattice(const Vec<dim>& center, double radius, double h, Vec<dim>* spacing = nullptr);
 
 // Rings of cells of exact area on the disc of radius R about c (2D): m =
 // round(R/h) rings of width Δr = R/m; the innermost is one cell (the disc of

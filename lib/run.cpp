@@ -76,7 +76,7 @@ ParticleSet<dim> cells_at_final_time(ParticleSet<dim> p, const std::vector<doubl
   for (std::size_t k = 0; k < p.size(); ++k) {
     if (!p.polar_cell.empty()) {
       if constexpr (dim == 2) {
-        const Vec<dim> a = x0[p.id[k]] - p.polar_center, b = p.x[k] - p.polar_center;
+        const Vec<dim> a = x0[p.id[k]] - p.disc_center, b = p.x[k] - p.disc_center;
         if (a.norm() > 0.0) {
           const double turn = std::atan2(a[0] * b[1] - a[1] * b[0], a.dot(b));
           // Keep θ0 in [0, 2π): the sector is the same set.
@@ -108,6 +108,7 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   Vec<dim> spacing;
   ParticleSet<dim> p = s.domain.shape == "polygon" ? make_clipped_lattice<dim>(s.domain.vertices, z.h)
                        : z.particles == "rings"    ? make_rings(disc_center<dim>(s), s.domain.radius, z.h)
+                       : s.domain.shape == "disc"  ? make_disc_lattice(disc_center<dim>(s), s.domain.radius, z.h, &spacing)
                        : z.particles == "jittered" ? make_jittered_lattice(box, z.h, z.jitter, z.seed, &spacing)
                                                    : make_lattice(box, z.h, &spacing);
   if (s.domain.shape == "polygon") spacing = Vec<dim>::Constant(z.h);  // the clipped lattice's spacing

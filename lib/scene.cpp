@@ -458,8 +458,8 @@ Scene parse_scene(toml::table table, const std::string& file) {
     if (z.particles != "lattice")
       disc.fail("particles", "lattice on a polygon (cells clipped to it)", '"' + z.particles + '"');
   }
-  if (s.domain.shape == "disc" && z.particles != "rings")
-    disc.fail("particles", "rings on a disc (lattice cells clipped to the disc are not implemented)", '"' + z.particles + '"');
+  if (s.domain.shape == "disc" && z.particles == "jittered")
+    disc.fail("particles", "rings | lattice on a disc (lattice cells clipped to the disc)", "\"jittered\"");
   if (s.domain.shape != "disc" && z.particles == "rings")
     disc.fail("particles", "lattice | jittered (rings are for discs)", "\"rings\"");
 

@@ -8,7 +8,7 @@ set datafile missing ""
 label_of(d) = system("basename ".d)
 set terminal pngcairo size 760,520 font "sans,10"
 set output out.".png"
-set title "Uniform-state defect of the boundary models (box: lattice, flat walls and corners; disc: rings, curved wall)\ntheory regime ε = ε0 (h/h0)^{0.4}, κ' = ε" font ",10"
+set title "Uniform-state defect of the boundary models: walls, corners (box, polygon), curved wall (disc: rings or clipped lattice)\ntheory regime ε = ε0 (h/h0)^{0.4}, κ' = ε" font ",9"
 set logscale xy
 set format x "%g"; set format y "%.0e"
 set grid

@@ -6,8 +6,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "lib/boundary_model.hpp"
 #include "lib/domain.hpp"
 #include "lib/particles.hpp"
+#include "lib/solver.hpp"
+#include "reference/clipped.hpp"
+#include "reference/initial_fields.hpp"
 
 namespace sphconv {
 namespace {
@@ -24,6 +28,106 @@ TEST(Disc, RingWeightsSumToTheDiscArea) {
       EXPECT_LE(r, c[1] + 1e-15);
     }
   }
+}
+
+reference::DomainShape disc_shape(const Vec<2>& c, double R) {
+  reference::DomainShape d;
+  d.shape = "disc";
+  d.center = {c[0], c[1]};
+  d.radius = R;
+  return d;
+}
+
+TEST(Disc, ClippedLatticeIsARuleOfExactAreaAndCentroids) {
+  // Each weight is |B_k ∩ Ω| and each position the centroid of B_k ∩ Ω: both
+  // checked against reference/'s adaptive quadrature of the clipped cell (an
+  // independent computation: split Gauss–Kronrod to 1e-12, not the closed
+  // form).  Cells inside the disc keep the lattice's centre.
+  const Vec<2> c(0.3, -0.2);
+  const double R = 0.7;
+  const auto shape = disc_shape(c, R);
+  for (double h : {0.1, 0.037}) {
+    Vec<2> dx;
+    const auto p = make_disc_lattice<2>(c, R, h, &dx);
+    EXPECT_NEAR(p.total_weight(), std::numbers::pi * R * R, 1e-14 * p.size());
+    std::size_t clipped = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const reference::Box<2> box{{p.cell_lo[k][0], p.cell_lo[k][1]}, {p.cell_hi[k][0], p.cell_hi[k][1]}};
+      const double area = reference::clipped_volume(box, shape);
+      ASSERT_NEAR(p.w[k], area, 1e-11 * dx.prod()) << k;
+      const reference::AffineField<2> x0({1.0, 0.0}, {0.0, 0.0}, 0.0), x1({0.0, 1.0}, {0.0, 0.0}, 0.0);
+      const Vec<2> centroid(reference::cell_integral_clipped(x0, box, shape, 0.0) / area,
+                            reference::cell_integral_clipped(x1, box, shape, 0.0) / area);
+      ASSERT_LT((p.x[k] - centroid).norm(), 1e-9 * h) << k;
+      ASSERT_LE((p.x[k] - c).norm(), R) << k;  // B_k ∩ Ω is convex: its centroid is in Ω
+      if (p.w[k] < dx.prod()) ++clipped;
+      else EXPECT_EQ(p.x[k], Vec<2>(0.5 * (p.cell_lo[k] + p.cell_hi[k])));
+    }
+    EXPECT_GT(clipped, 0u);
+  }
+}
+
+// A uniform state u = 0.7 = b under boundary forces (36) on a disc, Burgers
+// with Godunov, constant oblique V (inflow and outflow through the wall).
+Solver<2> disc_forces_solver(ParticleSet<2> p, double R, double eps, double kappa_prime) {
+  SolverConfig<2> c;
+  c.box.lo = Vec<2>::Constant(-R);
+  c.box.hi = Vec<2>::Constant(R);
+  c.box.periodic.fill(false);
+  c.eps = eps;
+  c.cfl = 0.9;
+  c.velocity = std::make_shared<ConstantField<2>>(Vec<2>(1.0, -0.6));
+  const Kernel<2> kernel(c.kernel, eps);
+  c.boundary = std::make_shared<BoundaryForces<2>>(std::make_shared<DiscDomain<2>>(Vec<2>::Zero(), R), kernel, kappa_prime,
+                                                   [](const Vec<2>&, double) { return 0.7; });
+  std::fill(p.u.begin(), p.u.end(), 0.7);
+  return Solver<2>(c, std::move(p), make_flux_kernel({FluxKind::burgers, 1.0, NumericalFluxKind::godunov}));
+}
+
+TEST(Disc, ForcesKeepAUniformStateAtRestOnTheClippedLattice) {
+  // (32): inside the cut-off zone θ_k ñ_k cancels the interior sum; outside
+  // it every neighbour is a whole lattice cell (κ' > √2 h), so Σ_l w_l A_kl
+  // vanishes by the lattice's symmetry.  The curved wall changes nothing.
+  for (double h : {0.05, 0.02}) {
+    auto s = disc_forces_solver(make_disc_lattice<2>(Vec<2>::Zero(), 1.0, h), 1.0, 4 * h, 4 * h);
+    for (int n = 0; n < 10; ++n) s.step(1e9);
+    double drift = 0.0;
+    for (double u : s.particles().u) drift = std::max(drift, std::abs(u - 0.7));
+    EXPECT_LT(drift, 1e-13) << h;
+    EXPECT_LT(s.config().boundary->equilibrium_defect(), 1e-10) << h;  // Σ w 2A ~ 1/ε: relative 1e-12
+  }
+}
+
+TEST(Disc, OnRingSetsTheUniformStateMovesOnlyByTheInteriorSum) {
+  // Ring sets are not lattices: Σ_l w_l A_kl ≠ 0 (the rings' counts differ,
+  // so a particle's neighbourhood is not symmetric).  (32) then says exactly
+  // how the uniform state moves in one step: not at all inside the cut-off
+  // zone (θ_k ñ_k cancels it), and by −τ F(u)·Σ_l w_l 2 A_kl outside, the
+  // sum taken here by brute force over all pairs.
+  const double R = 1.0, h = 0.05, eps = 0.15, kappa_prime = 0.15;
+  auto s = disc_forces_solver(make_rings<2>(Vec<2>::Zero(), R, h), R, eps, kappa_prime);
+  const ParticleSet<2> before = s.particles();  // in the solver's order
+  const double tau = s.step(1e9).tau;
+  const auto& after = s.particles();
+  const Kernel<2> W(KernelKind::wendland_c2, eps);
+  const Vec<2> F = 0.5 * 0.7 * 0.7 * Vec<2>(1.0, -0.6);  // F(u) = V u²/2
+  double largest_motion = 0.0;
+  for (std::size_t k = 0; k < before.size(); ++k) {
+    ASSERT_EQ(after.id[k], before.id[k]);
+    Vec<2> sum = Vec<2>::Zero();
+    double scale = 0.0;
+    for (std::size_t l = 0; l < before.size(); ++l)
+      if (l != k && (before.x[k] - before.x[l]).norm() < eps) {
+        sum += before.w[l] * 2.0 * W.gradient(before.x[k] - before.x[l]);
+        scale += before.w[l] * 2.0 * W.gradient(before.x[k] - before.x[l]).norm();
+      }
+    const double y = R - before.x[k].norm();
+    const double predicted = y < kappa_prime + eps ? 0.0 : -tau * F.dot(sum);
+    ASSERT_NEAR(after.u[k] - 0.7, predicted, 1e-13 * tau * F.norm() * scale) << "particle " << before.id[k] << " y " << y;
+    largest_motion = std::max(largest_motion, std::abs(predicted));
+  }
+  EXPECT_GT(largest_motion, 1e-6);  // the ring set's own defect, far above round-off
+  RecordProperty("ring_uniform_state_motion_per_step", std::to_string(largest_motion));
 }
 
 TEST(Disc, GhostLayerIntegratesTheOuterAnnulus) {
@@ -76,7 +180,7 @@ namespace {
 // F = 0) and Eulerian (a = 0, F(u, x) = ω(−y, x) u on fixed particles, which
 // exercises the flux across the curved wall), with both boundary models: the
 // L¹ error decreases under refinement and the mass balance holds.
-RunResult run_disc(bool lagrangian, const std::string& method, double h) {
+RunResult run_disc(bool lagrangian, const std::string& method, double h, const std::string& particles = "rings") {
   std::string text = R"(dimension = 2
 t_end = 0.5
 [domain]
@@ -104,6 +208,7 @@ kind = "rotation"
   text.resize(text.size() - std::string("[boundary.x]\n").size());
   toml::table t = toml::parse(text);
   apply_override(t, "boundary.method=\"" + method + "\"", "<disc>");
+  apply_override(t, "discretization.particles=\"" + particles + "\"", "<disc>");
   return run_scene(parse_scene(std::move(t), "<disc>"));
 }
 
@@ -119,6 +224,22 @@ TEST(Disc, RotationConvergesLagrangianAndEulerianForBothModels) {
         EXPECT_NEAR(r.mass_final - r.mass_initial + r.boundary_outflow, 0.0, 1e-13);
       }
     }
+}
+
+TEST(Disc, EulerianRotationConvergesOnTheClippedLatticeForBothModels) {
+  // The same problem on lattice cells clipped to the disc (the wall cuts
+  // cells instead of following ring edges); Eulerian only, since a rotated
+  // clipped cell is no longer a box ∩ disc.
+  for (const std::string method : {"forces", "ghost"}) {
+    double previous = 1e9;
+    for (double h : {0.05, 0.025}) {
+      const RunResult r = run_disc(false, method, h, "lattice");
+      ASSERT_TRUE(r.errors);
+      EXPECT_LT(r.errors->l1, 0.9 * previous) << method << " h " << h;
+      previous = r.errors->l1;
+      EXPECT_NEAR(r.mass_final - r.mass_initial + r.boundary_outflow, 0.0, 1e-13);
+    }
+  }
 }
 
 }  // namespace
