@@ -1,6 +1,7 @@
 #include "lib/cell_quadrature.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -51,6 +52,34 @@ struct Cell {
     d.shape = "polygon";
     d.vertices = vertices;
     return d;
+  }
+  // B_k ⊂ K, K as in deviation() (the polygon `clip` is convex, so B_k is
+  // inside if its corners are).
+  bool inside(const Vec<dim>& klo, const Vec<dim>& khi, double r_max, const std::vector<double>& clip) const {
+    if constexpr (dim == 2) {
+      const Vec<2> lo = p.cell_lo[k], hi = p.cell_hi[k];
+      const std::array<Vec<2>, 4> corners{lo, Vec<2>(hi[0], lo[1]), hi, Vec<2>(lo[0], hi[1])};
+      if (!p.polar_cell.empty()) return p.polar_cell[k][1] <= r_max;
+      if (p.clip_disc_radius > 0.0) {
+        for (const auto& q : corners)
+          if (!((q - p.disc_center).norm() <= r_max)) return false;
+        return true;
+      }
+      if (!p.clip_polygon.empty()) {
+        const std::size_t m = clip.size() / 2;
+        if (m < 3) return false;
+        for (const auto& q : corners)
+          for (std::size_t i = 0; i < m; ++i) {
+            const double ax = clip[2 * i], ay = clip[2 * i + 1];
+            const double bx = clip[2 * ((i + 1) % m)], by = clip[2 * ((i + 1) % m) + 1];
+            if ((bx - ax) * (q[1] - ay) - (by - ay) * (q[0] - ax) < 0.0) return false;  // right of a→b: outside
+          }
+        return true;
+      }
+    }
+    for (int i = 0; i < dim; ++i)
+      if (p.cell_lo[k][i] < klo[i] || p.cell_hi[k][i] > khi[i]) return false;
+    return true;
   }
   // ∫_{B_k ∩ K} |c − u|^q with K = the box [klo, khi], the disc r ≤ r_max or
   // (clipped cells) the polygon `clip`; 0 if the intersection is empty.
@@ -122,13 +151,20 @@ ErrorNorms error_norms(const ParticleSet<dim>& p, const reference::Field<dim>& e
   std::vector<double> lp(p_loc.size(), 0.0);
   for (std::size_t k = 0; k < p.size(); ++k) {
     const Cell<dim> cell{p, k};
-    e.l1 += cell.deviation(exact, t, p.u[k], 1.0, lo, hi, R);
-    l2sq += cell.deviation(exact, t, p.u[k], 2.0, lo, hi, R);
+    const double l1 = cell.deviation(exact, t, p.u[k], 1.0, lo, hi, R);
+    const double l2 = cell.deviation(exact, t, p.u[k], 2.0, lo, hi, R);
+    e.l1 += l1;
+    l2sq += l2;
     e.linf = std::max(e.linf, std::abs(p.u[k] - exact(to_reference_point(p.x[k]), t)));
-    e.l1_loc += cell.deviation(exact, t, p.u[k], 1.0, klo, khi, R - delta, inner);
-    l2sq_loc += cell.deviation(exact, t, p.u[k], 2.0, klo, khi, R - delta, inner);
+    // A cell inside K_δ (most of them) has B_k ∩ K_δ = B_k: its local
+    // integrals are the ones just taken, not worth a second quadrature.
+    const bool inside = cell.inside(klo, khi, R - delta, inner);
+    e.l1_loc += inside ? l1 : cell.deviation(exact, t, p.u[k], 1.0, klo, khi, R - delta, inner);
+    l2sq_loc += inside ? l2 : cell.deviation(exact, t, p.u[k], 2.0, klo, khi, R - delta, inner);
     for (std::size_t i = 0; i < p_loc.size(); ++i)
-      lp[i] += cell.deviation(exact, t, p.u[k], p_loc[i], klo, khi, R - delta, inner);
+      lp[i] += inside && p_loc[i] == 1.0   ? l1
+               : inside && p_loc[i] == 2.0 ? l2
+                                           : cell.deviation(exact, t, p.u[k], p_loc[i], klo, khi, R - delta, inner);
   }
   e.l2 = std::sqrt(l2sq);
   e.l2_loc = std::sqrt(l2sq_loc);
