@@ -217,8 +217,10 @@ RunResult run_ibvp(const std::string& method, const std::string& body, double h)
   const double eps = 0.04 * std::pow(h / 0.005, 0.4);
   std::string text = "dimension = 1\nt_end = 0.4\n[domain]\nshape = \"interval\"\nlo = [0.0]\nhi = [1.0]\n" + body +
                      "\n[discretization]\ncfl = 0.5\nh = " + std::to_string(h) + "\neps = " + std::to_string(eps) +
-                     "\nkappa_prime = " + std::to_string(eps) + "\n[boundary]\nmethod = \"" + method + "\"\n";
-  return run_scene(parse_scene(toml::parse(text), "<ibvp>"));
+                     "\nkappa_prime = " + std::to_string(eps) + "\n";
+  toml::table t = toml::parse(text);
+  apply_override(t, "boundary.method=\"" + method + "\"", "<ibvp>");
+  return run_scene(parse_scene(std::move(t), "<ibvp>"));
 }
 
 const char* kEnteringShock = R"(
@@ -243,15 +245,24 @@ kind = "boundary-riemann"
 b_left = 0.0
 b_right = 1.0
 )";
+// u0 = x: the exact solution x/(1 + t) leaves through x = 1 (u(1, t) ≥ 0.71
+// up to t = 0.4).  The datum there, b(1) = −0.6, satisfies |b| ≤ u(1, t),
+// so the BLN condition sign(u − b)(F(u) − F(k)) ≥ 0 for k between b and u
+// holds with the unconstrained trace: the solution ignores the datum.  At
+// x = 0 the trace is 0 and so is the datum.
 const char* kOutflowIgnored = R"(
 [model]
 flux = "burgers"
 [initial]
 kind = "affine"
 slope = 1.0
-intercept = 0.5
+intercept = 0.0
 [exact]
 kind = "burgers-linear-profile"
+[boundary]
+data = "ends"
+b_left = 0.0
+b_right = -0.6
 )";
 const char* kDataNotAttained = R"(
 [model]
@@ -279,6 +290,28 @@ TEST(Boundary, InitialBoundaryProblemsConvergeForBothModels) {
       }
       EXPECT_LT(previous, 0.03) << method << "\n" << body;
     }
+}
+
+TEST(Boundary, OutflowDatumIsIgnored) {
+  // kOutflowIgnored: at x = 1 the trace is 1/1.4 ≈ 0.714 and the datum −0.6.
+  // The last particle (beyond the cut-off layer for forces) approaches the
+  // exact x/1.4 under refinement and stays far from the datum; a scheme that
+  // imposed b would pull it towards −0.6 by O(1).
+  for (const std::string method : {"forces", "ghost"}) {
+    double previous = 1e9;
+    for (double h : {0.01, 0.005, 0.0025}) {
+      const RunResult r = run_ibvp(method, kOutflowIgnored, h);
+      const double kappa_prime = method == "forces" ? 0.04 * std::pow(h / 0.005, 0.4) : 0.0;
+      std::size_t last = r.u.size();
+      for (std::size_t k = 0; k < r.u.size(); ++k)
+        if (r.x[k] <= 1.0 - kappa_prime && (last == r.u.size() || r.x[k] > r.x[last])) last = k;
+      const double distance = std::abs(r.u[last] - r.x[last] / 1.4);
+      std::printf("outflow %s h=%g: u(%g) = %g, exact %g\n", method.c_str(), h, r.x[last], r.u[last], r.x[last] / 1.4);
+      EXPECT_LT(distance, previous) << method << " h = " << h;
+      previous = distance;
+    }
+    EXPECT_LT(previous, 0.05) << method;  // vs 1.3 between the trace and the datum
+  }
 }
 
 TEST(Boundary, ComputedTraceIsTheBlnTraceNotTheDatum) {
