@@ -148,7 +148,7 @@ void record(const Case& c, const Measured& m) {
 TEST(MaxPrinciple, HoldsToRoundOffOnLatticesAlsoWithARotationFlux) {
   // The proven case (periodic lattice, constant F, a = 0, S = 0), and, outside
   // the hypotheses, the rotation flux F = ω(−(y − ½), x − ½) u on the walled
-  // lattice with either model.  Measured 1e-15 to 2e-15 for both: V is linear,
+  // lattice with either model.  Measured V_step = 9e-16, V_end = 0: V is linear,
   // so V(x_kl) at the midpoint (29) is exact and the x-dependent part of
   // Σ_l w_l 2 V(x_kl)·A_kl is Σ_ij ∂_i V_j M_ij with M = Σ_l w_l (x_l − x_k) ⊗ A_kl
   // isotropic on a square lattice, i.e. (div V) m = 0.  Bound: 1e-13, a
