@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "reference/initial_fields.hpp"
@@ -56,10 +57,72 @@ class ClippedField final : public Field<2> {
     } else {
       for (const auto& p : v_) out.push_back(p[axis]);  // corners
     }
+    boundary_crossings(axis, cell, t, out);
     return out;
   }
 
  private:
+  // Where a break of u (a jump or kink curve) meets the clip boundary inside
+  // the cell.  There the inner integral o -> ∫ u over the inner line at o
+  // ends on the clip boundary on one side and on u's break on the other, so
+  // it has a kink (a jump of its derivative): bisection cannot resolve it to
+  // 1e-13 unless the outer integral is split there.  The crossings are u's
+  // breaks along the boundary itself: line_breaks along each polygon edge,
+  // arc_breaks along the circle (a field with curved discontinuities
+  // implements both already, for polar cells).  Only crossings inside the
+  // closed cell are listed: others are no kinks of this cell's integrand,
+  // and each extra split costs a Gauss–Kronrod rule of inner integrals.
+  void boundary_crossings(int axis, const Box<2>& cell, double t,
+                          std::vector<double>& out) const {
+    if (d_.shape == "disc") {
+      const Point<2> c{d_.center[0], d_.center[1]};
+      const double r = d_.radius;
+      // The arc's angles run over one turn starting opposite the cell
+      // (arc_breaks lists the open interval): a break on the cut would lie
+      // on the far side of the circle, outside the cell unless the cell
+      // holds the whole disc, where the ±1e-9 overlap catches it.
+      const double mid0 = 0.5 * (cell.lo[0] + cell.hi[0]) - c[0];
+      const double mid1 = 0.5 * (cell.lo[1] + cell.hi[1]) - c[1];
+      const double th0 = std::atan2(-mid1, -mid0);
+      for (double th : u_.arc_breaks(c, r, th0 - 1e-9, th0 + 2 * std::numbers::pi + 1e-9, t)) {
+        const Point<2> x{c[0] + r * std::cos(th), c[1] + r * std::sin(th)};
+        if (in_cell(x, cell)) out.push_back(x[axis]);
+      }
+      return;
+    }
+    for (std::size_t i = 0; i < v_.size(); ++i) {
+      const auto& p = v_[i];
+      const auto& q = v_[(i + 1) % v_.size()];
+      const double L = std::hypot(q[0] - p[0], q[1] - p[1]);
+      if (!(L > 0)) continue;
+      const Point<2> dir{(q[0] - p[0]) / L, (q[1] - p[1]) / L};
+      // The part s in [s0, s1] of the edge p + s dir inside the cell
+      // (Liang–Barsky), widened by a hair: a crossing on the cell's side is
+      // found by the corner lines too, a duplicate is harmless.
+      double s0 = 0.0, s1 = L;
+      for (int k = 0; k < 2 && s0 <= s1; ++k) {
+        if (dir[k] == 0.0) {
+          if (p[k] < cell.lo[k] || p[k] > cell.hi[k]) s1 = -1.0;
+          continue;
+        }
+        double a = (cell.lo[k] - p[k]) / dir[k], b = (cell.hi[k] - p[k]) / dir[k];
+        if (a > b) std::swap(a, b);
+        s0 = std::max(s0, a), s1 = std::min(s1, b);
+      }
+      if (!(s1 >= s0)) continue;
+      const double pad = 1e-9 * L;
+      for (double s : u_.line_breaks(p, dir, s0 - pad, s1 + pad, t))
+        out.push_back(p[axis] + s * dir[axis]);
+    }
+  }
+
+  static bool in_cell(const Point<2>& x, const Box<2>& cell) {
+    const double pad0 = 1e-9 * (cell.hi[0] - cell.lo[0]);
+    const double pad1 = 1e-9 * (cell.hi[1] - cell.lo[1]);
+    return x[0] >= cell.lo[0] - pad0 && x[0] <= cell.hi[0] + pad0 &&
+           x[1] >= cell.lo[1] - pad1 && x[1] <= cell.hi[1] + pad1;
+  }
+
   bool inside(const Point<2>& x) const {
     if (d_.shape == "disc") {
       const double dx = x[0] - d_.center[0], dy = x[1] - d_.center[1];
