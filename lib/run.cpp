@@ -169,8 +169,20 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   r.data_lo = solver->data_lo();
   r.data_hi = solver->data_hi();
   r.tau_min = std::numeric_limits<double>::infinity();
+  auto [u_lo, u_hi] = std::minmax_element(solver->particles().u.begin(), solver->particles().u.end());
+  double step_lo = solver->particles().size() ? *u_lo : 0.0, step_hi = solver->particles().size() ? *u_hi : 0.0;
   const auto on_step = [&](const Solver<dim>& sv, const StepReport& rep) {
     r.boundary_outflow += rep.boundary_outflow;
+    // (75 i) at this step: against the data's bounds, and against the bounds
+    // of the step itself (uⁿ and the boundary values bⁿ it used).
+    const auto& b = sv.boundary_terms().b;
+    for (double v : b) step_lo = std::min(step_lo, v), step_hi = std::max(step_hi, v);
+    const auto [mn, mx] = std::minmax_element(sv.particles().u.begin(), sv.particles().u.end());
+    if (mn != sv.particles().u.end()) {
+      r.max_principle_step_violation = std::max({r.max_principle_step_violation, *mx - step_hi, step_lo - *mn});
+      r.max_principle_violation = std::max({r.max_principle_violation, *mx - r.data_hi, r.data_lo - *mn});
+      step_lo = *mn, step_hi = *mx;
+    }
     // The last step, cut to land on t_end, says nothing of the CFL bound.
     if (!rep.clipped || sv.steps() == 1) {
       r.tau_min = std::min(r.tau_min, rep.tau);
@@ -203,7 +215,7 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   const auto [mn, mx] = std::minmax_element(q.u.begin(), q.u.end());
   r.u_min = *mn;
   r.u_max = *mx;
-  r.max_principle_violation = std::max({0.0, r.u_max - r.data_hi, r.data_lo - r.u_min});
+  r.max_principle_violation = std::max({r.max_principle_violation, r.u_max - r.data_hi, r.data_lo - r.u_min});
   if (c.boundary) {
     r.boundary_terms = solver->boundary_terms().size();
     r.equilibrium_defect = c.boundary->equilibrium_defect();
@@ -307,7 +319,8 @@ std::string summary_json(const Scene& s, const RunResult& r) {
       .num("data_max", r.data_hi)
       .num("u_min", r.u_min)
       .num("u_max", r.u_max)
-      .num("max_principle_violation", r.max_principle_violation);
+      .num("max_principle_violation", r.max_principle_violation)
+      .num("max_principle_step_violation", r.max_principle_step_violation);
   if (r.errors) {
     JsonObject e;
     e.num("L1", r.errors->l1).num("L2", r.errors->l2).num("Linf_at_particles", r.errors->linf)

@@ -30,9 +30,15 @@ struct RunResult {
   double mass_initial = 0.0, mass_final = 0.0;
   double data_lo = 0.0, data_hi = 0.0;  // the bounds of (75 i)
   double u_min = 0.0, u_max = 0.0;
-  // max(0, u_max − data_hi, data_lo − u_min): zero to round-off where the
-  // paper proves (75 i), O(τ h/ε²) elsewhere (DESIGN.md).
+  // (75 i) over the whole run: the largest max(0, u − data_hi, data_lo − u)
+  // at any step (not only at t_end).  Zero to round-off where the paper
+  // proves (75 i); elsewhere the steps' excesses accumulate, so at fixed h
+  // and ε it does not fall with τ (tests/lib/max_principle_test.cpp).
   double max_principle_violation = 0.0;
+  // The largest excess of one step over that step's own bounds
+  // [min(uⁿ, bⁿ), max(uⁿ, bⁿ)], bⁿ the boundary values the step used: this is
+  // the O(τ h/ε²) quantity of DESIGN.md (linear in τ at fixed h, ε).
+  double max_principle_step_violation = 0.0;
   // Σ over steps of τ Σ_k w_k coef g(s, u_k, b): the discrete boundary flux.
   // Without a source, mass_final − mass_initial + boundary_outflow is round-off.
   double boundary_outflow = 0.0;

@@ -94,6 +94,7 @@ toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
     t.insert("mass_initial", r.mass_initial);
     t.insert("mass_final", r.mass_final);
     t.insert("max_principle_violation", r.max_principle_violation);
+    t.insert("max_principle_step_violation", r.max_principle_step_violation);
     t.insert("boundary_outflow", r.boundary_outflow);
     t.insert("equilibrium_defect", r.equilibrium_defect);
     t.insert("boundary_terms", static_cast<int64_t>(r.boundary_terms));
@@ -143,6 +144,7 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
     r.mass_initial = t["mass_initial"].value_or(kNaN);
     r.mass_final = t["mass_final"].value_or(kNaN);
     r.max_principle_violation = t["max_principle_violation"].value_or(kNaN);
+    r.max_principle_step_violation = t["max_principle_step_violation"].value_or(kNaN);
     r.boundary_outflow = t["boundary_outflow"].value_or(kNaN);
     r.equilibrium_defect = t["equilibrium_defect"].value_or(kNaN);
     r.boundary_terms = static_cast<std::size_t>(t["boundary_terms"].value_or(int64_t{0}));

@@ -143,7 +143,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
   std::ostringstream csv;
   csv << "index,h,eps,kappa_prime,cfl,tau,tau_min,tau_max,h_over_eps2,eps_over_sqrt_tau,kappa_over_eps,N,"
          "mean_neighbours,min_neighbours,max_neighbours,steps,cfl_number_max,wall_seconds,cpu_seconds,"
-         "L1,L2,Linf,L1_loc,L1_strip,L1_loc_spacetime,mass_defect,max_principle_violation,"
+         "L1,L2,Linf,L1_loc,L1_strip,L1_loc_spacetime,mass_defect,max_principle_violation,max_principle_step_violation,"
          "mass_balance_defect,equilibrium_defect,boundary_terms,status,unstable_step,reason\n";
   for (std::size_t i = 0; i < o.points.size(); ++i) {
     const auto& p = o.points[i];
@@ -156,7 +156,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
         << csv_number(p.h / (p.eps * p.eps)) << "," << csv_number(p.eps / std::sqrt(tau)) << ","
         << csv_number(p.kappa_prime / p.eps) << ",";
     if (!ok) {
-      csv << ",,,,,,,,,,,,,,,,,,," << (p.failed ? "failed," : "unstable,") << (p.failed ? "" : std::to_string(p.unstable_step))
+      csv << ",,,,,,,,,,,,,,,,,,,," << (p.failed ? "failed," : "unstable,") << (p.failed ? "" : std::to_string(p.unstable_step))
           << ",\"" << one_line(p.reason) << "\"\n";
       continue;
     }
@@ -166,7 +166,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
         << "," << csv_number(norm_of(p, "Linf")) << "," << csv_number(norm_of(p, "L1_loc")) << ","
         << csv_number(norm_of(p, "L1") - norm_of(p, "L1_loc")) << "," << csv_number(norm_of(p, "L1_loc_spacetime")) << ","
         << csv_number(r.mass_final - r.mass_initial)
-        << "," << csv_number(r.max_principle_violation) << ","
+        << "," << csv_number(r.max_principle_violation) << "," << csv_number(r.max_principle_step_violation) << ","
         << csv_number(r.mass_final - r.mass_initial + r.boundary_outflow) << "," << csv_number(r.equilibrium_defect)
         << "," << r.boundary_terms << ",ok,,\n";
   }

@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/run.hpp"
 #include "lib/solver.hpp"
 
 namespace sphconv {
@@ -232,6 +233,54 @@ TEST(MaxPrinciple, ViolationFallsAlongTheTheoryRegime) {
       EXPECT_LT(ms[i].v_end, ms[i - 1].v_end) << c.name << " h " << ms[i].h;
     }
   }
+}
+
+TEST(MaxPrinciple, RunReportsTheStepExcessAndTheRunningViolation) {
+  // What run_scene reports (summary.json, errors.csv): the per-step excess
+  // max_principle_step_violation is linear in τ (made in the first step, on
+  // the plateaus, as above), and max_principle_violation — the running
+  // maximum over all steps against [min(u⁰, b), max(u⁰, b)] — is not.
+  // Jittered periodic box of studies/max-principle-jittered-cfl.toml.
+  const char* scene = R"(dimension = 2
+t_end = 0.2
+[domain]
+shape = "box"
+lo = [0.0, 0.0]
+hi = [1.0, 1.0]
+periodic = true
+[model]
+flux = "linear"
+velocity = [1.0, 0.5]
+[initial]
+kind = "square"
+high = 1.0
+low = -0.5
+start = 0.0
+end = 0.5
+[discretization]
+h = 0.025
+eps = 0.1
+numerical_flux = "godunov"
+particles = "jittered"
+jitter = 0.5
+seed = 3
+)";
+  std::vector<RunResult> r;
+  for (const char* cfl : {"1.0", "0.5"}) {
+    toml::table t = toml::parse(scene);
+    apply_override(t, std::string("discretization.cfl=") + cfl, "<max-principle>");
+    r.push_back(run_scene(parse_scene(std::move(t), "<max-principle>")));
+  }
+  std::printf("run: step violation %g / %g (tau %g / %g), running violation %g / %g\n", r[0].max_principle_step_violation,
+              r[1].max_principle_step_violation, r[0].tau_max, r[1].tau_max, r[0].max_principle_violation,
+              r[1].max_principle_violation);
+  EXPECT_GT(r[1].max_principle_step_violation, 1e-3);
+  // Linear in τ: to 1e-9 relative (the helper measure above agrees to 2e-12).
+  EXPECT_NEAR(r[0].max_principle_step_violation / r[1].max_principle_step_violation, r[0].tau_max / r[1].tau_max,
+              1e-9 * r[0].tau_max / r[1].tau_max);
+  // Not linear in τ: halving τ changes the accumulated violation by under 3%.
+  EXPECT_NEAR(r[1].max_principle_violation / r[0].max_principle_violation, 1.0, 0.03);
+  EXPECT_GE(r[0].max_principle_violation, r[0].max_principle_step_violation);
 }
 
 }  // namespace
