@@ -2,20 +2,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
 #include "reference/initial_fields.hpp"
+#include "reference/level_tangency.hpp"
 #include "reference/profile.hpp"
 #include "reference/quadrature.hpp"
 
 namespace sphconv::reference {
 namespace {
 
+// Roots of u − c along a piece of clip boundary: the sampling and the
+// round-off threshold of the level crossings on the cell's corner lines
+// (quadrature.cpp), for the same reasons.
+constexpr int kLevelSamples = 16;
+constexpr double kLevelNoise = 8 * std::numeric_limits<double>::epsilon();
+
 // u inside a disc or polygon, 0 outside; the clip boundary adds breaks.
 class ClippedField final : public Field<2> {
  public:
-  ClippedField(const Field<2>& u, const DomainShape& d) : u_(u), d_(d) {
+  // level: c of ∫|c − u|^p, whose level curve's crossings of the clip
+  // boundary are splits too (nullptr for plain integrals).
+  ClippedField(const Field<2>& u, const DomainShape& d, const double* level = nullptr)
+      : u_(u), d_(d), level_(level) {
     for (std::size_t i = 0; i + 1 < d.vertices.size(); i += 2)
       v_.push_back({d.vertices[i], d.vertices[i + 1]});
   }
@@ -69,24 +80,45 @@ class ClippedField final : public Field<2> {
   // 1e-13 unless the outer integral is split there.  The crossings are u's
   // breaks along the boundary itself: line_breaks along each polygon edge,
   // arc_breaks along the circle (a field with curved discontinuities
-  // implements both already, for polar cells).  Only crossings inside the
-  // closed cell are listed: others are no kinks of this cell's integrand,
-  // and each extra split costs a Gauss–Kronrod rule of inner integrals.
+  // implements both already, for polar cells).  Only the boundary's pieces
+  // inside the cell are searched: crossings elsewhere are no kinks of this
+  // cell's integrand, and each extra split costs a Gauss–Kronrod rule of
+  // inner integrals.
+  //
+  // For ∫|c − u|^p (level_ set) the same holds where the level curve u = c
+  // meets the boundary: |c − u|^p has a kink there (p = 1) or a |·|^p
+  // singularity, which the outer integrand inherits through the inner
+  // integral's end on the boundary (a jump of its second derivative for
+  // p = 1; tanh–sinh fallbacks at ~100× the cost without the split).  They
+  // are the roots of u − c along each piece of the boundary between u's
+  // breaks, found by sampling as on the cell's corner lines (quadrature.cpp).
   void boundary_crossings(int axis, const Box<2>& cell, double t,
                           std::vector<double>& out) const {
+    // One piece of boundary inside the cell, x(s) for s in [a, b], and its
+    // breaks of u (the open interval).
+    auto search = [&](auto point, double a, double b, std::vector<double> bk) {
+      for (double s : bk) out.push_back(point(s)[axis]);
+      if (!level_) return;
+      bk.insert(bk.begin(), a);
+      bk.push_back(b);
+      auto h = [&](double s) { return u_(point(s), t) - *level_; };
+      for (std::size_t k = 0; k + 1 < bk.size(); ++k)
+        for (double s : extremum_roots(h, bk[k], bk[k + 1], kLevelSamples,
+                                       kLevelNoise * std::abs(*level_)))
+          out.push_back(point(s)[axis]);
+    };
     if (d_.shape == "disc") {
       const Point<2> c{d_.center[0], d_.center[1]};
       const double r = d_.radius;
-      // The arc's angles run over one turn starting opposite the cell
-      // (arc_breaks lists the open interval): a break on the cut would lie
-      // on the far side of the circle, outside the cell unless the cell
-      // holds the whole disc, where the ±1e-9 overlap catches it.
-      const double mid0 = 0.5 * (cell.lo[0] + cell.hi[0]) - c[0];
-      const double mid1 = 0.5 * (cell.lo[1] + cell.hi[1]) - c[1];
-      const double th0 = std::atan2(-mid1, -mid0);
-      for (double th : u_.arc_breaks(c, r, th0 - 1e-9, th0 + 2 * std::numbers::pi + 1e-9, t)) {
-        const Point<2> x{c[0] + r * std::cos(th), c[1] + r * std::sin(th)};
-        if (in_cell(x, cell)) out.push_back(x[axis]);
+      auto point = [&](double th) {
+        return Point<2>{c[0] + r * std::cos(th), c[1] + r * std::sin(th)};
+      };
+      for (const auto& [a, b] : arcs_in(cell)) {
+        // Padded by a hair (arc_breaks lists the open interval): a crossing
+        // at an arc's end lies on the cell's side, where the corner lines
+        // find it too; a duplicate is harmless.
+        auto bk = clip_sorted(u_.arc_breaks(c, r, a - 1e-9, b + 1e-9, t), a, b);
+        search(point, a, b, std::move(bk));
       }
       return;
     }
@@ -97,8 +129,7 @@ class ClippedField final : public Field<2> {
       if (!(L > 0)) continue;
       const Point<2> dir{(q[0] - p[0]) / L, (q[1] - p[1]) / L};
       // The part s in [s0, s1] of the edge p + s dir inside the cell
-      // (Liang–Barsky), widened by a hair: a crossing on the cell's side is
-      // found by the corner lines too, a duplicate is harmless.
+      // (Liang–Barsky).
       double s0 = 0.0, s1 = L;
       for (int k = 0; k < 2 && s0 <= s1; ++k) {
         if (dir[k] == 0.0) {
@@ -109,18 +140,53 @@ class ClippedField final : public Field<2> {
         if (a > b) std::swap(a, b);
         s0 = std::max(s0, a), s1 = std::min(s1, b);
       }
-      if (!(s1 >= s0)) continue;
-      const double pad = 1e-9 * L;
-      for (double s : u_.line_breaks(p, dir, s0 - pad, s1 + pad, t))
-        out.push_back(p[axis] + s * dir[axis]);
+      if (!(s1 > s0)) continue;
+      auto point = [&](double s) { return Point<2>{p[0] + s * dir[0], p[1] + s * dir[1]}; };
+      const double pad = 1e-9 * L;  // as for the arcs
+      search(point, s0, s1, clip_sorted(u_.line_breaks(p, dir, s0 - pad, s1 + pad, t), s0, s1));
     }
   }
 
-  static bool in_cell(const Point<2>& x, const Box<2>& cell) {
-    const double pad0 = 1e-9 * (cell.hi[0] - cell.lo[0]);
-    const double pad1 = 1e-9 * (cell.hi[1] - cell.lo[1]);
-    return x[0] >= cell.lo[0] - pad0 && x[0] <= cell.hi[0] + pad0 &&
-           x[1] >= cell.lo[1] - pad1 && x[1] <= cell.hi[1] + pad1;
+  // The arcs [θa, θb] of the circle inside the cell: the circle is cut where
+  // it crosses the cell's four side lines within the sides, and each piece
+  // is inside or outside as its midpoint is.  Angles run over one turn from
+  // the direction opposite the cell's centre (a piece inside never wraps
+  // around that cut unless the cell holds the whole circle).
+  std::vector<std::pair<double, double>> arcs_in(const Box<2>& cell) const {
+    const double r = d_.radius, c0 = d_.center[0], c1 = d_.center[1];
+    const double th0 = std::atan2(c1 - 0.5 * (cell.lo[1] + cell.hi[1]),
+                                  c0 - 0.5 * (cell.lo[0] + cell.hi[0]));
+    constexpr double tau = 2 * std::numbers::pi;
+    std::vector<double> cuts = {th0, th0 + tau};
+    auto add = [&](double dx, double dy) {
+      double th = std::atan2(dy, dx);
+      while (th < th0) th += tau;
+      while (th >= th0 + tau) th -= tau;
+      cuts.push_back(th);
+    };
+    for (int k = 0; k < 2; ++k) {
+      const int o = 1 - k;
+      const double ck = d_.center[k], co = d_.center[o];
+      for (double side : {cell.lo[k], cell.hi[k]}) {
+        const double d2 = r * r - (side - ck) * (side - ck);
+        if (!(d2 >= 0)) continue;
+        for (double sg : {-1.0, 1.0}) {
+          const double w = co + sg * std::sqrt(d2);
+          if (w < cell.lo[o] || w > cell.hi[o]) continue;
+          k == 0 ? add(side - ck, w - co) : add(w - co, side - ck);
+        }
+      }
+    }
+    std::sort(cuts.begin(), cuts.end());
+    std::vector<std::pair<double, double>> out;
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+      if (!(cuts[i + 1] > cuts[i])) continue;
+      const double m = 0.5 * (cuts[i] + cuts[i + 1]);
+      const Point<2> x{c0 + r * std::cos(m), c1 + r * std::sin(m)};
+      if (x[0] > cell.lo[0] && x[0] < cell.hi[0] && x[1] > cell.lo[1] && x[1] < cell.hi[1])
+        out.push_back({cuts[i], cuts[i + 1]});
+    }
+    return out;
   }
 
   bool inside(const Point<2>& x) const {
@@ -140,6 +206,7 @@ class ClippedField final : public Field<2> {
   }
   const Field<2>& u_;
   const DomainShape& d_;
+  const double* level_;
   std::vector<Point<2>> v_;
 };
 
@@ -154,14 +221,16 @@ bool intersect_box(Box<dim>& cell, const DomainShape& d) {
 }
 
 // Applies `op` to (field, box) after clipping; empty intersections give 0.
+// level: as for ClippedField.
 template <int dim, class Op>
-double with_clip(const Field<dim>& u, Box<dim> cell, const DomainShape& d, Op op) {
+double with_clip(const Field<dim>& u, Box<dim> cell, const DomainShape& d, Op op,
+                 const double* level = nullptr) {
   if (d.shape == "interval" || d.shape == "box") {
     if (static_cast<int>(d.lo.size()) != dim) throw std::invalid_argument("clip: domain dimension");
     return intersect_box(cell, d) ? op(u, cell) : 0.0;
   }
   if constexpr (dim == 2) {
-    const ClippedField clipped(u, d);
+    const ClippedField clipped(u, d, level);
     return op(clipped, cell);
   } else {
     throw std::invalid_argument("clip: discs and polygons are 2D");
@@ -202,9 +271,9 @@ double cell_deviation_clipped(const Field<dim>& u, const Box<dim>& cell,
     return with_clip(u, cell, d, [&](const Field<dim>& f, const Box<dim>& b) {
       return cell_deviation(f, b, t, c, p);
     });
-  const double all = with_clip(u, cell, d, [&](const Field<dim>& f, const Box<dim>& b) {
-    return cell_deviation(f, b, t, c, p);
-  });
+  const double all = with_clip(
+      u, cell, d, [&](const Field<dim>& f, const Box<dim>& b) { return cell_deviation(f, b, t, c, p); },
+      &c);
   return all - std::pow(std::abs(c), p) * (vol - clipped_volume(cell, d));
 }
 

@@ -106,12 +106,14 @@ double shoelace(const Poly& poly) {
   return 0.5 * a;
 }
 
-// |poly ∩ disc(c, r)| for a counter-clockwise polygon: the signed area of
-// each triangle (c, a, b) ∩ disc, summed.  The edge is cut where it meets the
-// circle; a sub-segment inside contributes its triangle, one outside the
-// sector between its ends' directions.
-double disc_polygon_area(const Poly& poly, const P2& c, double r) {
-  double area = 0.0;
+// The area and first moments (about the origin) of poly ∩ disc(c, r) for a
+// counter-clockwise polygon: those of each triangle (c, a, b) ∩ disc, signed,
+// summed.  The edge is cut where it meets the circle; a sub-segment inside
+// contributes its triangle (area × centroid (c + a + b)/3), one outside the
+// sector between its ends' directions (∫∫ ρ (cos θ, sin θ) ρ dρ dθ =
+// r³/3 (sin β − sin α, cos α − cos β)).
+std::array<double, 3> disc_polygon_moments(const Poly& poly, const P2& c, double r) {
+  double area = 0.0, mx = 0.0, my = 0.0;
   for (std::size_t i = 0; i < poly.size(); ++i) {
     const P2 a{poly[i][0] - c[0], poly[i][1] - c[1]};
     const P2 b{poly[(i + 1) % poly.size()][0] - c[0], poly[(i + 1) % poly.size()][1] - c[1]};
@@ -129,13 +131,40 @@ double disc_polygon_area(const Poly& poly, const P2& c, double r) {
       const P2 q{a[0] + s[k + 1] * d[0], a[1] + s[k + 1] * d[1]};
       const double sm = 0.5 * (s[k] + s[k + 1]);
       const P2 m{a[0] + sm * d[0], a[1] + sm * d[1]};
-      if (m[0] * m[0] + m[1] * m[1] < r * r)
-        area += 0.5 * cross(p, q);
-      else
-        area += 0.5 * r * r * std::atan2(cross(p, q), p[0] * q[0] + p[1] * q[1]);
+      if (m[0] * m[0] + m[1] * m[1] < r * r) {
+        const double tri = 0.5 * cross(p, q);
+        area += tri;
+        mx += tri * (p[0] + q[0]) / 3;
+        my += tri * (p[1] + q[1]) / 3;
+      } else {
+        const double al = std::atan2(p[1], p[0]);
+        const double be = al + std::atan2(cross(p, q), p[0] * q[0] + p[1] * q[1]);
+        area += 0.5 * r * r * (be - al);
+        mx += r * r * r / 3 * (std::sin(be) - std::sin(al));
+        my += r * r * r / 3 * (std::cos(al) - std::cos(be));
+      }
     }
   }
-  return area;
+  // Moments about the origin: shift back from the centre.
+  return {area, mx + c[0] * area, my + c[1] * area};
+}
+
+double disc_polygon_area(const Poly& poly, const P2& c, double r) {
+  return disc_polygon_moments(poly, c, r)[0];
+}
+
+// The area and first moments of a polygon (shoelace).
+std::array<double, 3> polygon_moments(const Poly& poly) {
+  double area = 0.0, mx = 0.0, my = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const P2& p = poly[i];
+    const P2& q = poly[(i + 1) % poly.size()];
+    const double w = cross(p, q);
+    area += 0.5 * w;
+    mx += w * (p[0] + q[0]) / 6;
+    my += w * (p[1] + q[1]) / 6;
+  }
+  return {area, mx, my};
 }
 
 Poly box_poly(const Box<2>& b) {
@@ -180,6 +209,15 @@ TEST(ClippedJump, ClosedFormsAgreeWithKnownAreas) {
               1e-15);
   EXPECT_NEAR(disc_polygon_area(unit, {0.5, 0.5}, 0.5), pi / 4, 1e-15);
   EXPECT_NEAR(disc_polygon_area(unit, {0.5, 0.5}, 0.1), pi * 0.01, 1e-15);
+  // The unit square's moments are its centroid (1/2, 1/2); the half of the
+  // unit disc x > 0 has x-moment 2/3 (∫∫ x = ∫_{−π/2}^{π/2} cos θ dθ / 3).
+  const auto sq = polygon_moments(unit);
+  EXPECT_NEAR(sq[1], 0.5, 1e-15);
+  EXPECT_NEAR(sq[2], 0.5, 1e-15);
+  const auto half = disc_polygon_moments(box_poly({{0, -2}, {2, 2}}), {0, 0}, 1.0);
+  EXPECT_NEAR(half[0], pi / 2, 1e-15);
+  EXPECT_NEAR(half[1], 2.0 / 3, 1e-15);
+  EXPECT_NEAR(half[2], 0.0, 1e-15);
   // DiscCellClosedForm's cell, by the other formula.
   auto F = [](double x) { return 0.5 * (x * std::sqrt(1 - x * x) + std::asin(x)); };
   const double r = std::sqrt(0.75);
@@ -234,6 +272,42 @@ TEST(ClippedJump, StepCrossingTheCircleInsideTheCell) {
     const double left = disc_polygon_area(
         clip_half_plane(box_poly(cell), [&](const P2& x) { return st.g(x); }), c, 0.5);
     expect_step_cell(st, cell, half_disc_domain(), left, all - left);
+  }
+}
+
+// ∫|c − u| for u = n·x (smooth): the level line u = c plays the jump's part
+// (|c − u| has its kink there) and crosses the boundary inside the cell as
+// the jumps above do.  Closed form: c |below| − n·M(below) + n·M(above) −
+// c |above|, with M the first moments of the two exactly clipped parts.
+void expect_level_cell(const Box<2>& cell, const DomainShape& d, double c,
+                       const std::array<double, 3>& below, const std::array<double, 3>& above) {
+  const AffineField<2> u({0.8, 0.6}, {0.0, 0.0}, 0.0);
+  const double vol = (cell.hi[0] - cell.lo[0]) * (cell.hi[1] - cell.lo[1]);
+  const double nm_b = 0.8 * below[1] + 0.6 * below[2], nm_a = 0.8 * above[1] + 0.6 * above[2];
+  EXPECT_NEAR(cell_deviation_clipped<2>(u, cell, d, 0.0, c, 1.0),
+              c * below[0] - nm_b + nm_a - c * above[0], kCellTolerance * vol)
+      << "c=" << c;
+}
+
+TEST(ClippedJump, LevelLineCrossingAPolygonEdgeInsideTheCell) {
+  const Box<2> cell{{0.9, 0.3}, {1.0, 0.4}};  // as for the step
+  const Poly in = clip_convex(box_poly(cell), kQuad);
+  for (double c : {0.955, 0.975, 0.99, 0.999}) {
+    auto g = [&](const P2& x) { return 0.8 * x[0] + 0.6 * x[1] - c; };
+    expect_level_cell(cell, quad_domain(), c, polygon_moments(clip_half_plane(in, g)),
+                      polygon_moments(clip_half_plane(in, [&](const P2& x) { return -g(x); })));
+  }
+}
+
+TEST(ClippedJump, LevelLineCrossingTheCircleInsideTheCell) {
+  const Box<2> cell{{0.9, 0.2}, {1.0, 0.3}};  // as for the step
+  for (double c : {0.85, 0.9, 0.94}) {
+    auto g = [&](const P2& x) { return 0.8 * x[0] + 0.6 * x[1] - c; };
+    const P2 ctr{0.5, 0.5};
+    expect_level_cell(
+        cell, half_disc_domain(), c, disc_polygon_moments(clip_half_plane(box_poly(cell), g), ctr, 0.5),
+        disc_polygon_moments(clip_half_plane(box_poly(cell), [&](const P2& x) { return -g(x); }), ctr,
+                             0.5));
   }
 }
 
