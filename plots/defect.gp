@@ -6,15 +6,15 @@
 set datafile separator ","
 set datafile missing ""
 label_of(d) = system("basename ".d)
-set terminal pngcairo size 760,520 font "sans,10"
+set terminal pngcairo size 900,560 font "sans,10"
 set output out.".png"
-set title "Uniform-state defect of the boundary models: walls, corners (box, polygon), curved wall (disc: rings or clipped lattice)\ntheory regime ε = ε0 (h/h0)^{0.4}, κ' = ε" font ",9"
+set title "Uniform-state defect of the boundary models (box, disc: rings or clipped lattice, polygons)\ntheory regime ε = ε0 (h/h0)^{0.4}, κ' = ε" font ",9"
 set logscale xy
 set format x "%g"; set format y "%.0e"
 set grid
 set key center right font ",9"
 set xlabel "h"
 set ylabel "defect (round-off ≈ 1e-14 on lattices)"
-set yrange [1e-16:10]
-plot for [i=1:words(dirs)] word(dirs,i)."/errors.csv" using "h":"equilibrium_defect" with linespoints pt 7 lw 1.5 title label_of(word(dirs,i))
+set yrange [1e-16:100]
+plot for [i=1:words(dirs)] word(dirs,i)."/errors.csv" using "h":"equilibrium_defect" with linespoints lc i pt (i - 1) % 6 + 4 ps 1.2 lw 1.5 title label_of(word(dirs,i))
 set output
