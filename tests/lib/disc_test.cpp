@@ -242,5 +242,78 @@ TEST(Disc, EulerianRotationConvergesOnTheClippedLatticeForBothModels) {
   }
 }
 
+// Counts the builds of the ghost layer it wraps.
+class CountingGhosts final : public BoundaryModel<2> {
+ public:
+  explicit CountingGhosts(std::shared_ptr<GhostParticles<2>> g) : g_(std::move(g)) {}
+  std::string name() const override { return "counting ghosts"; }
+  void build(const ParticleSet<2>& p, const PairGeometry<2>& pairs, PairTerms& terms, OneSidedTerms& one_sided) override {
+    ++builds;
+    g_->build(p, pairs, terms, one_sided);
+  }
+  void update(const VectorField<2>& V, double t, OneSidedTerms& one_sided) const override { g_->update(V, t, one_sided); }
+  double equilibrium_defect() const override { return g_->equilibrium_defect(); }
+  int builds = 0;
+
+ private:
+  std::shared_ptr<GhostParticles<2>> g_;
+};
+
+TEST(Disc, GhostsAreRebuiltWhenParticlesMoveAndKeptWhenTheyDoNot) {
+  // Fixed particles: one build for the whole run.  Moving particles (the
+  // rotation a = ω(−y, x)): one more build after every step, and the ghost
+  // layer then equals that of a fresh solver on the moved particles — same
+  // real–ghost pairs, same coefficients 2 w̃ |A| and directions (45).
+  const double R = 1.0, eps = 0.2;
+  const Kernel<2> kernel(KernelKind::wendland_c2, eps);
+  auto make = [&](ParticleSet<2> p, bool moving, std::shared_ptr<CountingGhosts>* counter) {
+    SolverConfig<2> c;
+    c.box.lo = Vec<2>::Constant(-R);
+    c.box.hi = Vec<2>::Constant(R);
+    c.box.periodic.fill(false);
+    c.eps = eps;
+    c.cfl = 0.5;
+    c.velocity = std::make_shared<ConstantField<2>>(Vec<2>(0.3, 0.1));
+    if (moving) c.advection = std::make_shared<RotationField<2>>(1.0, Vec<2>::Zero());
+    auto ghosts = std::make_shared<GhostParticles<2>>(std::make_shared<DiscDomain<2>>(Vec<2>::Zero(), R), kernel,
+                                                      [](const Vec<2>& x, double) { return 0.5 + 0.2 * x[0]; });
+    *counter = std::make_shared<CountingGhosts>(ghosts);
+    c.boundary = *counter;
+    return Solver<2>(c, std::move(p), make_flux_kernel({FluxKind::linear, 1.0, NumericalFluxKind::godunov}));
+  };
+  auto p0 = make_rings<2>(Vec<2>::Zero(), R, 0.05);
+  for (std::size_t k = 0; k < p0.size(); ++k) p0.u[k] = 0.5 + 0.2 * p0.x[k][0];
+  for (bool moving : {false, true}) {
+    std::shared_ptr<CountingGhosts> counter;
+    auto s = make(p0, moving, &counter);
+    for (int n = 0; n < 5; ++n) s.step(1e9);
+    EXPECT_EQ(counter->builds, moving ? 6 : 1) << (moving ? "moving" : "fixed");
+    if (!moving) continue;
+    // Per particle (by creation id): Σ over its ghost pairs of coef·s, s = V·n.
+    auto per_particle = [](const Solver<2>& sv) {
+      std::vector<double> v(sv.particles().size(), 0.0);
+      const auto& t = sv.boundary_terms();
+      for (std::size_t i = 0; i < t.size(); ++i) v[sv.particles().id[t.k[i]]] += t.coef[i] * t.s[i];
+      return v;
+    };
+    std::shared_ptr<CountingGhosts> fresh_counter, initial_counter;
+    auto fresh = make(s.particles(), true, &fresh_counter);
+    auto initial = make(p0, true, &initial_counter);
+    ASSERT_EQ(s.boundary_terms().size(), fresh.boundary_terms().size());
+    const auto moved = per_particle(s), rebuilt = per_particle(fresh), before = per_particle(initial);
+    double scale = 0.0, vs_fresh = 0.0, vs_initial = 0.0;
+    for (std::size_t j = 0; j < moved.size(); ++j) {
+      scale = std::max(scale, std::abs(rebuilt[j]));
+      vs_fresh = std::max(vs_fresh, std::abs(moved[j] - rebuilt[j]));
+      vs_initial = std::max(vs_initial, std::abs(moved[j] - before[j]));
+    }
+    EXPECT_LT(vs_fresh, 1e-12 * scale);
+    // The layer moved with the particles: each particle's n turned by the
+    // angle it turned (about 5 τ), so coef·V·n changed.
+    EXPECT_GT(vs_initial, 1e-3 * scale);
+    RecordProperty("ghost_layer_change_after_5_steps", std::to_string(vs_initial / scale));
+  }
+}
+
 }  // namespace
 }  // namespace sphconv
