@@ -1,7 +1,11 @@
 // Cell integrals over a box clipped by the domain: B ∩ Ω for Ω a disc or a
 // polygon (2D), or an interval/box (any dim).  The clip boundary is one more
 // set of known breaks, so the same split-and-Gauss–Kronrod engine applies:
-// the values near a curved wall keep the 1e-12 accuracy of (36 i).
+// the values near a curved wall keep the 1e-12 accuracy of (36 i).  Where
+// the field's own breaks (Field::line_breaks along polygon edges,
+// Field::arc_breaks along the circle) or, for ∫|c − u|^p, its level curve
+// u = c meet the clip boundary inside the cell, the outer integral is split
+// too: fields with discontinuities must implement both (as for polar cells).
 #pragma once
 
 #include "reference/domain.hpp"

@@ -68,7 +68,8 @@ class Field {
   // Lines in any direction: the s in the open interval (a, b) at which
   // s -> u(p + s d, t) jumps or has a kink, |d| = 1.  The default answers for
   // d = ±e_axis through breaks() and knows nothing otherwise: fields with
-  // discontinuities override it (polar cells need it along their rays).
+  // discontinuities override it (polar cells need it along their rays,
+  // polygon-clipped cells along the polygon's edges: clipped.cpp).
   virtual std::vector<double> line_breaks(const Point<dim>& p,
                                           const Point<dim>& d, double a,
                                           double b, double t) const {
@@ -88,9 +89,9 @@ class Field {
     return {};
   }
 
-  // Arcs, for polar (ring) cells in 2D: the θ in (a, b) at which
-  // θ -> u(c + r (cos θ, sin θ), t) (coordinates 0 and 1) jumps or has a
-  // kink.  The default (none) is right for smooth fields only.
+  // Arcs, for polar (ring) cells and disc-clipped cells in 2D: the θ in
+  // (a, b) at which θ -> u(c + r (cos θ, sin θ), t) (coordinates 0 and 1)
+  // jumps or has a kink.  The default (none) is right for smooth fields only.
   virtual std::vector<double> arc_breaks(const Point<dim>& c, double r,
                                          double a, double b, double t) const {
     (void)c, (void)r, (void)a, (void)b, (void)t;
