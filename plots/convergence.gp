@@ -35,15 +35,26 @@ do for [term in "png pdf"] {
     # Tics a factor 2 apart when the data span less than two decades.
     stats f using (column(a)):(column("L1")) nooutput
     ratio_x = STATS_max_x / STATS_min_x
+    x_lo = STATS_min_x; x_hi = STATS_max_x
     stats f using (column("L2") > column("L1") ? column("L2") : column("L1")):(column("L1") < column("L1_loc") ? column("L1") : column("L1_loc")) nooutput
     ratio_y = STATS_max_x / STATS_min_y
     if (ratio_x < 100) { set xtics 2 } else { set xtics autofreq }
     if (ratio_y < 100) { set ytics 2 } else { set ytics autofreq }
+    # Every error exactly 0 (a uniform state at rest to round-off): nothing
+    # to draw on log axes; say so instead of failing.
+    if (STATS_max_x <= 0) {
+      set yrange [1e-17:1]; set ytics autofreq; set xrange [x_lo / 1.5:x_hi * 1.5]
+      set label 99 "every error is 0 (the exact solution is kept)" at graph 0.5, 0.5 center
+      plot 1e-300 notitle
+      unset label 99
+      set yrange [*:*]; set xrange [*:*]
+    } else {
     plot f using (column(a)):(column("L1")) with linespoints pt 7 lw 2 title "L¹ (fit ".rate("L1", rate_axis(a)).")", \
          f using (column(a)):(column("L2")) with linespoints pt 5 title "L² (fit ".rate("L2", rate_axis(a)).")", \
          f using (column(a)):(column("L1_loc")) with linespoints pt 9 dt 2 title "L¹_{loc} (fit ".rate("L1_loc", rate_axis(a)).")", \
          (one_parameter ? 1/0 : e0*(x/x0)**1.0) with lines dt 3 lc "gray40" title (one_parameter ? "" : "slope 1"), \
          (one_parameter ? 1/0 : e0*(x/x0)**0.5) with lines dt 4 lc "gray60" title (one_parameter ? "" : "slope 1/2")
+    }
   }
   unset multiplot
   set output
