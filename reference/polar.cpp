@@ -30,13 +30,34 @@ std::vector<double> with_ends(std::vector<double> s, double a, double b) {
   return s;
 }
 
+// The level searches below (roots of u − c, tangencies of u = c) sample each
+// piece between the field's breaks on [a + m, b − m], m = kInset × the
+// cell's width in that coordinate, not on [a, b].  A break's computed
+// position and the jump the field evaluates there differ by round-off (the
+// acos of arc_breaks amplifies it, cos/sin of the point add to it), so a
+// sample at a piece's end can take the value across the jump; when c lies
+// between the two states, u − c then changes sign between that sample and
+// the next and bisection "finds" the jump itself a few ulps inside the
+// piece.  The resulting piece is wider than the sliver threshold yet holds
+// the jump: Gauss–Kronrod cannot converge on it, tanh–sinh grinds through
+// ~10^5 evaluations, and the outer integrand, noisy from it, falls back too
+// (10^7–10^9 evaluations for one cell a shock crosses, against ~10^3).  The
+// same end samples fake extrema that level_tangencies follows into spurious
+// outer splits.  A true crossing within m of a break is harmless to miss:
+// |c − u|^p then has its kink at relative distance ≤ kInset from the piece's
+// end, where Gauss–Kronrod's error from it is O(m²) (and round-off of the
+// break's position is far below m except within ~1e-11 of a tangency).
+constexpr double kInset = 1e-9;
+
 // Adds the roots of h on each piece of s (the kinks of |c − u|^p), root pairs
-// closer than the sampling step included (level_tangency.hpp).
+// closer than the sampling step included (level_tangency.hpp), searched on
+// the pieces inset by `margin` (above).
 template <class H>
-std::vector<double> add_roots(std::vector<double> s, const H& h, double noise) {
+std::vector<double> add_roots(std::vector<double> s, const H& h, double noise, double margin) {
   std::vector<double> extra;
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
-    const auto r = extremum_roots(h, s[i], s[i + 1], 16, noise);
+    if (!(s[i + 1] - s[i] > 2 * margin)) continue;
+    const auto r = extremum_roots(h, s[i] + margin, s[i + 1] - margin, 16, noise);
     extra.insert(extra.end(), r.begin(), r.end());
   }
   s.insert(s.end(), extra.begin(), extra.end());
@@ -58,13 +79,14 @@ double polar_run(const Field<2>& u, const PolarCell& cell, double t,
   // up to round-off.  The arc integral at r is ∫ g dθ (times r).
   const double noise = level ? kLevelNoise * std::abs(*level) : 0.0;
   const double dr = cell.r1 - cell.r0;
+  const double th_margin = kInset * (cell.theta1 - cell.theta0), r_margin = kInset * dr;
   auto arc_pieces = [&](double r) {
     return with_ends(u.arc_breaks(c, r, cell.theta0, cell.theta1, t), cell.theta0, cell.theta1);
   };
   auto inner = [&](double r) {
     auto s = arc_pieces(r);
     if (level)
-      s = add_roots(s, [&](double th) { return u(at(r, th), t) - *level; }, noise);
+      s = add_roots(s, [&](double th) { return u(at(r, th), t) - *level; }, noise, th_margin);
     double sum = 0.0, err = 0.0;
     for (std::size_t i = 0; i + 1 < s.size(); ++i)
       sum += piece_integral([&](double th) { return g(u(at(r, th), t)); }, s[i], s[i + 1],
@@ -81,14 +103,26 @@ double polar_run(const Field<2>& u, const PolarCell& cell, double t,
   s = with_ends(s, cell.r0, cell.r1);
   if (level) {
     for (double th : {cell.theta0, cell.theta1})
-      s = add_roots(s, [&](double r) { return u(at(r, th), t) - *level; }, noise);
+      s = add_roots(s, [&](double r) { return u(at(r, th), t) - *level; }, noise, r_margin);
     // Radii where the level curve u = c is tangent to an arc: the outer
     // integrand has a square-root-type singularity there (level_tangency.hpp).
+    // Followed on each arc piece separately, inset as above: between the
+    // outer splits (the rays' breaks, the tangency radii of the field's
+    // breaks) the number of arc pieces is constant and piece k moves
+    // continuously with r.
     std::vector<double> extra;
     auto h = [&](double r, double th) { return u(at(r, th), t) - *level; };
     for (std::size_t i = 0; i + 1 < s.size(); ++i) {
-      const auto tg = level_tangencies(h, arc_pieces, s[i], s[i + 1], 16, 16, noise);
-      extra.insert(extra.end(), tg.begin(), tg.end());
+      const std::size_t pieces = arc_pieces(0.5 * (s[i] + s[i + 1])).size() - 1;
+      for (std::size_t k = 0; k < pieces; ++k) {
+        auto piece_k = [&](double r) -> std::vector<double> {
+          const auto a = arc_pieces(r);
+          if (a.size() != pieces + 1 || !(a[k + 1] - a[k] > 2 * th_margin)) return {};
+          return {a[k] + th_margin, a[k + 1] - th_margin};
+        };
+        const auto tg = level_tangencies(h, piece_k, s[i], s[i + 1], 16, 16, noise);
+        extra.insert(extra.end(), tg.begin(), tg.end());
+      }
     }
     s.insert(s.end(), extra.begin(), extra.end());
     std::sort(s.begin(), s.end());
