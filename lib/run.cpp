@@ -143,7 +143,10 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
     if (s.domain.shape == "disc") {
       domain = std::make_shared<DiscDomain<dim>>(disc_center<dim>(s), s.domain.radius);
     } else if (s.domain.shape == "polygon") {
-      if constexpr (dim == 2) domain = std::make_shared<PolygonDomain<dim>>(s.domain.vertices);
+      if constexpr (dim == 2)
+        domain = std::make_shared<PolygonDomain<dim>>(s.domain.vertices, s.boundary.corners == "edge-mirrors"
+                                                                               ? PolygonCorners::edge_mirrors_only
+                                                                               : PolygonCorners::dihedral);
     } else {
       domain = std::make_shared<BoxDomain<dim>>(box);
     }
@@ -313,6 +316,7 @@ std::string summary_json(const Scene& s, const RunResult& r) {
       .num("boundary_outflow", r.boundary_outflow)
       .num("mass_balance_defect", r.mass_final - r.mass_initial + r.boundary_outflow)
       .str("boundary", s.boundary.method)
+      .str("boundary_corners", s.domain.shape == "polygon" && s.boundary.method == "ghost" ? s.boundary.corners : "")
       .integer("boundary_terms", static_cast<long long>(r.boundary_terms))
       .num("equilibrium_defect", r.equilibrium_defect)
       .num("data_min", r.data_lo)

@@ -374,6 +374,12 @@ Scene parse_scene(toml::table table, const std::string& file) {
     boundary.fail("method", "none | forces | ghost", '"' + s.boundary.method + '"');
   if (s.boundary.method != "none" && s.domain.periodic)
     boundary.fail("method", "none for a periodic domain (it has no boundary)", '"' + s.boundary.method + '"');
+  s.boundary.corners = boundary.string("corners", "dihedral", "dihedral | edge-mirrors");
+  if (s.boundary.corners != "dihedral" && s.boundary.corners != "edge-mirrors")
+    boundary.fail("corners", "dihedral | edge-mirrors", '"' + s.boundary.corners + '"');
+  if (boundary.has("corners") && (s.domain.shape != "polygon" || s.boundary.method != "ghost"))
+    boundary.fail("corners", "no corners key (it selects the ghost images at polygon corners: shape = \"polygon\", method = \"ghost\")",
+                  '"' + s.boundary.corners + '"');
   s.boundary.data.kind = boundary.string("data", "problem", "problem | exact-trace | constant | ends");
   {
     const auto& kind = s.boundary.data.kind;

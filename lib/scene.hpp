@@ -50,6 +50,9 @@ struct Scene {
   struct Boundary {
     std::string method = "none";       // none | forces | ghost
     reference::Spec data;              // kind "problem" by default
+    // Ghost images at polygon corners of angle π/m: the dihedral group
+    // (default) or, as a comparison variant, the edge mirrors only.
+    std::string corners = "dihedral";  // dihedral | edge-mirrors
   } boundary;
 
   struct Discretization {

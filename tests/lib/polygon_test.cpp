@@ -342,5 +342,49 @@ loc_distance = 0.1
   }
 }
 
+TEST(Polygon, SceneSelectsTheCornerImagesAndRejectsTheKeyElsewhere) {
+  // [boundary] corners: the scene-level switch between the dihedral corner
+  // images and the edge-mirrors-only variant; the run's equilibrium defect
+  // is the measured difference (0.20 vs 8.6 at h = 0.04 on this triangle).
+  const std::string scene = R"(dimension = 2
+t_end = 0.01
+[domain]
+shape = "polygon"
+vertices = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]
+[model]
+flux = "linear"
+velocity = [1.0, 0.5]
+[initial]
+kind = "constant"
+value = 1.0
+[boundary]
+method = "ghost"
+data = "constant"
+value = 1.0
+[discretization]
+h = 0.04
+eps = 0.16
+)";
+  double defect[2];
+  for (int i = 0; i < 2; ++i) {
+    toml::table t = toml::parse(scene);
+    if (i == 1) apply_override(t, "boundary.corners=\"edge-mirrors\"", "<corners>");
+    defect[i] = run_scene(parse_scene(std::move(t), "<corners>")).equilibrium_defect;
+  }
+  EXPECT_LT(defect[0], 0.05 * defect[1]);  // measured ratio 0.024
+  EXPECT_GT(defect[1], 1.0);
+  for (const std::string bad : {"boundary.corners=\"both\"", "boundary.method=\"forces\""}) {
+    toml::table t = toml::parse(scene);
+    apply_override(t, "boundary.corners=\"edge-mirrors\"", "<corners>");
+    apply_override(t, bad, "<corners>");
+    try {
+      parse_scene(std::move(t), "<corners>");
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("corners"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sphconv
