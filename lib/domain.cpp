@@ -189,18 +189,34 @@ BoundaryPoint<dim> PolygonDomain<dim>::nearest_boundary(const Vec<dim>& x) const
 }
 
 template <int dim>
-double PolygonDomain<dim>::distance(const Vec<dim>& x) const {
-  bool inside = true;
-  for (std::size_t i = 0; i < n_.size(); ++i) inside = inside && n_[i].dot(x) <= c_[i];
-  if (inside) return 0.0;
-  double d = std::numeric_limits<double>::infinity();
+Vec<dim> PolygonDomain<dim>::nearest_on_edge(std::size_t i, const Vec<dim>& x) const {
+  const Vec<dim>& a = v_[i];
+  const Vec<dim>& e = v_[(i + 1) % v_.size()];
+  const double s = std::clamp((x - a).dot(e - a) / (e - a).squaredNorm(), 0.0, 1.0);
+  return a + s * (e - a);
+}
+
+template <int dim>
+Vec<dim> PolygonDomain<dim>::nearest_on_boundary(const Vec<dim>& x) const {
+  double best = std::numeric_limits<double>::infinity();
+  Vec<dim> foot = x;
   for (std::size_t i = 0; i < v_.size(); ++i) {
-    const Vec<dim>& a = v_[i];
-    const Vec<dim>& e = v_[(i + 1) % v_.size()];
-    const double s = std::clamp((x - a).dot(e - a) / (e - a).squaredNorm(), 0.0, 1.0);
-    d = std::min(d, (x - a - s * (e - a)).norm());
+    const Vec<dim> p = nearest_on_edge(i, x);
+    if ((x - p).norm() < best) best = (x - p).norm(), foot = p;
   }
-  return d;
+  return foot;
+}
+
+template <int dim>
+bool PolygonDomain<dim>::contains(const Vec<dim>& x) const {
+  for (std::size_t i = 0; i < n_.size(); ++i)
+    if (!(n_[i].dot(x) <= c_[i])) return false;
+  return true;
+}
+
+template <int dim>
+double PolygonDomain<dim>::distance(const Vec<dim>& x) const {
+  return contains(x) ? 0.0 : (x - nearest_on_boundary(x)).norm();
 }
 
 template <int dim>
@@ -215,10 +231,7 @@ void PolygonDomain<dim>::mirror_images(const Vec<dim>& x, double radius, std::ve
     im.xbar = x + y * n_[i];
     // The foot may lie beyond the edge's ends (near a corner): b is taken
     // at the nearest point of the edge itself.
-    const Vec<dim>& a = v_[i];
-    const Vec<dim>& e = v_[(i + 1) % m];
-    const double s = std::clamp((im.xbar - a).dot(e - a) / (e - a).squaredNorm(), 0.0, 1.0);
-    im.xbar = a + s * (e - a);
+    im.xbar = nearest_on_edge(i, im.xbar);
     im.jacobian = 1.0;
     out.push_back(im);
     edge_of.push_back(i);
@@ -270,16 +283,7 @@ Vec<dim> PolygonDomain<dim>::fold_back(const Vec<dim>& x) const {
     z -= 2.0 * worst * n_[at];
   }
   // Not folded in: the nearest point of ∂Ω.
-  double best = std::numeric_limits<double>::infinity();
-  Vec<dim> foot = z;
-  for (std::size_t i = 0; i < v_.size(); ++i) {
-    const Vec<dim>& a = v_[i];
-    const Vec<dim>& e = v_[(i + 1) % v_.size()];
-    const double s = std::clamp((z - a).dot(e - a) / (e - a).squaredNorm(), 0.0, 1.0);
-    const Vec<dim> p = a + s * (e - a);
-    if ((z - p).norm() < best) best = (z - p).norm(), foot = p;
-  }
-  return foot;
+  return nearest_on_boundary(z);
 }
 
 template <int dim>

@@ -139,6 +139,8 @@ class PolygonDomain final : public Domain<dim> {
   // m if the interior angle at vertex i (where edges i−1 and i meet) is π/m,
   // m ≥ 2 (the corner gets the dihedral images, unless switched off), otherwise 0.
   int corner_order(std::size_t i) const { return corners_[i].m; }
+  // x ∈ Ω (closed): n_i·x ≤ c_i for every edge.
+  bool contains(const Vec<dim>& x) const;
   // The distance from x to Ω (0 inside).
   double distance(const Vec<dim>& x) const;
 
@@ -148,6 +150,8 @@ class PolygonDomain final : public Domain<dim> {
     double sin_alpha = 0.0;
     std::vector<Eigen::Matrix<double, dim, dim>> maps;  // the 2m − 3 corner images, linear part about V
   };
+  Vec<dim> nearest_on_edge(std::size_t i, const Vec<dim>& x) const;  // on the segment (v_i, v_{i+1})
+  Vec<dim> nearest_on_boundary(const Vec<dim>& x) const;            // on ∂Ω
   std::vector<Vec<dim>> v_, n_;  // vertices, outward unit normals of edge i = (v_i, v_{i+1})
   std::vector<double> c_;        // n_i·x = c_i on edge i
   std::vector<Corner> corners_;  // at vertex i

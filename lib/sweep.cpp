@@ -20,6 +20,7 @@
 
 #include <boost/math/distributions/students_t.hpp>
 
+#include "lib/domain.hpp"
 #include "lib/solver.hpp"
 
 namespace sphconv {
@@ -170,18 +171,13 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
 double work_estimate(const Scene& s) {
   const auto& z = s.discretization;
   double cells = 1.0;
+  // A disc's extent is its diameter, a polygon's its bounding box (neither has lo/hi).
+  const std::optional<PolygonDomain<2>> polygon =
+      s.domain.shape == "polygon" ? std::optional<PolygonDomain<2>>(s.domain.vertices) : std::nullopt;
   for (int a = 0; a < s.dimension; ++a) {
-    // A disc's extent is its diameter, a polygon's that of its vertices' bounding box (neither has lo/hi).
-    double extent = 0.0;
-    if (s.domain.shape == "disc") {
-      extent = 2.0 * s.domain.radius;
-    } else if (s.domain.shape == "polygon") {
-      double lo = s.domain.vertices.at(0).at(a), hi = lo;
-      for (const auto& v : s.domain.vertices) lo = std::min(lo, v.at(a)), hi = std::max(hi, v.at(a));
-      extent = hi - lo;
-    } else {
-      extent = s.domain.hi[a] - s.domain.lo[a];
-    }
+    const double extent = s.domain.shape == "disc" ? 2.0 * s.domain.radius
+                          : polygon                ? polygon->bounding_box().hi[a] - polygon->bounding_box().lo[a]
+                                                   : s.domain.hi[a] - s.domain.lo[a];
     cells *= extent / z.h;
   }
   const double neighbours = std::pow(z.eps / z.h, s.dimension);

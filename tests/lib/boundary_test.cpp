@@ -12,6 +12,7 @@
 #include <random>
 
 #include "lib/run.hpp"
+#include "tests/lib/scene_runs.hpp"
 #include "lib/solver.hpp"
 
 namespace sphconv {
@@ -218,9 +219,7 @@ RunResult run_ibvp(const std::string& method, const std::string& body, double h)
   std::string text = "dimension = 1\nt_end = 0.4\n[domain]\nshape = \"interval\"\nlo = [0.0]\nhi = [1.0]\n" + body +
                      "\n[discretization]\ncfl = 0.5\nh = " + std::to_string(h) + "\neps = " + std::to_string(eps) +
                      "\nkappa_prime = " + std::to_string(eps) + "\n";
-  toml::table t = toml::parse(text);
-  apply_override(t, "boundary.method=\"" + method + "\"", "<ibvp>");
-  return run_scene(parse_scene(std::move(t), "<ibvp>"));
+  return test_scenes::run_scene_text(text, {"boundary.method=\"" + method + "\""}, "<ibvp>");
 }
 
 const char* kEnteringShock = R"(
@@ -348,39 +347,10 @@ namespace {
 // reference/'s manufactured solution (b = u_ex on ∂Ω), both models; the
 // L¹_loc error decreases under refinement in the theory regime.
 TEST(Boundary, ManufacturedBoxProblemConvergesForBothModels) {
-  const char* scene = R"(dimension = 2
-t_end = 0.2
-[domain]
-shape = "box"
-lo = [0.0, 0.0]
-hi = [1.0, 1.0]
-[model]
-flux = "burgers"
-velocity_field = "sine"
-velocity_field_parameters = { amplitude = 1.0 }
-source = "manufactured"
-[initial]
-kind = "exact"
-[boundary]
-data = "exact-trace"
-[discretization]
-h = 0.04
-eps = 0.16
-[exact]
-kind = "manufactured"
-[errors]
-loc_distance = 0.1
-)";
   for (const std::string method : {"forces", "ghost"}) {
     double previous = 1e9;
     for (double h : {0.04, 0.02}) {
-      toml::table t = toml::parse(scene);
-      const double eps = 0.16 * std::pow(h / 0.04, 0.4);
-      for (const std::string& a : {"boundary.method=\"" + method + "\"", "discretization.h=" + std::to_string(h),
-                                   "discretization.eps=" + std::to_string(eps),
-                                   "discretization.kappa_prime=" + std::to_string(eps)})
-        apply_override(t, a, "<manufactured>");
-      const RunResult r = run_scene(parse_scene(std::move(t), "<manufactured>"));
+      const RunResult r = test_scenes::run_manufactured("shape = \"box\"\nlo = [0.0, 0.0]\nhi = [1.0, 1.0]", method, h);
       ASSERT_TRUE(r.errors);
       EXPECT_LT(r.errors->l1_loc, 0.75 * previous) << method << " h = " << h;
       previous = r.errors->l1_loc;

@@ -10,6 +10,7 @@
 #include "lib/domain.hpp"
 #include "lib/particles.hpp"
 #include "lib/solver.hpp"
+#include "tests/lib/scene_runs.hpp"
 #include "reference/clipped.hpp"
 #include "reference/initial_fields.hpp"
 
@@ -203,13 +204,9 @@ kind = "rotation"
 [discretization]
 )";
   const double eps = 0.18 * std::pow(h / 0.05, 0.4);
-  text += "h = " + std::to_string(h) + "\neps = " + std::to_string(eps) + "\nkappa_prime = " + std::to_string(eps) +
-          "\n[boundary.x]\n";
-  text.resize(text.size() - std::string("[boundary.x]\n").size());
-  toml::table t = toml::parse(text);
-  apply_override(t, "boundary.method=\"" + method + "\"", "<disc>");
-  apply_override(t, "discretization.particles=\"" + particles + "\"", "<disc>");
-  return run_scene(parse_scene(std::move(t), "<disc>"));
+  text += "h = " + std::to_string(h) + "\neps = " + std::to_string(eps) + "\nkappa_prime = " + std::to_string(eps) + "\n";
+  return test_scenes::run_scene_text(
+      text, {"boundary.method=\"" + method + "\"", "discretization.particles=\"" + particles + "\""}, "<disc>");
 }
 
 TEST(Disc, RotationConvergesLagrangianAndEulerianForBothModels) {

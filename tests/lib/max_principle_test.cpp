@@ -29,6 +29,7 @@
 
 #include "lib/run.hpp"
 #include "lib/solver.hpp"
+#include "tests/lib/scene_runs.hpp"
 
 namespace sphconv {
 namespace {
@@ -266,11 +267,8 @@ jitter = 0.5
 seed = 3
 )";
   std::vector<RunResult> r;
-  for (const char* cfl : {"1.0", "0.5"}) {
-    toml::table t = toml::parse(scene);
-    apply_override(t, std::string("discretization.cfl=") + cfl, "<max-principle>");
-    r.push_back(run_scene(parse_scene(std::move(t), "<max-principle>")));
-  }
+  for (const char* cfl : {"1.0", "0.5"})
+    r.push_back(test_scenes::run_scene_text(scene, {std::string("discretization.cfl=") + cfl}, "<max-principle>"));
   std::printf("run: step violation %g / %g (tau %g / %g), running violation %g / %g\n", r[0].max_principle_step_violation,
               r[1].max_principle_step_violation, r[0].tau_max, r[1].tau_max, r[0].max_principle_violation,
               r[1].max_principle_violation);

@@ -17,6 +17,7 @@
 #include "lib/run.hpp"
 #include "lib/scene.hpp"
 #include "lib/solver.hpp"
+#include "tests/lib/scene_runs.hpp"
 
 namespace sphconv {
 namespace {
@@ -294,38 +295,11 @@ TEST(Polygon, DihedralCornersRemoveTheGhostCornerDefect) {
 // ~100× a box cell (h = 0.02 takes over a minute; the studies
 // polygon-manufactured-{forces,ghost} go further).
 TEST(Polygon, ManufacturedTriangleProblemConvergesForBothModels) {
-  const char* scene = R"(dimension = 2
-t_end = 0.2
-[domain]
-shape = "polygon"
-vertices = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]
-[model]
-flux = "burgers"
-velocity_field = "sine"
-velocity_field_parameters = { amplitude = 1.0 }
-source = "manufactured"
-[initial]
-kind = "exact"
-[boundary]
-data = "exact-trace"
-[discretization]
-h = 0.04
-eps = 0.16
-[exact]
-kind = "manufactured"
-[errors]
-loc_distance = 0.1
-)";
   for (const std::string method : {"forces", "ghost"}) {
     double previous = 0.0, previous_loc = 0.0;
     for (double h : {0.08, 0.04}) {
-      toml::table t = toml::parse(scene);
-      const double eps = 0.16 * std::pow(h / 0.04, 0.4);
-      for (const std::string& a : {"boundary.method=\"" + method + "\"", "discretization.h=" + std::to_string(h),
-                                   "discretization.eps=" + std::to_string(eps),
-                                   "discretization.kappa_prime=" + std::to_string(eps)})
-        apply_override(t, a, "<polygon manufactured>");
-      const RunResult r = run_scene(parse_scene(std::move(t), "<polygon manufactured>"));
+      const RunResult r =
+          test_scenes::run_manufactured("shape = \"polygon\"\nvertices = [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]", method, h);
       ASSERT_TRUE(r.errors);
       std::printf("%s h = %g: L1 %.4g, L1_loc %.4g\n", method.c_str(), h, r.errors->l1, r.errors->l1_loc);
       RecordProperty(method + "_l1_h" + std::to_string(h), std::to_string(r.errors->l1));
@@ -366,11 +340,10 @@ h = 0.04
 eps = 0.16
 )";
   double defect[2];
-  for (int i = 0; i < 2; ++i) {
-    toml::table t = toml::parse(scene);
-    if (i == 1) apply_override(t, "boundary.corners=\"edge-mirrors\"", "<corners>");
-    defect[i] = run_scene(parse_scene(std::move(t), "<corners>")).equilibrium_defect;
-  }
+  for (int i = 0; i < 2; ++i)
+    defect[i] = test_scenes::run_scene_text(scene, i == 1 ? std::vector<std::string>{"boundary.corners=\"edge-mirrors\""}
+                                                      : std::vector<std::string>{}, "<corners>")
+                    .equilibrium_defect;
   EXPECT_LT(defect[0], 0.05 * defect[1]);  // measured ratio 0.024
   EXPECT_GT(defect[1], 1.0);
   for (const std::string bad : {"boundary.corners=\"both\"", "boundary.method=\"forces\""}) {
