@@ -41,18 +41,9 @@ struct Cell {
     return reference::cell_average(u, to_reference_box(p.cell_lo[k], p.cell_hi[k]), t);
   }
   reference::DomainShape disc(double radius) const {
-    reference::DomainShape d;
-    d.shape = "disc";
-    d.center = {p.disc_center[0], p.disc_center[1]};
-    d.radius = radius;
-    return d;
+    return reference::disc_shape(p.disc_center[0], p.disc_center[1], radius);
   }
-  static reference::DomainShape polygon(const std::vector<double>& vertices) {
-    reference::DomainShape d;
-    d.shape = "polygon";
-    d.vertices = vertices;
-    return d;
-  }
+  static reference::DomainShape polygon(const std::vector<double>& vertices) { return reference::polygon_shape(vertices); }
   // B_k ⊂ K, K as in deviation() (the polygon `clip` is convex, so B_k is
   // inside if its corners are).
   bool inside(const Vec<dim>& klo, const Vec<dim>& khi, double r_max, const std::vector<double>& clip) const {

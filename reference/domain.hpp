@@ -1,6 +1,8 @@
 // Reading Problem::domain: the shapes of the scene's [domain] table.
 #pragma once
 
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "reference/catalogue.hpp"
@@ -15,6 +17,22 @@ struct DomainShape {
   double radius = 0.0;               // disc
   std::vector<double> vertices;      // polygon: x0, y0, x1, y1, ...
 };
+
+// The disc of `radius` about (cx, cy), and the polygon with vertices
+// (x0, y0, x1, y1, ...): the shapes cell quadrature clips by.
+inline DomainShape disc_shape(double cx, double cy, double radius) {
+  DomainShape d;
+  d.shape = "disc";
+  d.center = {cx, cy};
+  d.radius = radius;
+  return d;
+}
+inline DomainShape polygon_shape(std::vector<double> vertices) {
+  DomainShape d;
+  d.shape = "polygon";
+  d.vertices = std::move(vertices);
+  return d;
+}
 
 // Validates the domain spec for dimension dim (keys "shape" and "periodic",
 // if lib/ leaves them in the table, are tolerated).

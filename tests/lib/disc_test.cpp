@@ -31,14 +31,6 @@ TEST(Disc, RingWeightsSumToTheDiscArea) {
   }
 }
 
-reference::DomainShape disc_shape(const Vec<2>& c, double R) {
-  reference::DomainShape d;
-  d.shape = "disc";
-  d.center = {c[0], c[1]};
-  d.radius = R;
-  return d;
-}
-
 TEST(Disc, ClippedLatticeIsARuleOfExactAreaAndCentroids) {
   // Each weight is |B_k ∩ Ω| and each position the centroid of B_k ∩ Ω: both
   // checked against reference/'s adaptive quadrature of the clipped cell (an
@@ -46,7 +38,7 @@ TEST(Disc, ClippedLatticeIsARuleOfExactAreaAndCentroids) {
   // form).  Cells inside the disc keep the lattice's centre.
   const Vec<2> c(0.3, -0.2);
   const double R = 0.7;
-  const auto shape = disc_shape(c, R);
+  const auto shape = reference::disc_shape(c[0], c[1], R);
   for (double h : {0.1, 0.037}) {
     Vec<2> dx;
     const auto p = make_disc_lattice<2>(c, R, h, &dx);

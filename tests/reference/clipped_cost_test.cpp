@@ -23,20 +23,9 @@ namespace {
 
 using test_support::Counting;
 
-DomainShape quad() {
-  DomainShape d;
-  d.shape = "polygon";
-  d.vertices = {0.0, 0.0, 1.0, 0.0, 0.9, 0.8, 0.1, 0.9};
-  return d;
-}
+DomainShape quad() { return polygon_shape({0.0, 0.0, 1.0, 0.0, 0.9, 0.8, 0.1, 0.9}); }
 
-DomainShape disc() {
-  DomainShape d;
-  d.shape = "disc";
-  d.center = {0.5, 0.5};
-  d.radius = 0.5;
-  return d;
-}
+DomainShape disc() { return disc_shape(0.5, 0.5, 0.5); }
 
 // The level line n·x = ξ* of u = n·x (c = ξ*) and of u = sin(2π n·x)
 // (c = sin(2π ξ*); u is monotone in ξ on the cells' range, 0.84..1.06, so

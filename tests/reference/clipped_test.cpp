@@ -18,13 +18,7 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-DomainShape unit_disc() {
-  DomainShape d;
-  d.shape = "disc";
-  d.center = {0.0, 0.0};
-  d.radius = 1.0;
-  return d;
-}
+DomainShape unit_disc() { return disc_shape(0.0, 0.0, 1.0); }
 
 TEST(Clipped, DiscAreaOverAGridIsPi) {
   double sum = 0.0;
@@ -46,9 +40,7 @@ TEST(Clipped, DiscCellClosedForm) {
 }
 
 TEST(Clipped, TriangleMomentsAndDeviation) {
-  DomainShape tri;
-  tri.shape = "polygon";
-  tri.vertices = {0, 0, 1, 0, 0, 1};
+  const DomainShape tri = polygon_shape({0, 0, 1, 0, 0, 1});
   const Box<2> b{{0, 0}, {1, 1}};
   EXPECT_NEAR(clipped_volume<2>(b, tri), 0.5, 1e-15);
   auto u = make_initial<2>({"affine", {}});  // u = x
@@ -186,19 +178,12 @@ struct Step {
 const Poly kQuad = {{0.0, 0.0}, {1.0, 0.0}, {0.9, 0.8}, {0.1, 0.9}};
 
 DomainShape quad_domain() {
-  DomainShape d;
-  d.shape = "polygon";
-  for (const auto& v : kQuad) d.vertices.insert(d.vertices.end(), {v[0], v[1]});
-  return d;
+  std::vector<double> vertices;
+  for (const auto& v : kQuad) vertices.insert(vertices.end(), {v[0], v[1]});
+  return polygon_shape(std::move(vertices));
 }
 
-DomainShape half_disc_domain() {
-  DomainShape d;
-  d.shape = "disc";
-  d.center = {0.5, 0.5};
-  d.radius = 0.5;
-  return d;
-}
+DomainShape half_disc_domain() { return disc_shape(0.5, 0.5, 0.5); }
 
 // The check of the closed forms themselves, where the answer is known
 // without them (a helper that is wrong would make the tests below vacuous).
