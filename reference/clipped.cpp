@@ -14,12 +14,6 @@
 namespace sphconv::reference {
 namespace {
 
-// Roots of u − c along a piece of clip boundary: the sampling and the
-// round-off threshold of the level crossings on the cell's corner lines
-// (quadrature.cpp), for the same reasons.
-constexpr int kLevelSamples = 16;
-constexpr double kLevelNoise = 8 * std::numeric_limits<double>::epsilon();
-
 // u inside a disc or polygon, 0 outside; the clip boundary adds breaks.
 class ClippedField final : public Field<2> {
  public:

@@ -33,6 +33,13 @@
 
 namespace sphconv::reference {
 
+// The level searches of the cell quadratures (box, polar and clipped cells)
+// share these: samples per piece, and the round-off of u − c relative to |c|
+// (sign changes of u − c between samples both within it are noise, not level
+// crossings; roots.hpp).
+inline constexpr int kLevelSamples = 16;
+inline constexpr double kLevelNoise = 8 * std::numeric_limits<double>::epsilon();
+
 struct Extremum {
   double x, value;
   bool is_min;

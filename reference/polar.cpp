@@ -17,8 +17,6 @@ namespace sphconv::reference {
 namespace {
 
 constexpr PieceRule kRule{0.1 * kCellTolerance, 8, 1e-14};
-// As in quadrature.cpp: round-off of u − c relative to |c| (roots.hpp).
-constexpr double kLevelNoise = 8 * std::numeric_limits<double>::epsilon();
 
 std::vector<double> with_ends(std::vector<double> s, double a, double b) {
   s.push_back(a);
@@ -57,7 +55,7 @@ std::vector<double> add_roots(std::vector<double> s, const H& h, double noise, d
   std::vector<double> extra;
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
     if (!(s[i + 1] - s[i] > 2 * margin)) continue;
-    const auto r = extremum_roots(h, s[i] + margin, s[i + 1] - margin, 16, noise);
+    const auto r = extremum_roots(h, s[i] + margin, s[i + 1] - margin, kLevelSamples, noise);
     extra.insert(extra.end(), r.begin(), r.end());
   }
   s.insert(s.end(), extra.begin(), extra.end());
@@ -120,7 +118,7 @@ double polar_run(const Field<2>& u, const PolarCell& cell, double t,
           if (a.size() != pieces + 1 || !(a[k + 1] - a[k] > 2 * th_margin)) return {};
           return {a[k] + th_margin, a[k + 1] - th_margin};
         };
-        const auto tg = level_tangencies(h, piece_k, s[i], s[i + 1], 16, 16, noise);
+        const auto tg = level_tangencies(h, piece_k, s[i], s[i + 1], kLevelSamples, kLevelSamples, noise);
         extra.insert(extra.end(), tg.begin(), tg.end());
       }
     }

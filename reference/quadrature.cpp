@@ -36,9 +36,6 @@ constexpr unsigned kMaxDepth = 8;
 // splitting points that agree to round-off (a root of u = c refined onto a
 // jump, say): Gauss–Kronrod on them would only chase the jump at their end.
 constexpr double kSliver = 1e-14;
-// Round-off of u − c relative to |c|: sign changes of u − c between samples
-// both within it are not level crossings but noise (roots.hpp).
-constexpr double kLevelNoise = 8 * std::numeric_limits<double>::epsilon();
 
 template <int dim>
 class Integrator {
@@ -92,7 +89,7 @@ class Integrator {
           p[axis] = v;
           return u_(p, t_) - *level_;
         };
-        const auto r = extremum_roots(h, s[i], s[i + 1], 16,
+        const auto r = extremum_roots(h, s[i], s[i + 1], kLevelSamples,
                                       kLevelNoise * std::abs(*level_));
         extra.insert(extra.end(), r.begin(), r.end());
       }
@@ -125,7 +122,7 @@ class Integrator {
         return b;
       };
       for (std::size_t i = 0; i + 1 < s.size(); ++i) {
-        const auto r = level_tangencies(h, pieces, s[i], s[i + 1], 16, 16,
+        const auto r = level_tangencies(h, pieces, s[i], s[i + 1], kLevelSamples, kLevelSamples,
                                         kLevelNoise * std::abs(*level_));
         extra.insert(extra.end(), r.begin(), r.end());
       }
