@@ -213,9 +213,12 @@ TEST(Boundary, BoundaryForcesTermHasTheIteratedLimitOf34) {
   }
 }
 
-// 1D initial–boundary problems of issue 4, through whole scenes.
+// 1D initial–boundary problems of issue 4, through whole scenes, in the
+// theory regime ε = 0.04 (h/0.005)^0.4 with κ' = ε.
+double ibvp_eps(double h) { return 0.04 * std::pow(h / 0.005, 0.4); }
+
 RunResult run_ibvp(const std::string& method, const std::string& body, double h) {
-  const double eps = 0.04 * std::pow(h / 0.005, 0.4);
+  const double eps = ibvp_eps(h);
   std::string text = "dimension = 1\nt_end = 0.4\n[domain]\nshape = \"interval\"\nlo = [0.0]\nhi = [1.0]\n" + body +
                      "\n[discretization]\ncfl = 0.5\nh = " + std::to_string(h) + "\neps = " + std::to_string(eps) +
                      "\nkappa_prime = " + std::to_string(eps) + "\n";
@@ -291,6 +294,17 @@ TEST(Boundary, InitialBoundaryProblemsConvergeForBothModels) {
     }
 }
 
+// The particle nearest the wall at x = `wall` among those at least
+// `layer` from it (forces: the particles inside the cut-off layer y < κ'
+// only see the boundary term and are not the trace).
+std::size_t particle_next_to_wall(const RunResult& r, double wall, double layer) {
+  std::size_t best = r.u.size();
+  for (std::size_t k = 0; k < r.u.size(); ++k)
+    if (std::abs(r.x[k] - wall) >= layer && (best == r.u.size() || std::abs(r.x[k] - wall) < std::abs(r.x[best] - wall)))
+      best = k;
+  return best;
+}
+
 TEST(Boundary, OutflowDatumIsIgnored) {
   // kOutflowIgnored: at x = 1 the trace is 1/1.4 ≈ 0.714 and the datum −0.6.
   // The last particle (beyond the cut-off layer for forces) approaches the
@@ -300,10 +314,7 @@ TEST(Boundary, OutflowDatumIsIgnored) {
     double previous = 1e9;
     for (double h : {0.01, 0.005, 0.0025}) {
       const RunResult r = run_ibvp(method, kOutflowIgnored, h);
-      const double kappa_prime = method == "forces" ? 0.04 * std::pow(h / 0.005, 0.4) : 0.0;
-      std::size_t last = r.u.size();
-      for (std::size_t k = 0; k < r.u.size(); ++k)
-        if (r.x[k] <= 1.0 - kappa_prime && (last == r.u.size() || r.x[k] > r.x[last])) last = k;
+      const std::size_t last = particle_next_to_wall(r, 1.0, method == "forces" ? ibvp_eps(h) : 0.0);
       const double distance = std::abs(r.u[last] - r.x[last] / 1.4);
       std::printf("outflow %s h=%g: u(%g) = %g, exact %g\n", method.c_str(), h, r.x[last], r.u[last], r.x[last] / 1.4);
       EXPECT_LT(distance, previous) << method << " h = " << h;
@@ -321,12 +332,7 @@ TEST(Boundary, ComputedTraceIsTheBlnTraceNotTheDatum) {
     double previous = 1e9;
     for (double h : {0.01, 0.005, 0.0025}) {
       const RunResult r = run_ibvp(method, kDataNotAttained, h);
-      // Forces: the particles inside the cut-off layer y < κ' only see the
-      // boundary term and are not the trace; the first particle beyond it is.
-      const double kappa_prime = method == "forces" ? 0.04 * std::pow(h / 0.005, 0.4) : 0.0;
-      std::size_t first = r.u.size();
-      for (std::size_t k = 0; k < r.u.size(); ++k)
-        if (r.x[k] >= kappa_prime && (first == r.u.size() || r.x[k] < r.x[first])) first = k;
+      const std::size_t first = particle_next_to_wall(r, 0.0, method == "forces" ? ibvp_eps(h) : 0.0);
       const double exact_at_first = r.x[first] / 0.4;  // the fan u = x/t near the wall
       const double distance_to_trace = std::abs(r.u[first] - exact_at_first);
       EXPECT_LT(distance_to_trace, previous) << method;
