@@ -1,6 +1,7 @@
 // The tables of a sweep: errors.csv (one row per point), rates.csv,
 // table.md, table.tex (booktabs) and provenance.json.  Every row carries the
 // regime's quantities h/ε², ε/√τ and κ'/ε, so a reader sees whether they go to 0.
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -140,11 +141,16 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
 void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::string& dir_name) {
   const std::filesystem::path dir(dir_name);
   std::filesystem::create_directories(dir);
+  // The point's columns (11), the run's (N … boundary_terms), the outcome's (3).
+  const std::string point_columns = "index,h,eps,kappa_prime,cfl,tau,tau_min,tau_max,h_over_eps2,eps_over_sqrt_tau,kappa_over_eps";
+  const std::string run_columns =
+      "N,mean_neighbours,min_neighbours,max_neighbours,steps,cfl_number_max,wall_seconds,cpu_seconds,"
+      "L1,L2,Linf,L1_loc,L1_strip,L1_loc_spacetime,mass_defect,max_principle_violation,max_principle_step_violation,"
+      "mass_balance_defect,equilibrium_defect,boundary_terms";
+  // A point without a run leaves the run's columns empty.
+  const std::string empty_run_columns(std::count(run_columns.begin(), run_columns.end(), ',') + 1, ',');
   std::ostringstream csv;
-  csv << "index,h,eps,kappa_prime,cfl,tau,tau_min,tau_max,h_over_eps2,eps_over_sqrt_tau,kappa_over_eps,N,"
-         "mean_neighbours,min_neighbours,max_neighbours,steps,cfl_number_max,wall_seconds,cpu_seconds,"
-         "L1,L2,Linf,L1_loc,L1_strip,L1_loc_spacetime,mass_defect,max_principle_violation,max_principle_step_violation,"
-         "mass_balance_defect,equilibrium_defect,boundary_terms,status,unstable_step,reason\n";
+  csv << point_columns << "," << run_columns << ",status,unstable_step,reason\n";
   for (std::size_t i = 0; i < o.points.size(); ++i) {
     const auto& p = o.points[i];
     const double tau = p.tau();
@@ -156,7 +162,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
         << csv_number(p.h / (p.eps * p.eps)) << "," << csv_number(p.eps / std::sqrt(tau)) << ","
         << csv_number(p.kappa_prime / p.eps) << ",";
     if (!ok) {
-      csv << ",,,,,,,,,,,,,,,,,,,," << (p.failed ? "failed," : "unstable,") << (p.failed ? "" : std::to_string(p.unstable_step))
+      csv << empty_run_columns << (p.failed ? "failed," : "unstable,") << (p.failed ? "" : std::to_string(p.unstable_step))
           << ",\"" << one_line(p.reason) << "\"\n";
       continue;
     }
