@@ -2,10 +2,13 @@
 // 0 on [0, κ), a cubic on [κ, 3κ) with matching values and slopes, 1 beyond.
 #pragma once
 
+#include "lib/fault_injection.hpp"
+
 namespace sphconv {
 
 inline double boundary_cutoff(double y, double kappa_prime) {
   if (kappa_prime <= 0.0) return 1.0;
+  if (fault_injection::injected(fault_injection::Fault::cutoff_width_10_percent)) kappa_prime *= 1.1;
   const double kappa = kappa_prime / 3.0;
   if (y < kappa) return 0.0;
   if (y >= 3.0 * kappa) return 1.0;

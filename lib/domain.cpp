@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "lib/fault_injection.hpp"
+
 namespace sphconv {
 
 template <int dim>
@@ -98,6 +100,7 @@ void DiscDomain<dim>::mirror_images(const Vec<dim>& x, double radius, std::vecto
   MirrorImage<dim> m;
   m.x = c_ + ((2.0 * R_ - r) / r) * d;
   m.jacobian = (2.0 * R_ - r) / r;
+  if (fault_injection::injected(fault_injection::Fault::ghost_disc_weight_one)) m.jacobian = 1.0;
   m.xbar = c_ + (R_ / r) * d;
   out.push_back(m);
 }

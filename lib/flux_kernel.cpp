@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "lib/fault_injection.hpp"
+
 namespace sphconv {
 
 namespace {
@@ -58,8 +60,22 @@ class FluxKernelOf final : public FluxKernel {
   G g_;
 };
 
+#ifdef SPHCONV_FAULT_INJECTION
+// The centred flux ½(φ(u) + φ(v)): not an E-flux (Q = 0), a test-only defect.
+template <class Flux>
+struct Centred {
+  Flux flux;
+  double operator()(double s, double u, double v) const { return 0.5 * (s * flux.f(u) + s * flux.f(v)); }
+  double C_limit(double s, double u) const { return -0.5 * s * flux.df(u); }
+};
+#endif
+
 template <class Flux>
 std::unique_ptr<FluxKernel> with_numerical_flux(NumericalFluxKind kind, Flux flux) {
+#ifdef SPHCONV_FAULT_INJECTION
+  if (kind == NumericalFluxKind::godunov && fault_injection::injected(fault_injection::Fault::centred_flux))
+    return std::make_unique<FluxKernelOf<Centred<Flux>>>(Centred<Flux>{flux});
+#endif
   switch (kind) {
     case NumericalFluxKind::godunov:
       return std::make_unique<FluxKernelOf<Godunov<Flux>>>(Godunov<Flux>{flux});

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "lib/fault_injection.hpp"
+
 namespace sphconv {
 
 BlowUp::BlowUp(long step_, std::uint32_t particle_, std::vector<double> x_, double u_, double time_)
@@ -142,7 +144,7 @@ StepReport Solver<dim>::step(double t_max) {
   report.tau = config_.tau > 0.0 ? config_.tau
                : bound > 0.0     ? config_.cfl / bound
                                  : std::numeric_limits<double>::infinity();
-  if (t_max - t_ < report.tau) {
+  if (t_max - t_ < report.tau && !fault_injection::injected(fault_injection::Fault::last_step_not_cut)) {
     report.tau = t_max - t_;
     report.clipped = true;
   }

@@ -16,3 +16,26 @@ add_executable(lib_tests ${LIB_TEST_SOURCES})
 target_link_libraries(lib_tests PRIVATE sphconv_lib GTest::gtest_main)
 target_compile_definitions(lib_tests PRIVATE SPHCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(lib_tests DISCOVERY_TIMEOUT 60)
+
+# The regression label: fresh coarse studies against tests/baselines/, and the
+# proof that the check bites (the same check on a library with test-only
+# defects, lib/fault_injection.hpp).
+add_library(sphconv_regression_check STATIC EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_check.cpp)
+target_link_libraries(sphconv_regression_check PUBLIC sphconv_lib)
+add_library(sphconv_regression_check_faults STATIC EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_check.cpp)
+target_link_libraries(sphconv_regression_check_faults PUBLIC sphconv_lib_faults)
+
+add_executable(regression_tests regression/regression_test.cpp)
+target_link_libraries(regression_tests PRIVATE sphconv_regression_check GTest::gtest_main)
+target_compile_definitions(regression_tests PRIVATE SPHCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression TIMEOUT 600)
+
+add_executable(fault_injection_tests regression/fault_injection_test.cpp)
+target_link_libraries(fault_injection_tests PRIVATE sphconv_regression_check_faults GTest::gtest_main)
+target_compile_definitions(fault_injection_tests PRIVATE SPHCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(fault_injection_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression TIMEOUT 600)
+
+add_executable(regression_tool regression/regression_tool.cpp)
+target_link_libraries(regression_tool PRIVATE sphconv_regression_check)
+target_compile_definitions(regression_tool PRIVATE SPHCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}")
