@@ -119,7 +119,10 @@ Measurement measure(const std::string& source_dir, const Entry& e, int jobs) {
       if (r.errors) {
         v.errors["L1"] = r.errors->l1;
         v.errors["L2"] = r.errors->l2;
-        v.errors["Linf"] = r.errors->linf;
+        // Not L∞ at the particles: where a particle sits on a shock to within
+        // round-off, the exact value there picks a side by round-off, and L∞
+        // jumps by the shock height (1.196 against 0.740 between -O2 and
+        // -O3 -march=native builds on burgers-sine-shock-fixed).
         v.errors["L1_loc"] = r.errors->l1_loc;
         const std::vector<double>& ps = points[i].scene.errors.p;
         for (std::size_t j = 0; j < ps.size() && j < r.lp_loc.size(); ++j)
