@@ -40,8 +40,14 @@ double piece_integral(const F& f, double a, double b, double scale,
     // Boost builds its abscissa tables lazily under a mutex: one shared
     // instance is safe from several threads.
     static boost::math::quadrature::tanh_sinh<double> ts;
+    // Mapped to [−1, 1] here, not by Boost: Boost 1.74 maps [a, b] itself and
+    // asserts that no abscissa rounds onto a or b, which abscissae within
+    // 1e-16 of ±1 do (a Debug build aborts; Release evaluates f at the end).
+    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    const auto on_unit = [&](double z) { return f(mid + half * z); };
     double err2 = 0.0;
-    const double v2 = ts.integrate(f, a, b, rule.rel_tol, &err2);
+    const double v2 = half * ts.integrate(on_unit, -1.0, 1.0, rule.rel_tol, &err2);
+    err2 *= half;
     if (err2 < err) v = v2, err = err2;
   }
   *error = err;
