@@ -93,7 +93,7 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
 }
 
 int cmd_sweep(const std::string& path, const std::string& out, int jobs, const std::vector<std::string>& sets,
-              bool print_commands, const std::string& collect, int point, bool quick) {
+              bool print_commands, const std::string& collect, int point, bool quick, bool reuse_stale) {
   const Study study = path.empty() ? default_study() : load_study(path, sets);
   if (print_commands) {
     if (path.empty()) throw SceneError("--print-commands needs a STUDY file");
@@ -114,21 +114,30 @@ int cmd_sweep(const std::string& path, const std::string& out, int jobs, const s
   opt.out_dir = !collect.empty() ? collect : out;
   opt.collect_only = !collect.empty();
   opt.only_point = point;
+  opt.reuse_stale = reuse_stale;
   if (quick) opt.first_points = study.quick_points;
   if (point >= 0 && static_cast<std::size_t>(point) >= study.point_count())
     throw SceneError(path + ": --point " + std::to_string(point) + ": the study has " +
                      std::to_string(study.point_count()) + " points");
   const SweepOutcome o = run_sweep(study, opt);
+  // A failed point (an error, not a recorded instability) has no record and
+  // no number: the sweep is incomplete, exit 1 after writing what it has.
+  const int failed = o.failed_points();
+  const auto report_failed = [&] {
+    if (failed) std::cerr << "sphconv: " << failed << " of " << o.points.size() << " point(s) failed (see table.md)\n";
+    return failed ? 1 : 0;
+  };
   if (point >= 0) {
-    std::cout << "point " << point << " done; record in " << opt.out_dir << "/points\n";
-    return 0;
+    if (failed) std::cerr << "sphconv: point " << point << " failed: " << o.points[point].reason << "\n";
+    else std::cout << "point " << point << " done; record in " << opt.out_dir << "/points\n";
+    return failed ? 1 : 0;
   }
   std::cout << sweep_table_markdown(study, o);
   if (!opt.out_dir.empty()) {
     write_sweep_outputs(study, o, opt.out_dir);
     std::cout << "wrote " << opt.out_dir << "/{errors.csv,rates.csv,table.md,table.tex,provenance.json}\n";
   }
-  return 0;
+  return report_failed();
 }
 
 std::vector<std::vector<double>> read_points_csv(const std::string& file, int dim) {
@@ -193,7 +202,7 @@ int main(int argc, char** argv) {
   std::string scene_path, out, points_file, collect;
   std::vector<std::string> sets;
   int jobs = 1, point = -1;
-  bool print_commands = false, quick = false;
+  bool print_commands = false, quick = false, reuse_stale = false;
 
   auto* run = app.add_subcommand("run", "run one scene; writes DIR/summary.json and DIR/particles.csv");
   run->add_option("SCENE", scene_path, "scene file (TOML)")->required();
@@ -209,6 +218,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--collect", collect, "build the tables from the points finished in DIR");
   sweep->add_option("--point", point, "run only point I (as printed by --print-commands)")->check(CLI::NonNegativeNumber);
   sweep->add_flag("--quick", quick, "only the study's first quick_points (coarsest) points");
+  sweep->add_flag("--reuse-stale", reuse_stale, "reuse point records written by another binary (provenance.json lists them)");
 
   auto* exact = app.add_subcommand("exact", "evaluate the scene's exact solution at the points of a CSV file");
   exact->add_option("SCENE", scene_path, "scene file")->required();
@@ -229,7 +239,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (run->parsed()) return cmd_run(scene_path, out, sets);
-    if (sweep->parsed()) return cmd_sweep(scene_path, out, jobs, sets, print_commands, collect, point, quick);
+    if (sweep->parsed()) return cmd_sweep(scene_path, out, jobs, sets, print_commands, collect, point, quick, reuse_stale);
     if (exact->parsed()) return cmd_exact(scene_path, points_file, sets);
     if (bench->parsed()) {
       for (int d : bench_dims) {

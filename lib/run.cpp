@@ -219,6 +219,10 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   r.u_min = *mn;
   r.u_max = *mx;
   r.max_principle_violation = std::max({r.max_principle_violation, r.u_max - r.data_hi, r.data_lo - r.u_min});
+  r.admissible_bound = solver->admissible_bound();
+  r.quadrature_loss = solver->weight_stats().loss_max;
+  r.w_ratio_min = solver->weight_stats().ratio_min;
+  r.w_ratio_max = solver->weight_stats().ratio_max;
   if (c.boundary) {
     r.boundary_terms = solver->boundary_terms().size();
     r.equilibrium_defect = c.boundary->equilibrium_defect();
@@ -324,7 +328,11 @@ std::string summary_json(const Scene& s, const RunResult& r) {
       .num("u_min", r.u_min)
       .num("u_max", r.u_max)
       .num("max_principle_violation", r.max_principle_violation)
-      .num("max_principle_step_violation", r.max_principle_step_violation);
+      .num("max_principle_step_violation", r.max_principle_step_violation)
+      .num("admissible_bound", r.admissible_bound)
+      .num("quadrature_loss", r.quadrature_loss)
+      .num("w_ratio_min", r.w_ratio_min)
+      .num("w_ratio_max", r.w_ratio_max);
   if (r.errors) {
     JsonObject e;
     e.num("L1", r.errors->l1).num("L2", r.errors->l2).num("Linf_at_particles", r.errors->linf)

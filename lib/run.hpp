@@ -42,6 +42,12 @@ struct RunResult {
   // Σ over steps of τ Σ_k w_k coef g(s, u_k, b): the discrete boundary flux.
   // Without a source, mass_final − mass_initial + boundary_outflow is round-off.
   double boundary_outflow = 0.0;
+  // Moving particles (zero / one without advection): the largest
+  // |Σ w(t)/Σ w(0) − 1| of any step, and the extremes of w_k(t)/w_k(0).
+  double quadrature_loss = 0.0, w_ratio_min = 1.0, w_ratio_max = 1.0;
+  // M at t_end: the largest |u| the data, boundary values, weight ratios and
+  // source admit (Solver::admissible_bound(); blow-up is |u| > 10 M).
+  double admissible_bound = 0.0;
   std::size_t boundary_terms = 0;   // one-sided terms at the end (θ_k > 0, or real–ghost pairs)
   double equilibrium_defect = 0.0;  // BoundaryModel::equilibrium_defect()
   std::optional<ErrorNorms> errors;

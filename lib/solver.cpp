@@ -2,19 +2,39 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace sphconv {
 
-BlowUp::BlowUp(long step_, std::uint32_t particle_, std::vector<double> x_, double u_, double time_)
-    : std::runtime_error("numerical blow-up at step " + std::to_string(step_) + " (t = " +
-                         std::to_string(time_) + "): particle " + std::to_string(particle_) +
-                         " has u = " + std::to_string(u_)),
-      step(step_),
-      particle(particle_),
-      x(std::move(x_)),
-      u(u_),
-      time(time_) {}
+namespace {
+std::string number(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.6g", v);
+  return s;
+}
+}  // namespace
+
+BlowUp::BlowUp(const std::string& what, long step_, std::uint32_t particle_, std::vector<double> x_, double u_,
+               double time_, double bound_)
+    : std::runtime_error(what), step(step_), particle(particle_), x(std::move(x_)), u(u_), time(time_), bound(bound_) {}
+
+BlowUp::BlowUp(long step_, std::uint32_t particle_, std::vector<double> x_, double u_, double time_, double bound_)
+    : BlowUp("numerical blow-up at step " + std::to_string(step_) + " (t = " + number(time_) + "): particle " +
+                 std::to_string(particle_) + " has u = " + number(u_) + ", beyond the bound " + number(bound_) +
+                 " (blowup_factor × the largest |u| the data, boundary values, weight ratios and source admit)",
+             step_, particle_, std::move(x_), u_, time_, bound_) {}
+
+QuadratureLost::QuadratureLost(long step_, std::uint32_t particle_, std::vector<double> x_, double u_, double time_,
+                               double threshold, double sum_ratio_, double w_ratio_min_, double w_ratio_max_)
+    : BlowUp("quadrature lost at step " + std::to_string(step_) + " (t = " + number(time_) +
+                 "): the particle weights sum to " + number(sum_ratio_) + " × their initial sum |Ω| (tolerance " +
+                 number(threshold) + "); w(t)/w(0) in [" + number(w_ratio_min_) + ", " + number(w_ratio_max_) +
+                 "], smallest at particle " + std::to_string(particle_) + " (u = " + number(u_) + ")",
+             step_, particle_, std::move(x_), u_, time_, threshold),
+      sum_ratio(sum_ratio_),
+      w_ratio_min(w_ratio_min_),
+      w_ratio_max(w_ratio_max_) {}
 
 template <int dim>
 Solver<dim>::Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::unique_ptr<FluxKernel> flux)
@@ -37,6 +57,7 @@ Solver<dim>::Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::u
   c_max_.resize(n);
   gamma_.resize(n);
   w_old_.resize(n);
+  w_initial_ = particles_.w;
   rebuild_geometry();
   // (75 i) with boundary data: the bounds are min/max of u⁰ and of b.
   if (!one_sided_.b.empty()) {
@@ -45,6 +66,9 @@ Solver<dim>::Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::u
     data_hi_ = std::max(data_hi_, *bhi);
     update_directions(t_);  // the Lax–Friedrichs viscosity over the widened interval
   }
+  bound_ = std::max(std::abs(data_lo_), std::abs(data_hi_));
+  for (double w : particles_.w) weights_.sum_initial += w;
+  weights_.sum = weights_.sum_initial;
 }
 
 template <int dim>
@@ -150,27 +174,79 @@ StepReport Solver<dim>::step(double t_max) {
   const double tau = report.tau;
   report.boundary_outflow = tau * boundary_rate;
 
+  // The admissible bound M^{n+1} (header: admissible_bound()).  Under the CFL
+  // condition (46), (57)/(58) make ũ_k a convex combination of u^n and b^n
+  // plus τ S(u_k^n), and (36 iii) scales it by w_k^n/w_k^{n+1}; so
+  //   max_k |u_k^{n+1}| ≤ M^{n+1} = (max(M^n, |b^n|) + τ sup_{|u| ≤ M, k} |S(u, x_k, t^n)|)
+  //                                  × max_k w_k^n/w_k^{n+1},
+  // with M^0 = max |u⁰, b⁰|.  sup over |u| ≤ M is taken at u = ±M: exact for
+  // the sources sphconv has (linear and manufactured, affine in u).  Without a
+  // source and advection, M is max(|data_lo|, |data_hi|) of (75 i).
+  for (double b : one_sided_.b) bound_ = std::max(bound_, std::abs(b));
+  double growth = 0.0;
+
   // (36 ii): ũ_k = u_k − τ (1/w_k) Σ_l w_k w_l 2χ|A| g + τ S(u_k^n, x_k^n, t^n).
   if (config_.source) {
     const Source<dim>& S = *config_.source;
-    for (std::size_t k = 0; k < n; ++k) mass_rate_[k] -= w[k] * S(u[k], particles_.x[k], t_);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec<dim>& xk = particles_.x[k];
+      mass_rate_[k] -= w[k] * S(u[k], xk, t_);
+      growth = std::max({growth, std::abs(S(bound_, xk, t_)), std::abs(S(-bound_, xk, t_))});
+    }
   }
+  bound_ += tau * growth;
   for (std::size_t k = 0; k < n; ++k) u[k] -= tau * mass_rate_[k] / w[k];
   if (config_.advection) {
     std::copy(w.begin(), w.end(), w_old_.begin());
     move_particles(t_, tau);
     // (36 iii): u^{n+1} = ũ^{n+1} w^n / w^{n+1}.
-    for (std::size_t k = 0; k < n; ++k) u[k] *= w_old_[k] / w[k];
+    double compression = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double ratio = w_old_[k] / w[k];
+      u[k] *= ratio;
+      compression = std::max(compression, ratio);
+    }
+    bound_ *= compression;
   }
   t_ += tau;
   ++steps_;
+  const double limit = config_.blowup_factor * bound_;
   for (std::size_t k = 0; k < n; ++k)
-    if (!std::isfinite(u[k]) || std::abs(u[k]) > config_.blowup_bound) {
+    if (!std::isfinite(u[k]) || std::abs(u[k]) > limit) {
       const Vec<dim>& xk = particles_.x[k];
-      throw BlowUp(steps_, particles_.id[k], std::vector<double>(xk.data(), xk.data() + dim), u[k], t_);
+      throw BlowUp(steps_, particles_.id[k], std::vector<double>(xk.data(), xk.data() + dim), u[k], t_, limit);
     }
-  if (config_.advection) rebuild_geometry();
+  if (config_.advection) {
+    check_quadrature();
+    rebuild_geometry();
+  }
   return report;
+}
+
+template <int dim>
+void Solver<dim>::check_quadrature() {
+  // Σ_k w_k(t) is the particle quadrature of |Ω| (the error norms and the
+  // cells of the final time rest on it); the exact flow keeps ∫ J = |Ω|, so a
+  // drift is the particles no longer sampling the flow map (all of them
+  // swept into a contracting region while the expanding one is left empty).
+  const auto& w = particles_.w;
+  double sum = 0.0, lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  std::size_t most_compressed = 0;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    sum += w[k];
+    const double r = w[k] / w_initial_[k];
+    if (r < lo) lo = r, most_compressed = k;
+    hi = std::max(hi, r);
+  }
+  weights_.sum = sum;
+  const double ratio = weights_.sum_initial > 0.0 ? sum / weights_.sum_initial : 1.0;
+  weights_.loss_max = std::max(weights_.loss_max, std::abs(ratio - 1.0));
+  if (!w.empty()) weights_.ratio_min = std::min(weights_.ratio_min, lo), weights_.ratio_max = std::max(weights_.ratio_max, hi);
+  if (!(std::abs(ratio - 1.0) <= config_.max_quadrature_loss)) {
+    const Vec<dim>& xk = particles_.x[most_compressed];
+    throw QuadratureLost(steps_, particles_.id[most_compressed], std::vector<double>(xk.data(), xk.data() + dim),
+                         particles_.u[most_compressed], t_, config_.max_quadrature_loss, ratio, lo, hi);
+  }
 }
 
 template <int dim>

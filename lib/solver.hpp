@@ -43,8 +43,12 @@ struct SolverConfig {
   std::shared_ptr<const VectorField<dim>> velocity;   // V of F = V f(u); required
   std::shared_ptr<const VectorField<dim>> advection;  // a of (1); null: particles fixed
   std::shared_ptr<const Source<dim>> source;          // S of (1); null: none
-  // |u| above this (or a non-finite u) is a blow-up: the run stops and reports it.
-  double blowup_bound = 1e6;
+  // Blow-up: a non-finite u, or |u_k| > blowup_factor × M^n, M^n the bound on
+  // |u| the problem admits at step n (Solver::admissible_bound()).
+  double blowup_factor = 10.0;
+  // Quadrature loss (moving particles): the run stops when Σ_k w_k(t) departs
+  // from Σ_k w_k(0) = |Ω| by more than this fraction (Solver::weight_stats()).
+  double max_quadrature_loss = 0.01;
   // The boundary model (forces (36) or ghosts (45)); null: none (periodic
   // domains, or data that stays away from the boundary).
   std::shared_ptr<BoundaryModel<dim>> boundary;
@@ -66,15 +70,40 @@ struct NeighbourStats {
   long min = 0, max = 0;
 };
 
-// A numerical blow-up: which step, which particle (its creation id), where, what value.
+// A numerical blow-up: which step, which particle (its creation id), where,
+// what value, and the bound it exceeded.
 class BlowUp : public std::runtime_error {
  public:
-  BlowUp(long step, std::uint32_t particle, std::vector<double> x, double u, double time);
+  BlowUp(long step, std::uint32_t particle, std::vector<double> x, double u, double time, double bound);
   long step;
   std::uint32_t particle;
   std::vector<double> x;
   double u;
   double time;
+  double bound;  // blowup_factor × M^n (or, for QuadratureLost, the loss threshold)
+
+ protected:
+  BlowUp(const std::string& what, long step, std::uint32_t particle, std::vector<double> x, double u, double time,
+         double bound);
+};
+
+// The particles no longer make a quadrature of Ω: |Σ w(t)/Σ w(0) − 1| passed
+// SolverConfig::max_quadrature_loss.  An instability like a blow-up (the run is
+// no result); particle is the most compressed one (smallest w(t)/w(0)), u its value.
+class QuadratureLost : public BlowUp {
+ public:
+  QuadratureLost(long step, std::uint32_t particle, std::vector<double> x, double u, double time, double threshold,
+                 double sum_ratio, double w_ratio_min, double w_ratio_max);
+  double sum_ratio, w_ratio_min, w_ratio_max;
+};
+
+// The particle quadrature of moving particles: Σ_k w_k against its initial
+// value (|Ω| up to the initial cells' quadrature) and the extreme ratios
+// w_k(t)/w_k(0), over the run so far.
+struct WeightStats {
+  double sum_initial = 0.0, sum = 0.0;
+  double loss_max = 0.0;  // max over steps of |Σ w(t)/Σ w(0) − 1|
+  double ratio_min = 1.0, ratio_max = 1.0;  // extremes of min_k / max_k w_k(t)/w_k(0) over steps
 };
 
 template <int dim>
@@ -100,11 +129,16 @@ class Solver {
   // The state interval [lo, hi] of the data (initial values), the bounds of (75 i).
   double data_lo() const { return data_lo_; }
   double data_hi() const { return data_hi_; }
+  // M^n: the bound on max_k |u_k^n| that the maximum principle (75 i) gives
+  // the problem, step by step (solver.cpp, "The admissible bound").
+  double admissible_bound() const { return bound_; }
+  const WeightStats& weight_stats() const { return weights_; }
 
  private:
   void rebuild_geometry();
   void update_directions(double t);
   void move_particles(double t, double tau);
+  void check_quadrature();
 
   SolverConfig<dim> config_;
   ParticleSet<dim> particles_;
@@ -115,8 +149,10 @@ class Solver {
   PairTerms terms_;
   OneSidedTerms one_sided_;
   std::vector<double> gamma_;  // Σ_l Γ_kl + θ_k
-  std::vector<double> mass_rate_, c_max_, w_old_;
+  std::vector<double> mass_rate_, c_max_, w_old_, w_initial_;
   double data_lo_ = 0.0, data_hi_ = 0.0;
+  double bound_ = 0.0;
+  WeightStats weights_;
   double t_ = 0.0;
   long steps_ = 0;
 };

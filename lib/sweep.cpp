@@ -3,6 +3,7 @@
 #include "lib/sweep.hpp"
 
 #include "lib/atomic_file.hpp"
+#include "lib/build_identity.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -72,6 +73,7 @@ bool is_one_parameter(const std::string& r) { return r == "eps-alone" || r == "k
 toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
   toml::table t;
   t.insert("fingerprint", pt.fingerprint);
+  t.insert("binary", o.binary);
   t.insert("h", o.h);
   t.insert("eps", o.eps);
   t.insert("kappa_prime", o.kappa_prime);
@@ -99,6 +101,10 @@ toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
     t.insert("boundary_outflow", r.boundary_outflow);
     t.insert("equilibrium_defect", r.equilibrium_defect);
     t.insert("boundary_terms", static_cast<int64_t>(r.boundary_terms));
+    t.insert("quadrature_loss", r.quadrature_loss);
+    t.insert("w_ratio_min", r.w_ratio_min);
+    t.insert("w_ratio_max", r.w_ratio_max);
+    t.insert("admissible_bound", r.admissible_bound);
     if (r.errors) {
       t.insert("L1", r.errors->l1);
       t.insert("L2", r.errors->l2);
@@ -111,16 +117,25 @@ toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
   return t;
 }
 
-std::optional<PointOutcome> read_point_record(const std::filesystem::path& file, const SweepPoint& pt) {
+// A finished record of this point (its fingerprint matches), or nullopt.  A
+// record from another binary comes back with stale = true.
+std::optional<PointOutcome> read_point_record(const std::filesystem::path& file, const SweepPoint& pt,
+                                              const std::string& binary) {
   if (!std::filesystem::exists(file)) return std::nullopt;
+  std::ifstream in(file, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto body = unseal_record(text);
+  if (!body) return std::nullopt;  // truncated or damaged: rerun
   toml::table t;
   try {
-    t = toml::parse_file(file.string());
+    t = toml::parse(*body, file.string());
   } catch (const std::exception&) {
-    return std::nullopt;  // a damaged record is rerun
+    return std::nullopt;
   }
   if (t["fingerprint"].value_or(std::string()) != pt.fingerprint) return std::nullopt;
   PointOutcome o;
+  o.binary = t["binary"].value_or(std::string());
+  o.stale = o.binary != binary;
   o.h = t["h"].value_or(kNaN);
   o.eps = t["eps"].value_or(kNaN);
   o.kappa_prime = t["kappa_prime"].value_or(kNaN);
@@ -149,6 +164,10 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
     r.boundary_outflow = t["boundary_outflow"].value_or(kNaN);
     r.equilibrium_defect = t["equilibrium_defect"].value_or(kNaN);
     r.boundary_terms = static_cast<std::size_t>(t["boundary_terms"].value_or(int64_t{0}));
+    r.quadrature_loss = t["quadrature_loss"].value_or(kNaN);
+    r.w_ratio_min = t["w_ratio_min"].value_or(kNaN);
+    r.w_ratio_max = t["w_ratio_max"].value_or(kNaN);
+    r.admissible_bound = t["admissible_bound"].value_or(kNaN);
     if (t.contains("L1")) {
       ErrorNorms e;
       e.l1 = t["L1"].value_or(kNaN);
@@ -185,7 +204,30 @@ double work_estimate(const Scene& s) {
   return cells * neighbours * s.t_end / tau;
 }
 
+constexpr std::string_view kSeal = "record_checksum = \"fnv1a64:";
+
 }  // namespace
+
+std::string sealed_record(const std::string& text) {
+  std::string body = text;
+  if (!body.empty() && body.back() != '\n') body += '\n';
+  return body + std::string(kSeal) + hex64(fnv1a64(body)) + "\"\n";
+}
+
+std::optional<std::string> unseal_record(const std::string& text) {
+  // The seal is the last line, and it alone: 16 hex digits, a quote, a newline.
+  const std::size_t line = text.rfind(kSeal);
+  if (line == std::string::npos || (line > 0 && text[line - 1] != '\n')) return std::nullopt;
+  const std::string rest = text.substr(line + kSeal.size());
+  if (rest.size() != 16 + 2 || rest.substr(16) != "\"\n") return std::nullopt;
+  const std::string body = text.substr(0, line);
+  if (hex64(fnv1a64(body)) != rest.substr(0, 16)) return std::nullopt;
+  return body;
+}
+
+int SweepOutcome::failed_points() const {
+  return static_cast<int>(std::count_if(points.begin(), points.end(), [](const PointOutcome& p) { return p.failed; }));
+}
 
 std::vector<std::string> Study::rate_axes() const {
   if (along_h()) return {"h", "eps"};
@@ -403,6 +445,10 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex io;
   std::vector<int> missing;
+  int stale = 0;
+  const std::string binary = opt.binary.empty() ? binary_identity() : opt.binary;
+  out.binary = binary;
+  out.reuse_stale = opt.reuse_stale;
   auto print_progress = [&](std::size_t i, long steps, bool force) {  // io held
     const auto now = std::chrono::steady_clock::now();
     if (!force && now - last_print < std::chrono::milliseconds(250)) return;
@@ -423,12 +469,16 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
       const auto stem = dir.empty() ? std::filesystem::path() : dir / "points" / ("point-" + std::to_string(i));
       if (opt.only_point >= 0 && static_cast<int>(i) != opt.only_point) continue;
       if (!dir.empty())
-        if (auto old = read_point_record(stem.string() + ".toml", pt)) {
-          out.points[i] = *old;
+        if (auto old = read_point_record(stem.string() + ".toml", pt, binary)) {
+          if (!old->stale || opt.reuse_stale) {
+            out.points[i] = *old;
+            std::lock_guard lock(io);
+            fraction[i] = 1.0, work[i] = 0.0;  // not part of this run's rate
+            ++done;
+            continue;
+          }
           std::lock_guard lock(io);
-          fraction[i] = 1.0, work[i] = 0.0;  // not part of this run's rate
-          ++done;
-          continue;
+          ++stale;  // another binary's numbers: rerun (or, under --collect, missing)
         }
       if (opt.collect_only) {
         std::lock_guard lock(io);
@@ -436,6 +486,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
         continue;
       }
       PointOutcome o;
+      o.binary = binary;
       const auto& z = pt.scene.discretization;
       o.h = z.h;
       o.eps = z.eps;
@@ -468,7 +519,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
       if (!stem.empty() && !o.failed) {
         std::ostringstream text;
         text << point_record(pt, o) << "\n";
-        write_file_atomically(stem.string() + ".toml", text.str());
+        write_file_atomically(stem.string() + ".toml", sealed_record(text.str()));
       }
       out.points[i] = std::move(o);
       fraction[i] = 1.0;
@@ -487,7 +538,10 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
     std::sort(missing.begin(), missing.end());
     std::string m = "no finished record for point(s)";
     for (int i : missing) m += " " + std::to_string(i);
-    throw MissingPoints(m + " in " + opt.out_dir + "/points (run them with --point I)");
+    m += " in " + opt.out_dir + "/points (run them with --point I)";
+    if (stale)
+      m += "; " + std::to_string(stale) + " of them written by another binary (--reuse-stale accepts them, and says so in provenance.json)";
+    throw MissingPoints(m);
   }
   if (opt.only_point >= 0) return out;
 

@@ -78,6 +78,10 @@ struct PointOutcome {
   std::string reason;       // and why
   bool failed = false;      // the run threw something else than BlowUp (reason says what); not stored, so a rerun retries it
   bool reused = false;      // read back from a finished record instead of run
+  // The record was written by another binary (its identity differs from this
+  // one's) and reused only because SweepOptions::reuse_stale was given.
+  bool stale = false;
+  std::string binary;       // the identity of the binary that computed it (build_identity.hpp)
   std::optional<RunResult> result;
   // The value of a rate axis ("h", "eps", "kappa_ratio", "cfl").
   double axis(const std::string& name) const;
@@ -97,6 +101,10 @@ struct SweepOutcome {
   std::vector<PointOutcome> points;
   std::vector<Rate> rates;
   int jobs = 1;
+  std::string binary;  // the identity this sweep ran under (and compared records with)
+  bool reuse_stale = false;
+  // Points that failed (an error, not an instability): the CLI exits 1 if any.
+  int failed_points() const;
 };
 
 struct SweepOptions {
@@ -107,7 +115,19 @@ struct SweepOptions {
   bool collect_only = false;  // build tables from finished points, run none
   int first_points = -1;      // >= 0: only the first so many points (--quick)
   bool keep_particles = true; // write DIR/points/point-I.particles.csv for the plots
+  // A finished record is reused only if it was written by the same binary
+  // (build_identity.hpp), unless reuse_stale: then it is reused and marked stale.
+  bool reuse_stale = false;
+  std::string binary;         // the identity to run under; empty: binary_identity() (tests set it)
 };
+
+// DIR/points/point-I.toml: the record's TOML, then a last line
+//   record_checksum = "fnv1a64:H"
+// with H the hash of every byte before that line.  A record without that
+// last line, or whose hash differs (truncated, damaged), is not finished.
+std::string sealed_record(const std::string& toml_text);
+// The TOML text of a sealed record, or nullopt if the seal is missing or wrong.
+std::optional<std::string> unseal_record(const std::string& file_text);
 
 // Thrown by --collect when a point has no finished record.
 class MissingPoints : public std::runtime_error {

@@ -12,15 +12,10 @@
 #include <thread>
 
 #include "lib/atomic_file.hpp"
+#include "lib/build_identity.hpp"
 #include "lib/json.hpp"
 #include "lib/sweep.hpp"
 
-#ifndef SPHCONV_BUILD_INFO
-#define SPHCONV_BUILD_INFO "unknown"
-#endif
-#ifndef SPHCONV_GIT_COMMIT
-#define SPHCONV_GIT_COMMIT "unknown"
-#endif
 
 namespace sphconv {
 
@@ -146,7 +141,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
   const std::string run_columns =
       "N,mean_neighbours,min_neighbours,max_neighbours,steps,cfl_number_max,wall_seconds,cpu_seconds,"
       "L1,L2,Linf,L1_loc,L1_strip,L1_loc_spacetime,mass_defect,max_principle_violation,max_principle_step_violation,"
-      "mass_balance_defect,equilibrium_defect,boundary_terms";
+      "mass_balance_defect,equilibrium_defect,boundary_terms,quadrature_loss,w_ratio_min,w_ratio_max";
   // A point without a run leaves the run's columns empty.
   const std::string empty_run_columns(std::count(run_columns.begin(), run_columns.end(), ',') + 1, ',');
   std::ostringstream csv;
@@ -174,7 +169,8 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
         << csv_number(r.mass_final - r.mass_initial)
         << "," << csv_number(r.max_principle_violation) << "," << csv_number(r.max_principle_step_violation) << ","
         << csv_number(r.mass_final - r.mass_initial + r.boundary_outflow) << "," << csv_number(r.equilibrium_defect)
-        << "," << r.boundary_terms << ",ok,,\n";
+        << "," << r.boundary_terms << "," << csv_number(r.quadrature_loss) << "," << csv_number(r.w_ratio_min) << ","
+        << csv_number(r.w_ratio_max) << ",ok,,\n";
   }
   write_file_atomically(dir / "errors.csv", csv.str());
 
@@ -230,9 +226,24 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   std::ostringstream scene;
   scene << s.scene_table;
+  // Points reused from another binary's records (--reuse-stale): listed with
+  // the identity that computed them, so the numbers are not credited to this build.
+  std::string stale = "[";
+  int stale_count = 0;
+  for (std::size_t i = 0; i < o.points.size(); ++i)
+    if (o.points[i].stale) {
+      JsonObject e;
+      e.integer("point", static_cast<long long>(i)).str("binary", o.points[i].binary);
+      stale += std::string(stale_count++ ? ", " : "") + e.dump(4);
+    }
+  stale += "]";
   prov.str("study", s.file)
-      .str("git_commit", std::string(SPHCONV_GIT_COMMIT) + " (at configure time)")
-      .str("build", SPHCONV_BUILD_INFO)
+      .str("git_commit", git_commit() + " (at configure time)")
+      .str("build", build_info())
+      .str("binary", o.binary)
+      .boolean("reuse_stale", o.reuse_stale)
+      .integer("stale_points_reused", stale_count)
+      .add("stale_points", stale)
       .integer("jobs", o.jobs)
       .integer("hardware_threads", static_cast<long long>(std::thread::hardware_concurrency()))
       .str("date", date)

@@ -68,8 +68,23 @@ std::vector<LaxOleinikProfile::Candidate> LaxOleinikProfile::candidates(
     const double q = i + 2 == s.size() ? s[i + 1] : below(s[i + 1]);
     if (!(q > p)) continue;  // a piece shorter than 2δ: no interior feet
     const int n = std::max(8, static_cast<int>(96 * (q - p) / (yhi - ylo)));
+    const double phi_p = phi(p), phi_q = phi(q);
     for (double y : sampled_roots(phi, p, q, n)) out.push_back({y, u0(y), 0.0});
-    if (phi(p) == 0.0) out.push_back({p, u0(p), 0.0});
+    if (phi_p == 0.0) out.push_back({p, u0(p), 0.0});
+    // The gaps (s_i, p) and (q, s_{i+1}) of width δ next to a break are in
+    // the piece but not searched.  A foot there belongs to an x within
+    // ~δ (1 + t |f''| |u0'|) of the image of the break, just outside the fan
+    // of an increasing jump (or by the shock of a decreasing one): neither
+    // the piece's roots nor the fan test v ∈ [f'(wl), f'(wr)] cover it, and
+    // without this no candidate was left at all ("no foot found" next to
+    // the edges of the Burgers fan −1 | 1).  phi at the break itself is
+    // y + t f'(w) − x with w the one-sided value, u0(p) or u0(q); a sign
+    // change across the gap puts the foot in it, and p (or q) stands for it,
+    // off by at most δ: the accuracy of the one-sided limits themselves.
+    const auto across = [](double a, double b) { return a == 0.0 || (a > 0.0) != (b > 0.0); };
+    if (i > 0 && phi_p != 0.0 && across(s[i] + t * f_.df(u0(p)) - x, phi_p)) out.push_back({p, u0(p), 0.0});
+    if (i + 2 < s.size() && (phi_q == 0.0 || across(s[i + 1] + t * f_.df(u0(q)) - x, phi_q)))
+      out.push_back({q, u0(q), 0.0});
   }
   // Increasing jumps whose fan covers x: G is stationary there.
   for (std::size_t i = 1; i + 1 < s.size(); ++i) {

@@ -115,7 +115,7 @@ TEST(Scene, ABlownUpRunThrowsWithStepAndParticleAndWritesNothing) {
   } catch (const BlowUp& e) {
     EXPECT_GT(e.step, 1);
     EXPECT_LT(e.particle, 100u);
-    EXPECT_TRUE(!std::isfinite(e.u) || std::abs(e.u) > 1e6);
+    EXPECT_TRUE(!std::isfinite(e.u) || std::abs(e.u) > e.bound);
     EXPECT_EQ(e.x.size(), 1u);
   }
 }

@@ -84,15 +84,18 @@ TEST(Sweep, OneParameterSweepsVaryOnlyTheirParameter) {
   const Study e = study_of("regime = \"eps-alone\"\nvalues = [0.04, 0.08, 0.16]\nkappa_ratio = 1\n");
   const Study k = study_of("regime = \"kappa-alone\"\nvalues = [0.5, 1, 2]\n");
   const Study c = study_of("regime = \"cfl-alone\"\nvalues = [0.25, 0.5, 1]\n");
+  // The point lists are kept alive: a reference into sweep_points(e)[i] would
+  // dangle as soon as the temporary vector is destroyed.
+  const auto pe = sweep_points(e), pk = sweep_points(k), pc = sweep_points(c);
   for (std::size_t i = 0; i < 3; ++i) {
-    const auto& ze = sweep_points(e)[i].scene.discretization;
+    const auto& ze = pe[i].scene.discretization;
     EXPECT_EQ(ze.h, 0.02);
     EXPECT_EQ(ze.eps, e.values[i]);
     EXPECT_EQ(ze.kappa_prime, ze.eps);
-    const auto& zk = sweep_points(k)[i].scene.discretization;
+    const auto& zk = pk[i].scene.discretization;
     EXPECT_EQ(zk.eps, 0.08);
     EXPECT_NEAR(zk.kappa_prime / zk.eps, k.values[i], 1e-15);
-    const auto& zc = sweep_points(c)[i].scene.discretization;
+    const auto& zc = pc[i].scene.discretization;
     EXPECT_EQ(zc.eps, 0.08);
     EXPECT_EQ(zc.cfl, c.values[i]);
   }
