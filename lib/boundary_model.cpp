@@ -17,6 +17,7 @@ void BoundaryForces<dim>::build(const ParticleSet<dim>& p, const PairGeometry<di
   const std::size_t n = p.size();
   // (35): χ^κ_kl at the midpoint x_kl; the pair coefficient is 2 χ_kl |A_kl|.
   std::vector<Vec<dim>> sum(n, Vec<dim>::Zero());  // Σ_l w_l 2χ_kl A_kl
+  std::vector<double> scale(n, 0.0);               // Σ_l w_l 2χ_kl |A_kl|: the size of its terms
   for (std::size_t q = 0; q < pairs.size(); ++q) {
     const double chi = boundary_cutoff(domain_->nearest_boundary(pairs.mid[q]).y, kappa_prime_);
     terms.coef[q] = 2.0 * chi * pairs.abs_a[q];
@@ -24,6 +25,8 @@ void BoundaryForces<dim>::build(const ParticleSet<dim>& p, const PairGeometry<di
     const Vec<dim> a_kl = pairs.abs_a[q] * pairs.n[q];
     sum[k] += (p.w[l] * 2.0 * chi) * a_kl;
     sum[l] -= (p.w[k] * 2.0 * chi) * a_kl;
+    scale[k] += p.w[l] * terms.coef[q];
+    scale[l] += p.w[k] * terms.coef[q];
   }
   one_sided.k.clear();
   one_sided.coef.clear();
@@ -35,13 +38,24 @@ void BoundaryForces<dim>::build(const ParticleSet<dim>& p, const PairGeometry<di
     if (b.y < reach) {
       // (32) adapted to (35): θ_k ñ_k = −Σ_l w_l 2χ_kl A_kl.
       const double theta = sum[k].norm();
-      if (theta > 0.0) {
+      // θ_k is kept only if it is more than round-off of the sum that makes
+      // it.  Where every pair of k is uncut (y_k ≳ κ' + ε/2 on a lattice) the
+      // sum cancels to ~1e-15 of its terms, and ñ_k = −sum/θ_k is noise: such
+      // a term moved no mass (θ_k g ~ 1e-13) but its incremental coefficient
+      // entered the CFL bound (46) at full weight, with a random direction and
+      // the datum b — so τ, and with it the whole run, depended on a datum the
+      // solution never sees (u0 = 1, Burgers, b(0) = −1 or −3: 118 or 151
+      // steps).  Measured on that lattice: round-off 4e-16 to 3e-15 of the
+      // sum, the smallest real θ_k 1.7e-7 of it (a pair just inside the cut).
+      if (theta > kThetaRoundOff * scale[k]) {
         one_sided.k.push_back(static_cast<std::uint32_t>(k));
         one_sided.coef.push_back(theta);
         x_.push_back(p.x[k]);
         xbar_.push_back(b.xbar);
         normal_.push_back(-sum[k] / theta);
         theta_.push_back(theta);
+      } else {
+        defect_ = std::max(defect_, theta);  // the particle set's own defect, as outside the zone
       }
     } else {
       // Outside the cut-off zone θ_k = 0: what remains of Σ_l w_l 2 A_kl is the

@@ -47,6 +47,11 @@ class BoundaryModel {
   virtual double equilibrium_defect() const = 0;
 };
 
+// θ_k ≤ this × Σ_l w_l 2χ_kl |A_kl| is round-off of (32), not a boundary
+// term (BoundaryForces::build): 1e4 ulps of the sum, far above the cancellation
+// of a lattice (≲ 1e-14) and far below a real cut (≳ 1e-7 measured).
+inline constexpr double kThetaRoundOff = 1e-12;
+
 template <int dim>
 class BoundaryForces final : public BoundaryModel<dim> {
  public:
