@@ -57,7 +57,7 @@ ModelFields<dim> make_model_fields(const Scene& scene) {
       reference::Point<dim> p;
       for (int i = 0; i < dim; ++i) p[i] = x[i];
       return m_ex->source(u, p, t);
-    });
+    }, -m_ex->lambda());
   }
   if (model.source.kind == "linear") {
     reference::ParamReader r(model.source.params);

@@ -223,6 +223,8 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   r.quadrature_loss = solver->weight_stats().loss_max;
   r.w_ratio_min = solver->weight_stats().ratio_min;
   r.w_ratio_max = solver->weight_stats().ratio_max;
+  r.weight_sum_initial = solver->weight_stats().sum_initial;
+  r.weight_sum_final = solver->weight_stats().sum;
   if (c.boundary) {
     r.boundary_terms = solver->boundary_terms().size();
     r.equilibrium_defect = c.boundary->equilibrium_defect();
@@ -330,6 +332,8 @@ std::string summary_json(const Scene& s, const RunResult& r) {
       .num("max_principle_violation", r.max_principle_violation)
       .num("max_principle_step_violation", r.max_principle_step_violation)
       .num("admissible_bound", r.admissible_bound)
+      .num("weight_sum_initial", r.weight_sum_initial)
+      .num("weight_sum_final", r.weight_sum_final)
       .num("quadrature_loss", r.quadrature_loss)
       .num("w_ratio_min", r.w_ratio_min)
       .num("w_ratio_max", r.w_ratio_max);

@@ -45,6 +45,7 @@ struct RunResult {
   // Moving particles (zero / one without advection): the largest
   // |Σ w(t)/Σ w(0) − 1| of any step, and the extremes of w_k(t)/w_k(0).
   double quadrature_loss = 0.0, w_ratio_min = 1.0, w_ratio_max = 1.0;
+  double weight_sum_initial = 0.0, weight_sum_final = 0.0;  // Σ_k w_k at t0 (|Ω| up to the cells' quadrature) and t_end
   // M at t_end: the largest |u| the data, boundary values, weight ratios and
   // source admit (Solver::admissible_bound(); blow-up is |u| > 10 M).
   double admissible_bound = 0.0;

@@ -179,19 +179,21 @@ StepReport Solver<dim>::step(double t_max) {
   // plus τ S(u_k^n), and (36 iii) scales it by w_k^n/w_k^{n+1}; so
   //   max_k |u_k^{n+1}| ≤ M^{n+1} = (max(M^n, |b^n|) + τ sup_{|u| ≤ M, k} |S(u, x_k, t^n)|)
   //                                  × max_k w_k^n/w_k^{n+1},
-  // with M^0 = max |u⁰, b⁰|.  sup over |u| ≤ M is taken at u = ±M: exact for
-  // the sources sphconv has (linear and manufactured, affine in u).  Without a
-  // source and advection, M is max(|data_lo|, |data_hi|) of (75 i).
+  // with M^0 = max |u⁰, b⁰|.  The sources are affine in u with a constant
+  // slope (lib/source.hpp): sup_{|u| ≤ M} |S| = |S(u_k) − slope u_k| + |slope| M
+  // from the evaluation the step makes anyway.  Without a source and
+  // advection, M is max(|data_lo|, |data_hi|) of (75 i).
   for (double b : one_sided_.b) bound_ = std::max(bound_, std::abs(b));
   double growth = 0.0;
 
   // (36 ii): ũ_k = u_k − τ (1/w_k) Σ_l w_k w_l 2χ|A| g + τ S(u_k^n, x_k^n, t^n).
   if (config_.source) {
     const Source<dim>& S = *config_.source;
+    const double slope = S.slope();
     for (std::size_t k = 0; k < n; ++k) {
-      const Vec<dim>& xk = particles_.x[k];
-      mass_rate_[k] -= w[k] * S(u[k], xk, t_);
-      growth = std::max({growth, std::abs(S(bound_, xk, t_)), std::abs(S(-bound_, xk, t_))});
+      const double s_k = S(u[k], particles_.x[k], t_);
+      mass_rate_[k] -= w[k] * s_k;
+      growth = std::max(growth, std::abs(s_k - slope * u[k]) + std::abs(slope) * bound_);
     }
   }
   bound_ += tau * growth;

@@ -52,6 +52,7 @@ class Manufactured {
   // R(x, t) and S(u, x, t) = R + λ (u_ex − u).
   double residual(const Point<dim>& x, double t) const;
   double source(double u, const Point<dim>& x, double t) const;
+  double lambda() const { return p_.lambda; }  // −∂S/∂u
   // The BLN datum b = u_ex.
   double boundary_datum(const Point<dim>& x, double t) const { return u(x, t); }
 
