@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 #include "lib/box_disc_intersection.hpp"
 
@@ -48,6 +49,12 @@ ParticleSet<dim> make_lattice(const PeriodicBox<dim>& box, double h, Vec<dim>* s
   if (!(h > 0.0)) throw std::invalid_argument("lattice spacing h must be > 0");
   std::array<long, dim> n{};
   Vec<dim> dx;
+  // The count in double first: L/h beyond long's range would overflow lround
+  // (h = 1e-19 gave one particle) and the product of the n_i overflow long.
+  double count = 1.0;
+  for (int i = 0; i < dim; ++i) count *= std::max(1.0, std::round((box.hi[i] - box.lo[i]) / h));
+  if (!(count <= static_cast<double>(1L << 31)))
+    throw std::invalid_argument("lattice too large: " + std::to_string(count) + " cells (at most 2^31)");
   long total = 1;
   for (int i = 0; i < dim; ++i) {
     const double L = box.hi[i] - box.lo[i];
@@ -55,7 +62,6 @@ ParticleSet<dim> make_lattice(const PeriodicBox<dim>& box, double h, Vec<dim>* s
     dx[i] = L / static_cast<double>(n[i]);
     total *= n[i];
   }
-  if (total > (1L << 31)) throw std::invalid_argument("lattice too large");
   if (spacing) *spacing = dx;
   ParticleSet<dim> p;
   p.x.resize(total);
@@ -101,6 +107,7 @@ ParticleSet<dim> make_rings(const Vec<dim>& center, double radius, double h) {
     throw std::invalid_argument("ring particle sets are 2D");
   } else {
     if (!(h > 0.0 && radius > 0.0)) throw std::invalid_argument("rings need h > 0 and R > 0");
+    if (!(radius / h <= 1e5)) throw std::invalid_argument("rings: more than 1e5 rings (R/h = " + std::to_string(radius / h) + ")");
     const long m = std::max(1L, std::lround(radius / h));
     const double dr = radius / static_cast<double>(m);
     constexpr double pi = 3.14159265358979323846;

@@ -20,6 +20,15 @@
 
 namespace sphconv {
 
+FluxChoice flux_choice(const Scene& s) {
+  FluxChoice c;
+  c.flux = flux_from_name(s.model.flux.kind);
+  if (auto it = s.model.flux.params.find("a"); it != s.model.flux.params.end())
+    c.buckley_leverett_a = std::get<double>(it->second);
+  c.numerical_flux = numerical_flux_from_name(s.discretization.numerical_flux);
+  return c;
+}
+
 double thread_cpu_seconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -51,15 +60,6 @@ template <int dim>
 Vec<dim> disc_center(const Scene& s) {
   Vec<dim> c = Vec<dim>::Zero();
   for (int i = 0; i < dim && i < static_cast<int>(s.domain.center.size()); ++i) c[i] = s.domain.center[i];
-  return c;
-}
-
-FluxChoice flux_choice(const Scene& s) {
-  FluxChoice c;
-  c.flux = flux_from_name(s.model.flux.kind);
-  if (auto it = s.model.flux.params.find("a"); it != s.model.flux.params.end())
-    c.buckley_leverett_a = std::get<double>(it->second);
-  c.numerical_flux = numerical_flux_from_name(s.discretization.numerical_flux);
   return c;
 }
 
@@ -111,6 +111,13 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
                        : s.domain.shape == "disc"  ? make_disc_lattice(disc_center<dim>(s), s.domain.radius, z.h, &spacing)
                        : z.particles == "jittered" ? make_jittered_lattice(box, z.h, z.jitter, z.seed, &spacing)
                                                    : make_lattice(box, z.h, &spacing);
+  // An empty set has nothing to run or measure (the scene reader refuses
+  // degenerate polygons; this catches what remains, e.g. a polygon thinner
+  // than 1e-14 of a cell).
+  if (p.size() == 0)
+    throw SceneError(scene_key_error(s, "discretization", "h",
+                                     "a spacing that puts at least one particle in the domain; the " + s.domain.shape +
+                                         " holds no cell of the lattice of spacing h = " + std::to_string(z.h)));
   if (s.domain.shape == "polygon") spacing = Vec<dim>::Constant(z.h);  // the clipped lattice's spacing
   if (z.particles == "rings") spacing = Vec<dim>::Constant(s.domain.radius / std::max(1L, std::lround(s.domain.radius / z.h)));
   r.spacing.assign(spacing.data(), spacing.data() + dim);
@@ -192,6 +199,12 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
       r.tau_max = std::max(r.tau_max, rep.tau);
     }
     r.cfl_max = std::max(r.cfl_max, rep.cfl_number);
+    // The estimate before the run (lib/work_estimate.hpp) can be wrong (τ
+    // shrinks as the data steepen or grow): the limit holds while running too.
+    if (static_cast<double>(sv.steps()) >= s.limits.max_steps && sv.time() < s.t_end)
+      throw std::runtime_error("the run reached [limits] max_steps = " + std::to_string(sv.steps()) + " steps at t = " +
+                               std::to_string(sv.time()) + " of t_end = " + std::to_string(s.t_end) +
+                               " (τ = " + std::to_string(rep.tau) + "); raise the limit with --max-steps S");
     if (progress) progress(sv.time(), s.t_end, sv.steps());
   };
   // Snapshots for the space–time L¹_loc (RunOptions): the run stops at each

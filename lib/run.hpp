@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lib/cell_quadrature.hpp"
+#include "lib/flux_kernel.hpp"
 #include "lib/scene.hpp"
 
 namespace sphconv {
@@ -81,6 +82,9 @@ std::string summary_json(const Scene& scene, const RunResult& result);
 // x[,y[,z]],w,u,u_exact of the final particles (particles.csv, and the
 // per-point files of sweeps that keep particles for plots).
 std::string particles_csv(const RunResult& result);
+
+// The scalar flux and numerical flux the scene names.
+FluxChoice flux_choice(const Scene& scene);
 
 // Seconds of CPU time of the calling thread (its own, also when several
 // sweep points run side by side).

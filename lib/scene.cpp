@@ -1,6 +1,7 @@
 #include "lib/scene.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -10,16 +11,47 @@
 #include "lib/model_fields.hpp"
 #include "lib/numerical_flux.hpp"
 #include "lib/scalar_flux.hpp"
+#include "lib/work_estimate.hpp"
 
 namespace sphconv {
 
-namespace {
+std::optional<double> exact_finite_number(const toml::node& n, std::string* why) {
+  // Integers beyond 2^53 would be rounded on the way to double (toml++'s
+  // value<double>() then gives nothing): refused rather than silently changed.
+  constexpr std::int64_t kExact = std::int64_t{1} << 53;
+  if (const auto* i = n.as_integer()) {
+    const std::int64_t v = i->get();
+    if (v >= -kExact && v <= kExact) return static_cast<double>(v);
+    if (why) *why = "an integer of magnitude at most 2^53 = 9007199254740992 (larger ones are not exact as numbers)";
+    return std::nullopt;
+  }
+  if (const auto* f = n.as_floating_point()) {
+    if (std::isfinite(f->get())) return f->get();
+    if (why) *why = "a finite number";
+    return std::nullopt;
+  }
+  if (why) *why = "a number";
+  return std::nullopt;
+}
 
 std::string line_of(const toml::node* n) {
   if (!n) return "";
   const auto& src = n->source();
   return src.begin.line > 0 ? std::to_string(src.begin.line) : "--set";
 }
+
+std::string scene_key_error(const Scene& scene, const std::string& section, const std::string& key,
+                            const std::string& expected) {
+  const toml::node* sec = section.empty() ? nullptr : scene.resolved.get(section);
+  const toml::node* n = section.empty() ? scene.resolved.get(key)
+                        : sec && sec->is_table() ? sec->as_table()->get(key) : nullptr;
+  const toml::node* at = n ? n : sec;
+  std::string m = scene.file + ":" + (at ? line_of(at) + ": " : " ");
+  m += "[" + (section.empty() ? std::string("top level") : section) + "] " + key + ": expected " + expected;
+  return m;
+}
+
+namespace {
 
 // One table of the scene: typed reads that remember which keys were read, so
 // that finish() can reject the rest, and messages that say where.
@@ -79,6 +111,11 @@ class Section {
     if (!n) fail(key, expected);
     return as_vector(key, *n, size, expected);
   }
+  std::vector<double> pairs(const std::string& key, const std::string& expected) {
+    const toml::node* n = node(key);
+    if (!n) fail(key, expected);
+    return as_vector(key, *n, 0, expected, true);
+  }
   std::vector<double> vector(const std::string& key, std::size_t size, const std::vector<double>& fallback,
                              const std::string& expected) {
     const toml::node* n = node(key);
@@ -94,7 +131,7 @@ class Section {
       const std::string key(k.str());
       if (used_.count(key)) continue;
       used_.insert(key);
-      if (v.is_number()) p[key] = v.value<double>().value();
+      if (v.is_number()) p[key] = as_number(key, v, "a number");
       else if (v.is_string()) p[key] = std::string(v.as_string()->get());
       else if (v.is_array()) p[key] = as_vector(key, v, 0, "a number, an array of numbers or a string");
       else fail(key, "a number, an array of numbers or a string", describe(v));
@@ -135,25 +172,31 @@ class Section {
   }
   double as_number(const std::string& key, const toml::node& n, const std::string& expected) const {
     if (!n.is_number()) fail(key, expected, describe(n));
-    return n.value<double>().value();
+    std::string why;
+    const auto v = exact_finite_number(n, &why);
+    if (!v) fail(key, why + " (" + expected + ")", describe(n));
+    return *v;
   }
   std::string as_string(const std::string& key, const toml::node& n, const std::string& expected) const {
     if (!n.is_string()) fail(key, expected, describe(n));
     return std::string(n.as_string()->get());
   }
+  // An array of numbers (a bare number is not an array, also in 1D: `lo =
+  // 0.0` for `lo = [0.0]` is refused, so that a value never changes meaning
+  // with the dimension).  pairs: an array of [x, y] pairs (polygon
+  // vertices), flattened; otherwise a nested array is refused.
   std::vector<double> as_vector(const std::string& key, const toml::node& n, std::size_t size,
-                                const std::string& expected) const {
+                                const std::string& expected, bool pairs = false) const {
     std::vector<double> v;
-    if (n.is_number() && size == 1) return {n.value<double>().value()};
     if (!n.is_array()) fail(key, expected, describe(n));
     for (const auto& e : *n.as_array()) {
-      if (e.is_number()) v.push_back(e.value<double>().value());
-      else if (e.is_array())  // polygon vertices: flattened
-        for (const auto& f : *e.as_array()) {
-          if (!f.is_number()) fail(key, expected, describe(n));
-          v.push_back(f.value<double>().value());
-        }
-      else fail(key, expected, describe(n));
+      if (pairs) {
+        if (!e.is_array() || e.as_array()->size() != 2) fail(key, expected, describe(n));
+        for (const auto& f : *e.as_array()) v.push_back(as_number(key, f, expected));
+      } else {
+        if (!e.is_number()) fail(key, expected, describe(n));
+        v.push_back(as_number(key, e, expected));
+      }
     }
     if (size && v.size() != size) fail(key, expected, describe(n));
     return v;
@@ -199,6 +242,36 @@ void with_reference_checks(Section& s, F&& build) {
   } catch (const reference::ParameterError& e) {
     s.fail(e.key(), e.expected());
   }
+}
+
+// Convex and counter-clockwise is checked by PolygonDomain turn by turn; a
+// polygon can pass that and still be degenerate: two vertices at the same
+// place (or within 1e-12 of its extent, e.g. [[0,0],[5e-324,0],[0,1]]), a
+// boundary that winds round twice, or no area to hold a particle.
+void check_polygon(Section& domain, const std::vector<std::vector<double>>& v) {
+  const std::size_t m = v.size();
+  double lo[2] = {v[0][0], v[0][1]}, hi[2] = {v[0][0], v[0][1]};
+  for (const auto& p : v)
+    for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+  const double extent = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+  if (!(extent > 0.0 && std::isfinite(extent))) domain.fail("vertices", "a polygon of finite, positive extent");
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = i + 1; j < m; ++j)
+      if (std::hypot(v[i][0] - v[j][0], v[i][1] - v[j][1]) <= 1e-12 * extent) {
+        std::ostringstream got;
+        got << "vertices " << i + 1 << " and " << j + 1 << " at (" << v[j][0] << ", " << v[j][1] << ")";
+        domain.fail("vertices", "distinct vertices (each apart by more than 1e-12 of the polygon's extent)", got.str());
+      }
+  // Exterior angles of a convex counter-clockwise polygon sum to 2π.
+  double turning = 0.0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const auto &a = v[i], &b = v[(i + 1) % m], &c = v[(i + 2) % m];
+    const double ux = b[0] - a[0], uy = b[1] - a[1], wx = c[0] - b[0], wy = c[1] - b[1];
+    turning += std::atan2(ux * wy - uy * wx, ux * wx + uy * wy);
+  }
+  if (std::abs(turning - 2.0 * std::numbers::pi) > 1e-9)
+    domain.fail("vertices", "a convex polygon, vertices counter-clockwise, going round once",
+                "a total turn of " + std::to_string(turning / std::numbers::pi) + "π");
 }
 
 template <int dim>
@@ -281,11 +354,16 @@ void apply_override(toml::table& table, const std::string& assignment, const std
 
 toml::table read_scene_table(const std::string& path, const std::vector<std::string>& overrides) {
   toml::table table;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw SceneError(path + ": is a directory; expected a scene file (TOML)");
+  if (!std::filesystem::exists(path, ec)) throw SceneError(path + ": cannot read: no such file");
   try {
     table = toml::parse_file(path);
   } catch (const toml::parse_error& e) {
     std::ostringstream m;
-    m << path << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
+    m << path << ":";
+    if (e.source().begin.line > 0) m << e.source().begin.line << ":";
+    m << " not valid TOML: " << e.description();
     throw SceneError(m.str());
   } catch (const std::exception& e) {
     throw SceneError(path + ": cannot read: " + e.what());
@@ -328,9 +406,10 @@ Scene parse_scene(toml::table table, const std::string& file) {
     if (!(s.domain.radius > 0.0)) domain.fail("radius", "a number > 0");
   } else if (s.domain.shape == "polygon") {
     if (D != 2) domain.fail("shape", "interval | box for dimension " + std::to_string(D) + " (a polygon is 2D)", "\"polygon\"");
-    const auto flat = domain.vector("vertices", 0, "an array of [x, y] pairs, convex, counter-clockwise");
-    if (flat.size() < 6 || flat.size() % 2) domain.fail("vertices", "at least 3 [x, y] pairs");
+    const auto flat = domain.pairs("vertices", "an array of [x, y] pairs, convex, counter-clockwise");
+    if (flat.size() < 6) domain.fail("vertices", "at least 3 [x, y] pairs");
     for (std::size_t i = 0; i < flat.size(); i += 2) s.domain.vertices.push_back({flat[i], flat[i + 1]});
+    check_polygon(domain, s.domain.vertices);
   } else {
     domain.fail("shape", "interval | box | disc | polygon", '"' + s.domain.shape + '"');
   }
@@ -349,6 +428,9 @@ Scene parse_scene(toml::table table, const std::string& file) {
       model.fail("flux_parameters", s.model.flux.kind == "buckley-leverett" ? "{ a = number > 0 }" : "no parameters for flux " + s.model.flux.kind);
   s.model.velocity = model.vector("velocity", D, std::vector<double>(D, 1.0), "an array of " + dims);
   s.model.velocity_field = named_with_parameters(model, "velocity_field", "", "sine | rotation", file);
+  // The scheme would use the field and the exact solution the constant.
+  if (model.has("velocity") && model.has("velocity_field"))
+    model.fail("velocity", "either velocity (a constant V) or velocity_field, not both");
   s.model.advection = named_with_parameters(model, "advection", "none", "none | sine | rotation", file);
   s.model.source = named_with_parameters(model, "source", "none", "none | linear | manufactured", file);
   for (const auto* f : {&s.model.velocity_field, &s.model.advection})
@@ -411,9 +493,28 @@ Scene parse_scene(toml::table table, const std::string& file) {
   } else {
     z.eps = disc.number("eps", "a number >= h (the support radius)");
   }
-  if (!(z.eps >= z.h)) disc.fail(disc.has("eps") ? "eps" : "n_sph", "eps >= h (at least one neighbour in the support)", std::to_string(z.eps));
+  // ε ≥ kMinEpsOverH h: the support then holds the nearest lattice neighbours
+  // on every axis (about ω_d (ε/h)^d − 1 ≥ 2, 6, 13 of them in 1, 2, 3 D).
+  // Below it a particle sees almost nothing (ε = h: a mean of 0.3 neighbours
+  // on [0, 1] at h = 0.01, a CFL bound near 0, one step of τ = t_end).
+  if (!(z.eps >= kMinEpsOverH * z.h)) {
+    std::ostringstream m;
+    m << "eps >= " << kMinEpsOverH << " h = " << kMinEpsOverH * z.h
+      << " (the nearest lattice neighbours inside the support: a mean of about "
+      << std::lround(unit_ball_volume(s.dimension) * std::pow(kMinEpsOverH, s.dimension) - 1.0) << " or more)";
+    std::ostringstream got;
+    got << "eps = " << z.eps << " = " << z.eps / z.h << " h";
+    disc.fail(disc.has("eps") ? "eps" : "n_sph", m.str(), got.str());
+  }
+  if (s.domain.periodic)
+    for (std::size_t i = 0; i < D; ++i)
+      if (!(s.domain.hi[i] - s.domain.lo[i] > 2.0 * z.eps))
+        disc.fail(disc.has("eps") ? "eps" : "n_sph", "eps < half the period on every periodic axis (minimum image)",
+                  "eps = " + std::to_string(z.eps));
   z.kappa_prime = disc.number("kappa_prime", 0.0, "a number >= 0");
   if (!(z.kappa_prime >= 0.0)) disc.fail("kappa_prime", "a number >= 0");
+  if (z.kappa_prime > 0.0 && s.domain.periodic)
+    disc.fail("kappa_prime", "0 on a periodic domain (it has no boundary layer)", std::to_string(z.kappa_prime));
   if (disc.has("tau") && disc.has("cfl")) disc.fail("tau", "either cfl or tau, not both");
   z.tau = disc.number("tau", 0.0, "a number > 0");
   if (disc.has("tau") && !(z.tau > 0.0)) disc.fail("tau", "a number > 0", std::to_string(z.tau));
@@ -434,11 +535,16 @@ Scene parse_scene(toml::table table, const std::string& file) {
   z.particles = disc.string("particles", s.domain.shape == "disc" ? "rings" : "lattice", "lattice | jittered | rings");
   if (z.particles != "lattice" && z.particles != "jittered" && z.particles != "rings")
     disc.fail("particles", "lattice | jittered | rings", '"' + z.particles + '"');
+  for (const char* k : {"jitter", "seed"})
+    if (disc.has(k) && z.particles != "jittered")
+      disc.fail(k, std::string("no ") + k + " unless particles = \"jittered\"", '"' + z.particles + '"');
   z.jitter = disc.number("jitter", 0.5, "a number in [0, 1]");
   if (!(z.jitter >= 0.0 && z.jitter <= 1.0)) disc.fail("jitter", "a number in [0, 1]");
-  const double seed = disc.number("seed", 1.0, "an integer >= 0");
-  if (!(seed >= 0.0 && seed == std::floor(seed))) disc.fail("seed", "an integer >= 0");
-  z.seed = static_cast<std::uint64_t>(seed);
+  // The seed is read as the integer it is (all of int64's range is a valid seed).
+  if (const toml::node* n = disc.node("seed")) {
+    if (!n->is_integer() || n->as_integer()->get() < 0) disc.fail("seed", "an integer >= 0");
+    z.seed = static_cast<std::uint64_t>(n->as_integer()->get());
+  }
 
   Section exact = section(table, "exact", file);
   if (exact.exists()) {
@@ -451,7 +557,8 @@ Scene parse_scene(toml::table table, const std::string& file) {
   Section errors = section(table, "errors", file);
   s.errors.loc_distance = errors.number("loc_distance", 0.0, "a number >= 0");
   if (!(s.errors.loc_distance >= 0.0)) errors.fail("loc_distance", "a number >= 0");
-  s.errors.p = errors.vector("p", 0, {1.0, 2.0}, "an array of numbers >= 1");
+  s.errors.p = errors.vector("p", 0, {1.0, 2.0}, "a non-empty array of numbers >= 1");
+  if (s.errors.p.empty()) errors.fail("p", "a non-empty array of numbers >= 1", "[]");
   for (double p : s.errors.p)
     if (!(p >= 1.0)) errors.fail("p", "numbers >= 1");
 
@@ -473,14 +580,26 @@ Scene parse_scene(toml::table table, const std::string& file) {
   for (const auto& [k, v] : table) {
     const std::string key(k.str());
     static const std::set<std::string> sections{"domain", "model", "initial", "scheme", "boundary",
-                                                "discretization", "exact", "errors", "sweep"};
+                                                "discretization", "exact", "errors", "limits"};
+    // A study's [sweep] would be ignored by `run` and `exact`: refused (a
+    // study's own scene part reaches here without it).
+    if (key == "sweep")
+      throw SceneError(file + ":" + line_of(&v) + ": [sweep]: not a scene key: this is a study; run it with `sphconv sweep " +
+                       file + "`");
     if (v.is_table() && !sections.count(key)) {
       throw SceneError(file + ":" + line_of(&v) + ": [" + key + "]: unknown section");
     }
   }
+  Section limits = section(table, "limits", file);
+  s.limits.max_work = limits.number("max_work", s.limits.max_work, "a number > 0 (estimated evaluations, README.md)");
+  if (!(s.limits.max_work > 0.0)) limits.fail("max_work", "a number > 0");
+  s.limits.max_steps = limits.number("max_steps", s.limits.max_steps, "a number > 0 (time steps)");
+  if (!(s.limits.max_steps > 0.0)) limits.fail("max_steps", "a number > 0");
+  s.limits.max_pairs = limits.number("max_pairs", s.limits.max_pairs, "a number > 0 (stored particle pairs)");
+  if (!(s.limits.max_pairs > 0.0)) limits.fail("max_pairs", "a number > 0");
   top.node("domain"), top.node("model"), top.node("initial"), top.node("scheme"), top.node("boundary"),
-      top.node("discretization"), top.node("exact"), top.node("errors"), top.node("sweep");
-  for (Section* sec : {&top, &domain, &model, &initial, &scheme, &boundary, &disc, &exact, &errors}) sec->finish();
+      top.node("discretization"), top.node("exact"), top.node("errors"), top.node("limits");
+  for (Section* sec : {&top, &domain, &model, &initial, &scheme, &boundary, &disc, &exact, &errors, &limits}) sec->finish();
 
   switch (s.dimension) {
     case 1: check_specs<1>(s, model, initial, exact); break;
@@ -488,6 +607,9 @@ Scene parse_scene(toml::table table, const std::string& file) {
     default: check_specs<3>(s, model, initial, exact); break;
   }
   s.resolved = std::move(table);
+  // Last, with everything else valid: a scene whose run would exceed the
+  // limits is refused before anything is built.
+  check_work(s);
   return s;
 }
 

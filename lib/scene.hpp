@@ -21,6 +21,9 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// ε ≥ kMinEpsOverH h ([discretization] eps or n_sph; README.md).
+inline constexpr double kMinEpsOverH = 1.5;
+
 struct Scene {
   std::string file;  // where it was read from ("<embedded>" for built-in ones)
   int dimension = 1;
@@ -76,6 +79,14 @@ struct Scene {
     std::vector<double> p{1.0, 2.0};
   } errors;
 
+  // What a run may cost, checked before it starts against the estimate of
+  // lib/work_estimate.hpp ([limits] keys, or --max-work / --max-steps).
+  struct Limits {
+    double max_work = 3e10;   // estimated evaluations (pair fluxes, quadrature points × their cost)
+    double max_steps = 1e6;   // time steps (also enforced while running)
+    double max_pairs = 5e7;   // stored particle pairs (memory: ~100 bytes each)
+  } limits;
+
   toml::table resolved;  // the scene as run (after --set), for provenance
 };
 
@@ -93,6 +104,22 @@ Scene parse_scene(toml::table table, const std::string& name);
 // Applies one --set key=value to a table; the value is read as TOML (a
 // number, a boolean, an array, a quoted string) or else taken as a string.
 void apply_override(toml::table& table, const std::string& assignment, const std::string& name);
+
+// A TOML number as a double, if it is one exactly: a finite float, or an
+// integer of magnitude at most 2^53.  Otherwise nothing, and `why` says what
+// was expected ("a finite number", "an integer of magnitude at most 2^53").
+std::optional<double> exact_finite_number(const toml::node& node, std::string* why = nullptr);
+
+// The line of a node for messages: its line in the file, or "--set" for a
+// value given on the command line.
+std::string line_of(const toml::node* node);
+
+// "FILE:LINE: [section] key: expected ..." for a key of a scene already read
+// (checks made after parsing, e.g. while building the particle set); the line
+// is the key's, or its section's if the key was not given.  An empty section
+// is the top level.
+std::string scene_key_error(const Scene& scene, const std::string& section, const std::string& key,
+                            const std::string& expected);
 
 // What reference/ needs to know of the scene's problem.
 reference::Problem problem_of(const Scene& scene);
