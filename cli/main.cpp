@@ -199,12 +199,17 @@ int main(int argc, char** argv) {
   run->add_option("SCENE", scene_path, "scene file (TOML)")->required();
   run->add_option("--out", out, "output directory (default out/<scene name>)");
   run->add_option("--set", sets, "override a scene key, e.g. discretization.h=0.005");
+  std::string max_work, max_steps;
+  run->add_option("--max-work", max_work, "raise or lower [limits] max_work (estimated evaluations, README.md)");
+  run->add_option("--max-steps", max_steps, "raise or lower [limits] max_steps");
 
   auto* sweep = app.add_subcommand("sweep", "run a sweep (without STUDY: the embedded default study)");
   sweep->add_option("STUDY", scene_path, "study file (TOML: a scene plus [sweep])");
   sweep->add_option("--out", out, "output directory for errors.csv, rates.csv, table.md, table.tex");
   sweep->add_option("--jobs", jobs, "points run in parallel")->check(CLI::Range(1, 64));
   sweep->add_option("--set", sets, "override a key of the study's scene");
+  sweep->add_option("--max-work", max_work, "raise or lower [limits] max_work of every point");
+  sweep->add_option("--max-steps", max_steps, "raise or lower [limits] max_steps of every point");
   sweep->add_flag("--print-commands", print_commands, "print one command per point");
   sweep->add_option("--collect", collect, "build the tables from the points finished in DIR");
   sweep->add_option("--point", point, "run only point I (as printed by --print-commands)")->check(CLI::NonNegativeNumber);
@@ -226,7 +231,16 @@ int main(int argc, char** argv) {
   bench->add_option("--numerical-flux", bench_config.numerical_flux, "numerical flux");
   bench->add_option("--seconds", bench_config.min_seconds, "CPU seconds per configuration");
 
-  CLI11_PARSE(app, argc, argv);
+  // Usage errors exit 2 with CLI11's message (its own codes, 105–109, are
+  // outside the documented 0–3); --help exits 0.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  // --max-work / --max-steps are the [limits] keys, set like any other.
+  if (!max_work.empty()) sets.push_back("limits.max_work=" + max_work);
+  if (!max_steps.empty()) sets.push_back("limits.max_steps=" + max_steps);
   try {
     if (run->parsed()) return cmd_run(scene_path, out, sets);
     if (sweep->parsed()) return cmd_sweep(scene_path, out, jobs, sets, print_commands, collect, point, quick);

@@ -371,11 +371,18 @@ std::string particles_csv(const RunResult& r) {
 }
 
 void write_run_outputs(const Scene& s, const RunResult& r, const std::string& dir) {
-  std::filesystem::create_directories(dir);
   const std::filesystem::path d(dir);
-  write_file_atomically(d / "particles.csv", particles_csv(r));
-  write_file_atomically(d / "particles.vtk", vtk_particles(r, "sphconv " + s.file + ", t = " + std::to_string(r.t_end)));
-  write_file_atomically(d / "summary.json", summary_json(s, r));
+  const bool existed = std::filesystem::exists(d);
+  std::filesystem::create_directories(d);
+  try {
+    write_files_atomically({{d / "particles.csv", particles_csv(r)},
+                            {d / "particles.vtk", vtk_particles(r, "sphconv " + s.file + ", t = " + std::to_string(r.t_end))},
+                            {d / "summary.json", summary_json(s, r)}});
+  } catch (...) {
+    std::error_code ec;
+    if (!existed) std::filesystem::remove(d, ec);  // only if still empty
+    throw;
+  }
 }
 
 }  // namespace sphconv

@@ -73,8 +73,10 @@ struct RunOptions {
 };
 RunResult run_scene(const Scene& scene, const RunOptions& options, const Progress& progress = {});
 
-// DIR/summary.json and DIR/particles.csv, each written to a temporary file
-// and renamed, so that an interrupted write leaves no partial result.
+// DIR/summary.json, DIR/particles.csv and DIR/particles.vtk, all written to
+// temporaries and renamed only when all three were written, so that a failed
+// or interrupted write leaves none of them (and no temporary) behind; DIR is
+// removed again if this call created it.
 void write_run_outputs(const Scene& scene, const RunResult& result, const std::string& dir);
 
 std::string summary_json(const Scene& scene, const RunResult& result);

@@ -37,7 +37,7 @@ std::string exact_number(double v) {
 
 [[noreturn]] void sweep_fail(const std::string& file, const toml::node* n, const std::string& key,
                              const std::string& expected) {
-  std::string line = n && n->source().begin.line ? std::to_string(n->source().begin.line) : "";
+  std::string line = n ? line_of(n) : "";
   throw SceneError(file + ":" + (line.empty() ? " " : line + ": ") + "[sweep] " + key + ": " +
                    (n ? "expected " : "missing; expected ") + expected);
 }
@@ -49,8 +49,9 @@ double sweep_number(const toml::table& t, const std::string& file, const std::st
     if (fallback) return *fallback;
     sweep_fail(file, t.source().begin.line ? &t : nullptr, key, expected);
   }
-  if (!n->is_number()) sweep_fail(file, n, key, expected);
-  return n->value<double>().value();
+  const auto v = n->is_number() ? exact_finite_number(*n) : std::nullopt;
+  if (!v) sweep_fail(file, n, key, expected + " (finite)");
+  return *v;
 }
 
 std::vector<double> positive_list(const toml::table& t, const std::string& file, const std::string& key,
@@ -59,8 +60,9 @@ std::vector<double> positive_list(const toml::table& t, const std::string& file,
   if (!n || !n->is_array() || n->as_array()->empty()) sweep_fail(file, n ? n : &t, key, expected);
   std::vector<double> v;
   for (const auto& e : *n->as_array()) {
-    if (!e.is_number() || !(e.value<double>().value() > 0.0)) sweep_fail(file, n, key, expected);
-    v.push_back(e.value<double>().value());
+    const auto x = e.is_number() ? exact_finite_number(e) : std::nullopt;
+    if (!x || !(*x > 0.0)) sweep_fail(file, n, key, expected + " (finite)");
+    v.push_back(*x);
   }
   return v;
 }
@@ -249,7 +251,7 @@ Study parse_study(toml::table table, const std::string& file) {
                                           "spacetime_t0", "spacetime_snapshots"};
   for (const auto& [k, v] : t)
     if (!keys.count(std::string(k.str())))
-      throw SceneError(file + ":" + std::to_string(v.source().begin.line) + ": [sweep] " + std::string(k.str()) +
+      throw SceneError(file + ":" + line_of(&v) + ": [sweep] " + std::string(k.str()) +
                        ": unknown key (this section takes: regime h values eps0 h0 alpha kappa_ratio tau0 gamma "
                        "quick_points norm title spacetime_t0 spacetime_snapshots)");
   s.regime = t["regime"].value_or(std::string());
@@ -291,6 +293,8 @@ Study parse_study(toml::table table, const std::string& file) {
   } else {
     s.kappa_ratio = sweep_number(t, file, "kappa_ratio", 0.0, "a number >= 0 (κ' = kappa_ratio ε)");
     if (!(s.kappa_ratio >= 0.0)) sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "a number >= 0");
+    if (s.kappa_ratio > 0.0 && base.domain.periodic)
+      sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "0 on a periodic domain (κ' is a boundary layer width)");
   }
   if (t.contains("tau0") || t.contains("gamma")) {
     if (s.regime == "cfl-alone") sweep_fail(file, t.get("tau0") ? t.get("tau0") : t.get("gamma"), "tau0",
@@ -358,7 +362,11 @@ std::vector<SweepPoint> sweep_points(const Study& s) {
     if (cfl) p.sets.push_back("discretization.cfl=" + exact_number(*cfl));
     for (const auto& a : p.sets) apply_override(t, a, s.file);
     std::ostringstream fp;
-    fp << t;
+    {  // [limits] (--max-work, --max-steps) do not change a point's numbers
+      toml::table numbers = t;
+      numbers.erase("limits");
+      fp << numbers;
+    }
     // Snapshots: times t0 + j (T − t0)/n, j = 0..n−1 (t0 = 0 is no snapshot: the error there is that of the data).
     for (int j = 0; j < s.spacetime_snapshots; ++j)
       p.run_options.snapshot_times.push_back(s.spacetime_t0 + j * (base.t_end - s.spacetime_t0) / s.spacetime_snapshots);

@@ -45,6 +45,12 @@ Study study_of(const std::string& sweep, const std::string& scene = kScene) {
   return parse_study(toml::parse(scene + std::string("\n[sweep]\n") + sweep), "<test>");
 }
 
+// The same on a bounded interval: κ' (kappa_ratio) is refused on a periodic domain.
+std::string bounded_scene() {
+  std::string s = kScene;
+  return s.replace(s.find("periodic = true"), 15, "periodic = false");
+}
+
 std::filesystem::path fresh_dir(const std::string& name) {
   const auto d = std::filesystem::temp_directory_path() / ("sphconv_sweep_test_" + name);
   std::filesystem::remove_all(d);
@@ -52,7 +58,7 @@ std::filesystem::path fresh_dir(const std::string& name) {
 }
 
 TEST(Sweep, TheoryRegimeTiesEpsAndKappaToH) {
-  const Study s = study_of("regime = \"theory\"\nh = [0.02, 0.01, 0.005]\neps0 = 0.1\nalpha = 0.4\nkappa_ratio = 0.5\n");
+  const Study s = study_of("regime = \"theory\"\nh = [0.02, 0.01, 0.005]\neps0 = 0.1\nalpha = 0.4\nkappa_ratio = 0.5\n", bounded_scene());
   const auto pts = sweep_points(s);
   ASSERT_EQ(pts.size(), 3u);
   for (const auto& p : pts) {
@@ -81,8 +87,8 @@ TEST(Sweep, TimeStepScheduleSetsTauAndDropsTheCflNumber) {
 }
 
 TEST(Sweep, OneParameterSweepsVaryOnlyTheirParameter) {
-  const Study e = study_of("regime = \"eps-alone\"\nvalues = [0.04, 0.08, 0.16]\nkappa_ratio = 1\n");
-  const Study k = study_of("regime = \"kappa-alone\"\nvalues = [0.5, 1, 2]\n");
+  const Study e = study_of("regime = \"eps-alone\"\nvalues = [0.04, 0.08, 0.16]\nkappa_ratio = 1\n", bounded_scene());
+  const Study k = study_of("regime = \"kappa-alone\"\nvalues = [0.5, 1, 2]\n", bounded_scene());
   const Study c = study_of("regime = \"cfl-alone\"\nvalues = [0.25, 0.5, 1]\n");
   for (std::size_t i = 0; i < 3; ++i) {
     const auto& ze = sweep_points(e)[i].scene.discretization;
