@@ -49,8 +49,9 @@ double sweep_number(const toml::table& t, const std::string& file, const std::st
     if (fallback) return *fallback;
     sweep_fail(file, t.source().begin.line ? &t : nullptr, key, expected);
   }
-  const auto v = n->is_number() ? exact_finite_number(*n) : std::nullopt;
-  if (!v) sweep_fail(file, n, key, expected + " (finite)");
+  std::string why;
+  const auto v = n->is_number() ? exact_finite_number(*n, &why) : std::nullopt;
+  if (!v) sweep_fail(file, n, key, expected + (why.empty() ? "" : "; " + why));
   return *v;
 }
 
@@ -60,8 +61,9 @@ std::vector<double> positive_list(const toml::table& t, const std::string& file,
   if (!n || !n->is_array() || n->as_array()->empty()) sweep_fail(file, n ? n : &t, key, expected);
   std::vector<double> v;
   for (const auto& e : *n->as_array()) {
-    const auto x = e.is_number() ? exact_finite_number(e) : std::nullopt;
-    if (!x || !(*x > 0.0)) sweep_fail(file, n, key, expected + " (finite)");
+    std::string why;
+    const auto x = e.is_number() ? exact_finite_number(e, &why) : std::nullopt;
+    if (!x || !(*x > 0.0)) sweep_fail(file, n, key, expected + (why.empty() ? "" : "; " + why));
     v.push_back(*x);
   }
   return v;
@@ -241,11 +243,11 @@ void fit_log_slope(const std::vector<double>& x, const std::vector<double>& e, d
 Study parse_study(toml::table table, const std::string& file) {
   Study s;
   s.file = file;
-  const toml::node* sw = table.get("sweep");
+  toml::node* sw = table.get("sweep");
   if (!sw || !sw->is_table()) throw SceneError(file + ": [sweep]: missing; a study file is a scene plus a [sweep] table");
-  const toml::table t = *sw->as_table();
+  // Moved, not copied: a toml++ copy drops the source lines the messages cite.
+  const toml::table t = std::move(*sw->as_table());
   table.erase("sweep");
-  s.scene_table = table;
   static const std::set<std::string> keys{"regime", "h",     "values", "eps0",         "h0",   "alpha",
                                           "kappa_ratio", "tau0", "gamma", "quick_points", "norm", "title",
                                           "spacetime_t0", "spacetime_snapshots"};
@@ -258,8 +260,10 @@ Study parse_study(toml::table table, const std::string& file) {
   if (!s.along_h() && !is_one_parameter(s.regime))
     sweep_fail(file, t.get("regime"), "regime",
                "\"theory\", \"fixed-neighbours\", \"eps-alone\", \"kappa-alone\" or \"cfl-alone\"");
-  // The base scene: the fixed parameters of one-parameter sweeps.
-  const Scene base = parse_scene(s.scene_table, file);
+  // The base scene: the fixed parameters of one-parameter sweeps (checked
+  // on the table as read, so that its messages cite the file's lines).
+  const Scene base = parse_scene(std::move(table), file);
+  s.scene_table = base.resolved;
   if (s.along_h()) {
     if (t.contains("values")) sweep_fail(file, t.get("values"), "values", "no values along h (they are for *-alone)");
     s.h = positive_list(t, file, "h", "a non-empty array of spacings > 0");

@@ -16,3 +16,16 @@ add_executable(lib_tests ${LIB_TEST_SOURCES})
 target_link_libraries(lib_tests PRIVATE sphconv_lib GTest::gtest_main)
 target_compile_definitions(lib_tests PRIVATE SPHCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(lib_tests DISCOVERY_TIMEOUT 60)
+
+# The malformed corpus (tests/malformed/README.md): each file through the
+# command line, its exit code and message checked, nothing written.
+file(GLOB MALFORMED_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/malformed/*.toml)
+foreach(file ${MALFORMED_FILES})
+  get_filename_component(name ${file} NAME_WE)
+  add_test(NAME malformed.${name} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/malformed/run.sh $<TARGET_FILE:sphconv> ${file})
+  set_tests_properties(malformed.${name} PROPERTIES LABELS malformed TIMEOUT 30)
+endforeach()
+add_test(NAME malformed.outputs_and_usage
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/malformed/outputs_and_usage.sh $<TARGET_FILE:sphconv>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/malformed/good/quick.toml)
+set_tests_properties(malformed.outputs_and_usage PROPERTIES LABELS malformed TIMEOUT 60)
