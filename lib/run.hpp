@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lib/cell_quadrature.hpp"
+#include "lib/flux_kernel.hpp"
 #include "lib/scene.hpp"
 
 namespace sphconv {
@@ -79,8 +80,10 @@ struct RunOptions {
 };
 RunResult run_scene(const Scene& scene, const RunOptions& options, const Progress& progress = {});
 
-// DIR/summary.json and DIR/particles.csv, each written to a temporary file
-// and renamed, so that an interrupted write leaves no partial result.
+// DIR/summary.json, DIR/particles.csv and DIR/particles.vtk, all written to
+// temporaries and renamed only when all three were written, so that a failed
+// or interrupted write leaves none of them (and no temporary) behind; DIR is
+// removed again if this call created it.
 void write_run_outputs(const Scene& scene, const RunResult& result, const std::string& dir);
 
 std::string summary_json(const Scene& scene, const RunResult& result);
@@ -88,6 +91,9 @@ std::string summary_json(const Scene& scene, const RunResult& result);
 // x[,y[,z]],w,u,u_exact of the final particles (particles.csv, and the
 // per-point files of sweeps that keep particles for plots).
 std::string particles_csv(const RunResult& result);
+
+// The scalar flux and numerical flux the scene names.
+FluxChoice flux_choice(const Scene& scene);
 
 // Seconds of CPU time of the calling thread (its own, also when several
 // sweep points run side by side).

@@ -38,7 +38,7 @@ std::string exact_number(double v) {
 
 [[noreturn]] void sweep_fail(const std::string& file, const toml::node* n, const std::string& key,
                              const std::string& expected) {
-  std::string line = n && n->source().begin.line ? std::to_string(n->source().begin.line) : "";
+  std::string line = n ? line_of(n) : "";
   throw SceneError(file + ":" + (line.empty() ? " " : line + ": ") + "[sweep] " + key + ": " +
                    (n ? "expected " : "missing; expected ") + expected);
 }
@@ -50,8 +50,10 @@ double sweep_number(const toml::table& t, const std::string& file, const std::st
     if (fallback) return *fallback;
     sweep_fail(file, t.source().begin.line ? &t : nullptr, key, expected);
   }
-  if (!n->is_number()) sweep_fail(file, n, key, expected);
-  return n->value<double>().value();
+  std::string why;
+  const auto v = n->is_number() ? exact_finite_number(*n, &why) : std::nullopt;
+  if (!v) sweep_fail(file, n, key, expected + (why.empty() ? "" : "; " + why));
+  return *v;
 }
 
 std::vector<double> positive_list(const toml::table& t, const std::string& file, const std::string& key,
@@ -60,8 +62,10 @@ std::vector<double> positive_list(const toml::table& t, const std::string& file,
   if (!n || !n->is_array() || n->as_array()->empty()) sweep_fail(file, n ? n : &t, key, expected);
   std::vector<double> v;
   for (const auto& e : *n->as_array()) {
-    if (!e.is_number() || !(e.value<double>().value() > 0.0)) sweep_fail(file, n, key, expected);
-    v.push_back(e.value<double>().value());
+    std::string why;
+    const auto x = e.is_number() ? exact_finite_number(e, &why) : std::nullopt;
+    if (!x || !(*x > 0.0)) sweep_fail(file, n, key, expected + (why.empty() ? "" : "; " + why));
+    v.push_back(*x);
   }
   return v;
 }
@@ -281,25 +285,27 @@ void fit_log_slope(const std::vector<double>& x, const std::vector<double>& e, d
 Study parse_study(toml::table table, const std::string& file) {
   Study s;
   s.file = file;
-  const toml::node* sw = table.get("sweep");
+  toml::node* sw = table.get("sweep");
   if (!sw || !sw->is_table()) throw SceneError(file + ": [sweep]: missing; a study file is a scene plus a [sweep] table");
-  const toml::table t = *sw->as_table();
+  // Moved, not copied: a toml++ copy drops the source lines the messages cite.
+  const toml::table t = std::move(*sw->as_table());
   table.erase("sweep");
-  s.scene_table = table;
   static const std::set<std::string> keys{"regime", "h",     "values", "eps0",         "h0",   "alpha",
                                           "kappa_ratio", "tau0", "gamma", "quick_points", "norm", "title",
                                           "spacetime_t0", "spacetime_snapshots"};
   for (const auto& [k, v] : t)
     if (!keys.count(std::string(k.str())))
-      throw SceneError(file + ":" + std::to_string(v.source().begin.line) + ": [sweep] " + std::string(k.str()) +
+      throw SceneError(file + ":" + line_of(&v) + ": [sweep] " + std::string(k.str()) +
                        ": unknown key (this section takes: regime h values eps0 h0 alpha kappa_ratio tau0 gamma "
                        "quick_points norm title spacetime_t0 spacetime_snapshots)");
   s.regime = t["regime"].value_or(std::string());
   if (!s.along_h() && !is_one_parameter(s.regime))
     sweep_fail(file, t.get("regime"), "regime",
                "\"theory\", \"fixed-neighbours\", \"eps-alone\", \"kappa-alone\" or \"cfl-alone\"");
-  // The base scene: the fixed parameters of one-parameter sweeps.
-  const Scene base = parse_scene(s.scene_table, file);
+  // The base scene: the fixed parameters of one-parameter sweeps (checked
+  // on the table as read, so that its messages cite the file's lines).
+  const Scene base = parse_scene(std::move(table), file);
+  s.scene_table = base.resolved;
   if (s.along_h()) {
     if (t.contains("values")) sweep_fail(file, t.get("values"), "values", "no values along h (they are for *-alone)");
     s.h = positive_list(t, file, "h", "a non-empty array of spacings > 0");
@@ -333,6 +339,8 @@ Study parse_study(toml::table table, const std::string& file) {
   } else {
     s.kappa_ratio = sweep_number(t, file, "kappa_ratio", 0.0, "a number >= 0 (κ' = kappa_ratio ε)");
     if (!(s.kappa_ratio >= 0.0)) sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "a number >= 0");
+    if (s.kappa_ratio > 0.0 && base.domain.periodic)
+      sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "0 on a periodic domain (κ' is a boundary layer width)");
   }
   if (t.contains("tau0") || t.contains("gamma")) {
     if (s.regime == "cfl-alone") sweep_fail(file, t.get("tau0") ? t.get("tau0") : t.get("gamma"), "tau0",
@@ -400,7 +408,11 @@ std::vector<SweepPoint> sweep_points(const Study& s) {
     if (cfl) p.sets.push_back("discretization.cfl=" + exact_number(*cfl));
     for (const auto& a : p.sets) apply_override(t, a, s.file);
     std::ostringstream fp;
-    fp << t;
+    {  // [limits] (--max-work, --max-steps) do not change a point's numbers
+      toml::table numbers = t;
+      numbers.erase("limits");
+      fp << numbers;
+    }
     // Snapshots: times t0 + j (T − t0)/n, j = 0..n−1 (t0 = 0 is no snapshot: the error there is that of the data).
     for (int j = 0; j < s.spacetime_snapshots; ++j)
       p.run_options.snapshot_times.push_back(s.spacetime_t0 + j * (base.t_end - s.spacetime_t0) / s.spacetime_snapshots);
