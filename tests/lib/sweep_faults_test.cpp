@@ -273,9 +273,9 @@ TEST(SweepFaults, SweepWithAFailedPointExitsOneAndSaysHowMany) {
   const fs::path dir = fresh_dir("failed");
   const fs::path study = dir / "study.toml", out = dir / "out";
   std::ofstream(study) << kSmall;
-  // A directory where point 1's particle file must be written: that point
+  // A directory where point 1's particle file must go: renaming onto it fails, so that point
   // fails (an error, not an instability) and the others run.
-  fs::create_directories(out / "points" / "point-1.particles.csv.tmp");
+  fs::create_directories(out / "points" / "point-1.particles.csv");
   const fs::path err = dir / "stderr.txt";
   const std::string cmd = std::string(SPHCONV_BINARY) + " sweep " + study.string() + " --out " + out.string() +
                           " > /dev/null 2> " + err.string();
