@@ -245,12 +245,15 @@ RateTolerance rate_tolerance(const std::vector<double>& x, double rtol) {
   for (double v : lx) sxx += (v - mean) * (v - mean), sabs += std::abs(v - mean), amax = std::max(amax, std::abs(v - mean));
   if (!(sxx > 0.0)) return r;
   const double delta = std::log1p(rtol);
-  r.slope = delta * sabs / sxx;
+  // The bound is attained (every error at ± its tolerance, signs as x − x̄),
+  // so the fit's own round-off (~1e-15) is allowed for on top.
+  constexpr double kFitRoundoff = 1e-12;
+  r.slope = delta * sabs / sxx + kFitRoundoff;
   if (n >= 3) {
     const boost::math::students_t t(static_cast<double>(n - 2));
     const double t975 = boost::math::quantile(t, 0.975);
     const double residual_change = std::sqrt(static_cast<double>(n)) * (2.0 * delta + r.slope * amax);
-    r.ci95 = t975 * residual_change / std::sqrt(static_cast<double>(n - 2) * sxx);
+    r.ci95 = t975 * residual_change / std::sqrt(static_cast<double>(n - 2) * sxx) + kFitRoundoff;
   }
   return r;
 }
@@ -273,7 +276,9 @@ Comparison compare(const Measurement& expected, const Measurement& observed, con
   for (std::size_t i = 0; i < n; ++i) {
     const PointValues& e = expected.points[i];
     const PointValues& o = observed.points[i];
-    const std::string at = "point " + std::to_string(i) + " (h = " + exact(e.h) + ") ";
+    std::ostringstream label;
+    label << "point " << i << " (h = " << std::setprecision(6) << e.h << ") ";
+    const std::string at = label.str();
     line(e.h == o.h && e.eps == o.eps && e.kappa_prime == o.kappa_prime &&
              (e.cfl == o.cfl || (std::isnan(e.cfl) && std::isnan(o.cfl))),
          at + "h, eps, kappa_prime, cfl", exact(e.h) + ", " + exact(e.eps) + ", " + exact(e.kappa_prime) + ", " + exact(e.cfl),
@@ -309,7 +314,7 @@ Comparison compare(const Measurement& expected, const Measurement& observed, con
       return s.str();
     };
     const bool ok = e.fitted == it->fitted && std::abs(e.slope - it->slope) <= rt.slope &&
-                    std::abs(e.ci95 - it->ci95) <= rt.ci95 + 1e-300;
+                    std::abs(e.ci95 - it->ci95) <= rt.ci95;
     line(ok, what, fmt(e), fmt(*it),
          "|Δslope| " + short_sci(std::abs(e.slope - it->slope)) + " ≤ " + short_sci(rt.slope) + ", |Δci95| " +
              short_sci(std::abs(e.ci95 - it->ci95)) + " ≤ " + short_sci(rt.ci95));

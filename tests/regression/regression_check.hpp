@@ -69,7 +69,8 @@ Tolerance load_tolerance(const std::string& tolerances_file, const std::string& 
 // The largest change of the least-squares slope of log e against log x, and
 // of its 95% half-width, when every log e_i moves by at most
 // δ = log(1 + rtol): |Δb| ≤ δ Σ|x_i − x̄| / Sxx, and the residual vector moves
-// by at most √n (2δ + |Δb| max|x_i − x̄|) in the 2-norm.
+// by at most √n (2δ + |Δb| max|x_i − x̄|) in the 2-norm; plus 1e-12 each for the
+// fit's own round-off (the slope bound is attained).
 struct RateTolerance {
   double slope = 0.0, ci95 = 0.0;
 };
