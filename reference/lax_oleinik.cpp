@@ -7,6 +7,7 @@
 
 
 #include "reference/gauss_kronrod_unit.hpp"
+#include "reference/period_budget.hpp"
 #include "reference/roots.hpp"
 
 namespace sphconv::reference {
@@ -204,6 +205,7 @@ std::vector<double> LaxOleinikProfile::breaks(double a, double b,
       cache_[t] = per;
     }
     const double k0 = std::floor((a - p0_) / L_), k1 = std::floor((b - p0_) / L_);
+    check_period_budget(k0, k1, "a periodic Lax–Oleinik solution (period " + std::to_string(L_) + ")");
     for (double k = k0; k <= k1; k += 1.0)
       for (double s : per) out.push_back(s + k * L_);
   } else {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "reference/angles.hpp"
+#include "reference/period_budget.hpp"
 #include "reference/field.hpp"
 
 namespace sphconv::reference {
@@ -44,7 +45,6 @@ inline std::vector<double> clip_sorted(std::vector<double> v, double a,
 // there, necessary when it is not).
 class PeriodicProfile final : public Profile {
  public:
-  static constexpr double kMaxPeriods = 1e6;
   PeriodicProfile(std::shared_ptr<const Profile> base, double p0, double L)
       : base_(std::move(base)), p0_(p0), L_(L) {}
   double value(double xi, double t) const override {
@@ -53,11 +53,7 @@ class PeriodicProfile final : public Profile {
   std::vector<double> breaks(double a, double b, double t) const override {
     std::vector<double> out;
     const double k0 = std::floor((a - p0_) / L_), k1 = std::floor((b - p0_) / L_);
-    // A budget: past 2^52 the loop counter stops advancing (k + 1 == k) and
-    // the loop never ends; past kMaxPeriods the list alone is the hang.
-    if (!(std::abs(k0) < 0x1p52 && std::abs(k1) < 0x1p52 && k1 - k0 <= kMaxPeriods))
-      throw std::length_error("more than 1e6 periods of a periodic profile (period " + std::to_string(L_) +
-                              ") in one interval of quadrature");
+    check_period_budget(k0, k1, "a periodic profile (period " + std::to_string(L_) + ")");
     for (double k = k0; k <= k1; k += 1.0) {
       const double s = p0_ + k * L_;
       out.push_back(s);

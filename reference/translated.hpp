@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "reference/period_budget.hpp"
 #include "reference/profile.hpp"
 
 namespace sphconv::reference {
@@ -77,11 +78,7 @@ class Translated final : public Field<dim> {
     const double lo = box_->lo[axis], L = box_->hi[axis] - lo;
     const double k0 = std::floor((a - sh - lo) / L);
     const double k1 = std::floor((b - sh - lo) / L);
-    // A budget, as in PeriodicProfile: past 2^52 k + 1 == k and the loop
-    // never ends (V t = 1e307 periods); past 1e6 periods the list is the hang.
-    if (!(std::abs(k0) < 0x1p52 && std::abs(k1) < 0x1p52 && k1 - k0 <= PeriodicProfile::kMaxPeriods))
-      throw std::length_error("more than 1e6 periodic images in one interval of quadrature (V t = " +
-                              std::to_string(sh) + ")");
+    check_period_budget(k0, k1, "periodic images (V t = " + std::to_string(sh) + ")");
     for (double k = k0; k <= k1; k += 1.0) {
       const double off = sh + k * L;  // s = foot + off on this period
       out.push_back(lo + off);
