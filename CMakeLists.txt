@@ -20,10 +20,43 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
+option(SPHCONV_ONLY_REFERENCE "Build reference/ and its tests only" OFF)
+
+# AddressSanitizer + UndefinedBehaviorSanitizer for everything (g++ or clang):
+# any undefined behaviour aborts the run (no recovery), so a test that hits
+# one fails.  scripts/sanitize-check builds and runs the fast tests this way.
+option(SPHCONV_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+# The libFuzzer target of the scene reader (tests/fuzz/); clang only.
+option(SPHCONV_FUZZ "Build the libFuzzer target tests/fuzz (clang, implies the sanitizers)" OFF)
+set(SPHCONV_SANITIZER_FLAGS "")
+if(SPHCONV_SANITIZE)
+  # -O1: g++ compiles the instrumented code ~1.5x faster than at -O2 (the
+  # build is most of the sanitizer step's time); no NDEBUG, so Eigen's index
+  # checks on fixed-size vectors (which ASan cannot see inside an array of
+  # them) are on as well.
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1")
+endif()
+if(SPHCONV_SANITIZE OR SPHCONV_FUZZ)
+  # -g1: line tables only, enough for the sanitizers' stack traces.
+  set(SPHCONV_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1)
+endif()
+if(SPHCONV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SPHCONV_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Coverage instrumentation for every object; only the fuzz target links
+  # libFuzzer's main (-fsanitize=fuzzer, tests/fuzz/CMakeLists.txt).
+  list(APPEND SPHCONV_SANITIZER_FLAGS -fsanitize=fuzzer-no-link)
+endif()
+add_compile_options(${SPHCONV_SANITIZER_FLAGS})
+add_link_options(${SPHCONV_SANITIZER_FLAGS})
+
 # The compiler and flags go into every provenance record.
 set(SPHCONV_BUILD_INFO "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
-
-option(SPHCONV_ONLY_REFERENCE "Build reference/ and its tests only" OFF)
+if(SPHCONV_SANITIZER_FLAGS)
+  list(JOIN SPHCONV_SANITIZER_FLAGS " " _flags)
+  string(APPEND SPHCONV_BUILD_INFO " ${_flags}")
+endif()
 
 execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE SPHCONV_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
@@ -40,3 +73,6 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+if(SPHCONV_FUZZ AND NOT SPHCONV_ONLY_REFERENCE)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -38,8 +38,12 @@ BoxDiscIntersection intersect_box_disc(const Vec<2>& lo_abs, const Vec<2>& hi_ab
     const double a = breaks[i], b = breaks[i + 1];
     if (!(b > a)) continue;
     const double m = 0.5 * (a + b), sm = s(m);
-    // On (a, b): top = y1 or the arc +s, bottom = y0 or the arc −s.
-    const bool top_arc = sm < hi[1], bottom_arc = -sm > lo[1];
+    // On (a, b): top = y1 or the arc +s, bottom = y0 or the arc −s.  No side
+    // crosses the arc inside (a, b) (the crossings are breaks), so the test
+    // at m decides for the whole piece; equality at m is a side tangent to
+    // the circle (|y1| = R or |y0| = R), where the arc is the boundary
+    // (with < and >, a cell tangent to the disc kept its whole area).
+    const bool top_arc = sm <= hi[1], bottom_arc = -sm >= lo[1];
     const double top = top_arc ? sm : hi[1], bottom = bottom_arc ? -sm : lo[1];
     if (!(top > bottom)) continue;
     const double len = b - a, x_int = 0.5 * (b * b - a * a);

@@ -39,7 +39,10 @@ TEST(Disc, ClippedLatticeIsARuleOfExactAreaAndCentroids) {
   const Vec<2> c(0.3, -0.2);
   const double R = 0.7;
   const auto shape = reference::disc_shape(c[0], c[1], R);
-  for (double h : {0.1, 0.037}) {
+  // h = 0.2: 2R/h = 7 cells per axis, odd, so the middle column's end cells
+  // have a side tangent to the circle (they held their whole area before the
+  // tangency was handled: Σ w = πR² + 9.6e-4).
+  for (double h : {0.1, 0.037, 0.2}) {
     Vec<2> dx;
     const auto p = make_disc_lattice<2>(c, R, h, &dx);
     EXPECT_NEAR(p.total_weight(), std::numbers::pi * R * R, 1e-14 * p.size());
