@@ -28,7 +28,7 @@ target_link_libraries(sphconv_regression_check PUBLIC sphconv_lib)
 add_library(sphconv_regression_check_faults STATIC EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_check.cpp)
 target_link_libraries(sphconv_regression_check_faults PUBLIC sphconv_lib_faults)
 
-add_executable(regression_tests regression/regression_test.cpp)
+add_executable(regression_tests regression/regression_test.cpp regression/regression_check_test.cpp)
 target_link_libraries(regression_tests PRIVATE sphconv_regression_check GTest::gtest_main)
 target_compile_definitions(regression_tests PRIVATE SPHCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression TIMEOUT 600)
