@@ -34,7 +34,12 @@ if(SPHCONV_SANITIZE)
   # build is most of the sanitizer step's time); no NDEBUG, so Eigen's index
   # checks on fixed-size vectors (which ASan cannot see inside an array of
   # them) are on as well.
-  set(CMAKE_CXX_FLAGS_RELEASE "-O1")
+  # Boost's own asserts stay off: Boost 1.74's tanh_sinh (used by
+  # reference/piece_integral.hpp) overwrites its left-end abscissa (a missing
+  # `else`, tanh_sinh.hpp:182-194), so `position != a` fails on a round-off
+  # tie; without the assert it evaluates the bounded integrand at the end
+  # point, with a weight below round-off.
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -DBOOST_DISABLE_ASSERTS")
 endif()
 if(SPHCONV_SANITIZE OR SPHCONV_FUZZ)
   # -g1: line tables only, enough for the sanitizers' stack traces.

@@ -31,14 +31,22 @@ class FieldProfile final : public Profile {
 // by about |u''| h²/2, so the range is widened by 5% (a wider range only
 // widens the search for feet, which costs time, not accuracy).
 std::pair<double, double> bounds(const Profile& p, double lo, double hi) {
+  // The sample lo + (hi − lo) s / n.  For a period above DBL_MAX / n,
+  // (hi − lo) s overflows: every sample was ∞ and PeriodicProfile::breaks
+  // looped for ever on (∞, ∞) (a square wave of period 1e308, found by
+  // tests/fuzz); there the fraction s / n is taken first.
+  const auto sample = [lo, hi](double s, double n) {
+    const double d = (hi - lo) * s;
+    return std::isfinite(d) ? lo + d / n : lo + (hi - lo) * (s / n);
+  };
   double a = INFINITY, b = -INFINITY;
   for (int i = 0; i <= 20000; ++i) {
-    const double v = p.value(lo + (hi - lo) * i / 20000, 0.0);
+    const double v = p.value(sample(i, 20000), 0.0);
     a = std::min(a, v), b = std::max(b, v);
   }
   bool constant_pieces = true;
   for (int i = 0; i < 200 && constant_pieces; ++i) {
-    const double x = lo + (hi - lo) * (i + 0.5) / 200, dx = 1e-3 * (hi - lo) / 200;
+    const double x = sample(i + 0.5, 200), dx = 1e-3 * (hi - lo) / 200;
     if (p.breaks(x - dx, x + dx, 0.0).empty() && p.value(x - dx, 0.0) != p.value(x + dx, 0.0))
       constant_pieces = false;
   }
