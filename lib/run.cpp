@@ -14,6 +14,7 @@
 #include "lib/atomic_file.hpp"
 #include "lib/json.hpp"
 #include "lib/model_fields.hpp"
+#include "lib/scene_particles.hpp"
 #include "lib/solver.hpp"
 #include "lib/vtk.hpp"
 #include "reference/quadrature.hpp"
@@ -36,32 +37,6 @@ double thread_cpu_seconds() {
 }
 
 namespace {
-
-template <int dim>
-PeriodicBox<dim> box_of(const Scene& s) {
-  PeriodicBox<dim> b;
-  for (int i = 0; i < dim; ++i) {
-    if (s.domain.shape == "disc") {
-      b.lo[i] = s.domain.center[i] - s.domain.radius;
-      b.hi[i] = s.domain.center[i] + s.domain.radius;
-    } else if (s.domain.shape == "polygon") {
-      b.lo[i] = b.hi[i] = s.domain.vertices[0][i];
-      for (const auto& v : s.domain.vertices) b.lo[i] = std::min(b.lo[i], v[i]), b.hi[i] = std::max(b.hi[i], v[i]);
-    } else {
-      b.lo[i] = s.domain.lo[i];
-      b.hi[i] = s.domain.hi[i];
-    }
-    b.periodic[i] = s.domain.periodic;
-  }
-  return b;
-}
-
-template <int dim>
-Vec<dim> disc_center(const Scene& s) {
-  Vec<dim> c = Vec<dim>::Zero();
-  for (int i = 0; i < dim && i < static_cast<int>(s.domain.center.size()); ++i) c[i] = s.domain.center[i];
-  return c;
-}
 
 // The cell of a moving particle at time t.  Without advection it is the
 // initial cell.  With advection: a ring cell (disc) is turned by the angle its
@@ -103,23 +78,10 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   RunResult r;
   r.dimension = dim;
   const auto& z = s.discretization;
-  const PeriodicBox<dim> box = box_of<dim>(s);
+  const PeriodicBox<dim> box = scene_box<dim>(s);
 
   Vec<dim> spacing;
-  ParticleSet<dim> p = s.domain.shape == "polygon" ? make_clipped_lattice<dim>(s.domain.vertices, z.h)
-                       : z.particles == "rings"    ? make_rings(disc_center<dim>(s), s.domain.radius, z.h)
-                       : s.domain.shape == "disc"  ? make_disc_lattice(disc_center<dim>(s), s.domain.radius, z.h, &spacing)
-                       : z.particles == "jittered" ? make_jittered_lattice(box, z.h, z.jitter, z.seed, &spacing)
-                                                   : make_lattice(box, z.h, &spacing);
-  // An empty set has nothing to run or measure (the scene reader refuses
-  // degenerate polygons; this catches what remains, e.g. a polygon thinner
-  // than 1e-14 of a cell).
-  if (p.size() == 0)
-    throw SceneError(scene_key_error(s, "discretization", "h",
-                                     "a spacing that puts at least one particle in the domain; the " + s.domain.shape +
-                                         " holds no cell of the lattice of spacing h = " + std::to_string(z.h)));
-  if (s.domain.shape == "polygon") spacing = Vec<dim>::Constant(z.h);  // the clipped lattice's spacing
-  if (z.particles == "rings") spacing = Vec<dim>::Constant(s.domain.radius / std::max(1L, std::lround(s.domain.radius / z.h)));
+  ParticleSet<dim> p = make_scene_particles<dim>(s, &spacing);
   r.spacing.assign(spacing.data(), spacing.data() + dim);
   std::shared_ptr<const reference::Field<dim>> exact_field;
   if (s.exact) exact_field = reference::make_exact<dim>(*s.exact, problem_of(s));
@@ -148,7 +110,7 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   if (s.boundary.method != "none") {
     std::shared_ptr<const Domain<dim>> domain;
     if (s.domain.shape == "disc") {
-      domain = std::make_shared<DiscDomain<dim>>(disc_center<dim>(s), s.domain.radius);
+      domain = std::make_shared<DiscDomain<dim>>(scene_disc_center<dim>(s), s.domain.radius);
     } else if (s.domain.shape == "polygon") {
       if constexpr (dim == 2)
         domain = std::make_shared<PolygonDomain<dim>>(s.domain.vertices, s.boundary.corners == "edge-mirrors"

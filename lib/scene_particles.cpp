@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace sphconv {
 
@@ -40,6 +41,13 @@ ParticleSet<dim> make_scene_particles(const Scene& s, Vec<dim>* spacing) {
                        : s.domain.shape == "disc"  ? make_disc_lattice(scene_disc_center<dim>(s), s.domain.radius, z.h, &dx)
                        : z.particles == "jittered" ? make_jittered_lattice(scene_box<dim>(s), z.h, z.jitter, z.seed, &dx)
                                                    : make_lattice(scene_box<dim>(s), z.h, &dx);
+  // An empty set has nothing to run or measure (the scene reader refuses
+  // degenerate polygons; this catches what remains, e.g. a polygon thinner
+  // than 1e-14 of a cell).
+  if (p.size() == 0)
+    throw SceneError(scene_key_error(s, "discretization", "h",
+                                     "a spacing that puts at least one particle in the domain; the " + s.domain.shape +
+                                         " holds no cell of the lattice of spacing h = " + std::to_string(z.h)));
   // Rings: m = round(R/h) rings of width R/m (make_rings).
   if (z.particles == "rings") dx = Vec<dim>::Constant(s.domain.radius / std::max(1L, std::lround(s.domain.radius / z.h)));
   if (spacing) *spacing = dx;
