@@ -57,7 +57,11 @@ add_compile_options(${SPHCONV_SANITIZER_FLAGS})
 add_link_options(${SPHCONV_SANITIZER_FLAGS})
 
 # The compiler and flags go into every provenance record.
-set(SPHCONV_BUILD_INFO "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
+# The flags of the build type in use (a Debug or custom build used to be
+# recorded with the Release flags).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_build_type}}" _type_flags)
+set(SPHCONV_BUILD_INFO "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_BUILD_TYPE}: ${_type_flags}")
 if(SPHCONV_SANITIZER_FLAGS)
   list(JOIN SPHCONV_SANITIZER_FLAGS " " _flags)
   string(APPEND SPHCONV_BUILD_INFO " ${_flags}")
