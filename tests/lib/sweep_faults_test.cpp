@@ -25,10 +25,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Burgers, u0 = 1/2 + sin 2πx, past the shock: five points of ~0.4 to 1.4 s
-// (the kill test needs time between the first record and the end).
-const char* kStudy = R"(dimension = 1
-t_end = 1.0
+// Burgers, u0 = 1/2 + sin 2πx, periodic, against Lax–Oleinik, theory regime.
+std::string burgers_study(double t_end, const std::string& h, double eps0) {
+  return "dimension = 1\nt_end = " + std::to_string(t_end) + R"(
 [domain]
 shape = "interval"
 lo = [0.0]
@@ -47,36 +46,14 @@ cfl = 0.5
 kind = "lax-oleinik"
 [sweep]
 regime = "theory"
-h = [0.004, 0.003, 0.002, 0.0015, 0.001]
-eps0 = 0.04
-alpha = 0.4
-)";
+h = )" + h + "\neps0 = " + std::to_string(eps0) + "\nalpha = 0.4\n";
+}
 
+// Past the shock: five points of ~0.4 to 1.4 s (the kill test needs time
+// between the first record and the end).
+const std::string kStudy = burgers_study(1.0, "[0.004, 0.003, 0.002, 0.0015, 0.001]", 0.04);
 // Small points (milliseconds) for the in-process tests.
-const char* kSmall = R"(dimension = 1
-t_end = 0.3
-[domain]
-shape = "interval"
-lo = [0.0]
-hi = [1.0]
-periodic = true
-[model]
-flux = "burgers"
-[initial]
-kind = "sine"
-offset = 0.5
-[discretization]
-h = 0.01
-eps = 0.05
-cfl = 0.5
-[exact]
-kind = "lax-oleinik"
-[sweep]
-regime = "theory"
-h = [0.02, 0.01, 0.005, 0.0025]
-eps0 = 0.08
-alpha = 0.4
-)";
+const std::string kSmall = burgers_study(0.3, "[0.02, 0.01, 0.005, 0.0025]", 0.08);
 
 fs::path fresh_dir(const std::string& name) {
   const auto d = fs::temp_directory_path() / ("sphconv_sweep_faults_" + name + "_" + std::to_string(getpid()));
