@@ -1,4 +1,4 @@
-// sphconv: the command line of DESIGN.md ("The command line contract").
+// sphconv: the command line (README.md, "The command line").
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-// A scene: what one run models, read from a TOML file (DESIGN.md, "Scene
+// A scene: what one run models, read from a TOML file (README.md, "Scene
 // files"), with every key checked.  A bad scene is a SceneError whose message
 // names the file, the line (for a missing key, its section), the key and what
 // was expected; nothing is run or written.

@@ -4,7 +4,7 @@
 # running maximum over the run against [min(u⁰, b), max(u⁰, b)]; right:
 # max_principle_step_violation, the largest excess of one step over its own
 # bounds [min(uⁿ, bⁿ), max(uⁿ, bⁿ)] — the O(τ h/ε²) remainder of the convex
-# decomposition (57)/(58) that DESIGN.md names.  Slope-1 lines through each
+# decomposition (57)/(58).  Slope-1 lines through each
 # panel's first point.  Reads errors.csv only.
 #   gnuplot -e "dirs='studies/results/max-principle-jittered-cfl ...'; out='studies/results/max-principle'" plots/max-principle.gp
 set datafile separator ","
