@@ -40,8 +40,7 @@ gtest_discover_tests(fault_injection_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 
 add_executable(regression_tool regression/regression_tool.cpp)
 target_link_libraries(regression_tool PRIVATE sphconv_regression_check)
-target_compile_definitions(regression_tool PRIVATE SPHCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}")
+target_compile_definitions(regression_tool PRIVATE SPHCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The malformed corpus (tests/malformed/README.md): each file through the
 # command line, its exit code and message checked, nothing written.

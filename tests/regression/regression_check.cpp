@@ -12,6 +12,7 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <toml++/toml.h>
 
+#include "lib/build_identity.hpp"
 #include "lib/sweep.hpp"
 
 namespace sphconv::regression {
@@ -19,14 +20,6 @@ namespace sphconv::regression {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string fnv1a(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  std::ostringstream s;
-  s << std::hex << std::setw(16) << std::setfill('0') << h;
-  return s.str();
-}
 
 std::string sci(double v) {
   std::ostringstream s;
@@ -61,11 +54,10 @@ double relative_deviation(double expected, double observed) {
 }  // namespace
 
 double PointValues::axis(const std::string& against) const {
-  if (against == "h") return h;
-  if (against == "eps") return eps;
-  if (against == "kappa_ratio") return kappa_prime / eps;
-  if (against == "cfl") return cfl;
-  return kNaN;
+  // The sweep's own mapping of rate axes, so that both always agree.
+  PointOutcome o;
+  o.h = h, o.eps = eps, o.kappa_prime = kappa_prime, o.cfl = cfl;
+  return o.axis(against);
 }
 
 std::vector<Entry> load_set(const std::string& set_file) {
@@ -97,7 +89,7 @@ Measurement measure(const std::string& source_dir, const Entry& e, int jobs) {
   {
     std::ostringstream text;
     text << toml::toml_formatter{toml::parse_file(file)};
-    m.definition = fnv1a(text.str());
+    m.definition = hex64(fnv1a64(text.str()));
   }
   SweepOptions opt;
   opt.jobs = jobs;

@@ -14,11 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "lib/build_identity.hpp"
 #include "tests/regression/regression_check.hpp"
-
-#ifndef SPHCONV_BUILD_INFO
-#define SPHCONV_BUILD_INFO "unknown"
-#endif
 
 namespace {
 
@@ -57,7 +54,7 @@ int main(int argc, char** argv) {
     const std::vector<Entry> set = load_set(set_file);
     if (args[0] == "write" && positional.size() == 1 && !commit.empty()) {
       std::filesystem::create_directories(positional[0]);
-      Provenance p{commit, SPHCONV_BUILD_INFO, utc_now(), "scripts/make-baselines"};
+      Provenance p{commit, sphconv::build_info(), utc_now(), "scripts/make-baselines"};
       for (const Entry& e : set) {
         const auto t0 = std::chrono::steady_clock::now();
         const Measurement m = measure(source_dir, e, jobs);
