@@ -19,8 +19,19 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
+# Threads inside a run (the pair loops, lib/slab_schedule.hpp): libgomp with
+# g++, libomp with clang (scripts/install-deps).
+find_package(OpenMP REQUIRED)
 
 option(SPHCONV_ONLY_REFERENCE "Build reference/ and its tests only" OFF)
+
+# -O3 -march=native instead of -O2 (this machine's vector units; the binary
+# then runs only on CPUs like it).  The regression baselines hold either way
+# (tests/baselines/README.md gives the spread).
+option(SPHCONV_NATIVE "Build with -O3 -march=native" OFF)
+if(SPHCONV_NATIVE)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -DNDEBUG")
+endif()
 
 # AddressSanitizer + UndefinedBehaviorSanitizer for everything (g++ or clang):
 # any undefined behaviour aborts the run (no recovery), so a test that hits

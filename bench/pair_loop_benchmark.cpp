@@ -21,7 +21,11 @@ void BM_PairLoop(benchmark::State& state) {
   p.permute(cells.cell_order(p.x));
   PairGeometry<dim> g;
   build_pair_geometry(cells, Kernel<dim>(KernelKind::wendland_c2, eps), p.x, g);
-  PairTerms t{g.list.k, g.list.l, std::vector<double>(g.size()), std::vector<double>(g.size())};
+  PairTerms t;
+  t.k = g.list.k;
+  t.l = g.list.l;
+  t.coef.resize(g.size());
+  t.s.resize(g.size());
   for (std::size_t q = 0; q < g.size(); ++q) {
     t.coef[q] = 2.0 * g.abs_a[q];
     t.s[q] = Vec<dim>::Ones().dot(g.n[q]);

@@ -3,13 +3,13 @@
 file(GLOB SPHCONV_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sphconv_lib STATIC ${SPHCONV_LIB_SOURCES})
 target_include_directories(sphconv_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sphconv_lib PUBLIC sphconv_reference Eigen3::Eigen Boost::boost GSL::gsl PkgConfig::TOMLPP)
+target_link_libraries(sphconv_lib PUBLIC sphconv_reference Eigen3::Eigen Boost::boost GSL::gsl PkgConfig::TOMLPP OpenMP::OpenMP_CXX)
 target_compile_definitions(sphconv_lib PRIVATE SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}" SPHCONV_GIT_COMMIT="${SPHCONV_GIT_COMMIT}")
 
 # The same library with the test-only defects of lib/fault_injection.hpp
 # compiled in; only tests/regression's fault-injection test links it.
 add_library(sphconv_lib_faults STATIC EXCLUDE_FROM_ALL ${SPHCONV_LIB_SOURCES})
 target_include_directories(sphconv_lib_faults PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sphconv_lib_faults PUBLIC sphconv_reference Eigen3::Eigen Boost::boost GSL::gsl PkgConfig::TOMLPP)
+target_link_libraries(sphconv_lib_faults PUBLIC sphconv_reference Eigen3::Eigen Boost::boost GSL::gsl PkgConfig::TOMLPP OpenMP::OpenMP_CXX)
 target_compile_definitions(sphconv_lib_faults PUBLIC SPHCONV_FAULT_INJECTION
                            PRIVATE SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}" SPHCONV_GIT_COMMIT="${SPHCONV_GIT_COMMIT}")

@@ -120,7 +120,10 @@ void GhostParticles<dim>::build(const ParticleSet<dim>& p, const PairGeometry<di
   one_sided.coef.clear();
   mid_.clear(), n_.clear(), ghost_of_.clear();
   for (std::size_t q = 0; q < list.size(); ++q) {
-    const auto k = list.k[q], l = list.l[q];  // k < l: a real–ghost pair has k real
+    // Real–ghost pairs only, seen from the real particle k (d = x_ghost − x_k).
+    auto k = list.k[q], l = list.l[q];
+    Vec<dim> d = list.d[q];
+    if (k >= n) std::swap(k, l), d = -d;
     if (k >= n || l < n || list.r[q] == 0.0) continue;
     const std::uint32_t g = l - static_cast<std::uint32_t>(n);
     const double abs_a = kernel_.gradient_norm(list.r[q]);
@@ -128,9 +131,9 @@ void GhostParticles<dim>::build(const ParticleSet<dim>& p, const PairGeometry<di
     one_sided.k.push_back(k);
     one_sided.coef.push_back(2.0 * ghost_w_[g] * abs_a);  // (45): 2 w̃_l |A_kl|
     ghost_of_.push_back(g);
-    n_.push_back(list.d[q] / list.r[q]);
+    n_.push_back(d / list.r[q]);
     // (39): the flux outside Ω is F(u, M^-1(x)); the pair's midpoint, folded back.
-    mid_.push_back(domain_->fold_back(p.x[k] + 0.5 * list.d[q]));
+    mid_.push_back(domain_->fold_back(p.x[k] + 0.5 * d));
     sum[k] += ghost_w_[g] * abs_a * n_.back();
   }
   one_sided.s.resize(one_sided.k.size());

@@ -3,10 +3,66 @@
 #include <algorithm>
 
 #include "lib/fault_injection.hpp"
+#include "lib/pair_geometry.hpp"
 
 namespace sphconv {
 
 namespace {
+
+// One pair's contribution, the single definition both loops use: the flow
+// w_k w_l coef g out of k into l, and both incremental coefficients.
+template <class G>
+struct PairContribution {
+  double flow, c_kl, c_lk;
+};
+
+template <class G>
+inline PairContribution<G> contribution(const G& g, double wk, double wl, double coef, double s, double uk,
+                                        double ul) {
+  const PairFlux f = pair_flux(g, s, uk, ul);
+  return {wk * wl * coef * f.g, f.c_kl, f.c_lk};
+}
+
+// The row sums of particle k: k's own rate, CFL sum and C in registers while
+// its pairs scatter to the l; added to the arrays once per row.
+struct RowSums {
+  std::uint32_t k = 0;
+  double uk = 0.0, wk = 0.0, rate = 0.0, gamma = 0.0, c = 0.0;
+};
+
+// The on-the-fly pair of (35): geometry as build_pair_geometry computes it
+// (lib/pair_geometry.hpp), then the contribution above.
+template <int dim, class G>
+struct OnTheFlyVisitor {
+  const G& g;
+  const OnTheFlyPairs<dim>& in;
+  const bool constant_velocity;
+  const Vec<dim> velocity;  // V when it depends neither on x nor on t
+  const double *w, *u;
+  double *rate, *c_max, *gamma;
+  RowSums row{};
+
+  void begin_row(std::uint32_t k) { row = {k, u[k], w[k], 0.0, 0.0, c_max[k]}; }
+  void pair(std::uint32_t k, std::uint32_t l, const Vec<dim>& d, double d2) {
+    const double r = std::sqrt(d2);
+    const double coef = 2.0 * in.kernel->gradient_norm(r);
+    const Vec<dim> n = pair_direction(d, r);
+    const double s = constant_velocity ? velocity.dot(n)
+                                       : (*in.velocity)(in.cells->box().wrap((*in.x)[k] + 0.5 * d), in.t).dot(n);
+    const auto c = contribution(g, row.wk, w[l], coef, s, row.uk, u[l]);
+    row.rate += c.flow;
+    rate[l] -= c.flow;
+    row.gamma += w[l] * coef;
+    gamma[l] += row.wk * coef;
+    row.c = std::max(row.c, c.c_kl);
+    c_max[l] = std::max(c_max[l], c.c_lk);
+  }
+  void end_row(std::uint32_t k) {
+    rate[k] += row.rate;
+    gamma[k] += row.gamma;
+    c_max[k] = row.c;
+  }
+};
 
 template <class G>
 class FluxKernelOf final : public FluxKernel {
@@ -15,22 +71,40 @@ class FluxKernelOf final : public FluxKernel {
 
   void pairs(const PairTerms& t, const double* w, const double* u, double* mass_rate,
              double* c_max) const override {
-    const std::size_t n = t.size();
     const std::uint32_t* K = t.k.data();
     const std::uint32_t* L = t.l.data();
     const double* coef = t.coef.data();
     const double* s = t.s.data();
-    for (std::size_t p = 0; p < n; ++p) {
-      const std::uint32_t k = K[p], l = L[p];
-      const double uk = u[k], ul = u[l];
-      const double g = g_(s[p], uk, ul);
-      const double flow = w[k] * w[l] * coef[p] * g;
-      mass_rate[k] += flow;
-      mass_rate[l] -= flow;
-      // The same Riemann problem seen from l: g(−s, u_l, u_k) = −g (conservation).
-      c_max[k] = std::max(c_max[k], incremental_coefficient(g_, s[p], uk, ul, g));
-      c_max[l] = std::max(c_max[l], incremental_coefficient(g_, -s[p], ul, uk, -g));
-    }
+    const auto rows = [&](std::size_t p, std::size_t end) {
+      while (p < end) {
+        RowSums row{K[p], u[K[p]], w[K[p]], 0.0, 0.0, c_max[K[p]]};
+        do {
+          const std::uint32_t l = L[p];
+          const auto c = contribution(g_, row.wk, w[l], coef[p], s[p], row.uk, u[l]);
+          row.rate += c.flow;
+          mass_rate[l] -= c.flow;
+          row.c = std::max(row.c, c.c_kl);
+          c_max[l] = std::max(c_max[l], c.c_lk);
+        } while (++p < end && K[p] == row.k);
+        mass_rate[row.k] += row.rate;
+        c_max[row.k] = row.c;
+      }
+    };
+    if (t.slab_start.empty()) return rows(0, t.size());
+    for_each_slab(t.passes, [&](long j) { rows(t.slab_start[j], t.slab_start[j + 1]); });
+  }
+
+  void pairs(const OnTheFlyPairs<1>& p, const double* w, const double* u, double* rate, double* c_max,
+             double* gamma) const override {
+    on_the_fly(p, w, u, rate, c_max, gamma);
+  }
+  void pairs(const OnTheFlyPairs<2>& p, const double* w, const double* u, double* rate, double* c_max,
+             double* gamma) const override {
+    on_the_fly(p, w, u, rate, c_max, gamma);
+  }
+  void pairs(const OnTheFlyPairs<3>& p, const double* w, const double* u, double* rate, double* c_max,
+             double* gamma) const override {
+    on_the_fly(p, w, u, rate, c_max, gamma);
   }
 
   double one_sided(const OneSidedTerms& t, const double* w, const double* u, double* mass_rate,
@@ -52,11 +126,24 @@ class FluxKernelOf final : public FluxKernel {
     return sphconv::max_abs_df(g_.flux, lo, hi);
   }
   void set_global_viscosity(double alpha) override {
-    if constexpr (requires { g_.viscosity; }) g_.viscosity = alpha;
+    if constexpr (requires { g_.global_viscosity; }) g_.global_viscosity = alpha;
     (void)alpha;
   }
+  bool needs_global_viscosity() const override { return requires { g_.global_viscosity; }; }
 
  private:
+  template <int dim>
+  void on_the_fly(const OnTheFlyPairs<dim>& p, const double* w, const double* u, double* rate, double* c_max,
+                  double* gamma) const {
+    const VectorField<dim>& V = *p.velocity;
+    const bool constant = !V.depends_on_x() && !V.depends_on_t();
+    const Vec<dim> v0 = V(Vec<dim>::Zero(), p.t);
+    for_each_slab(p.passes, [&](long j) {
+      OnTheFlyVisitor<dim, G> visitor{g_, p, constant, v0, w, u, rate, c_max, gamma};
+      p.cells->for_each_pair_in_slab(j, *p.x, visitor);
+    });
+  }
+
   G g_;
 };
 
@@ -103,6 +190,24 @@ std::unique_ptr<FluxKernel> make_flux_kernel(const FluxChoice& c) {
       return with_numerical_flux(c.numerical_flux, BuckleyLeverettFlux{c.buckley_leverett_a});
   }
   return nullptr;
+}
+
+void add_cfl_sums(const PairTerms& t, const double* w, double* gamma) {
+  // Rows and slabs as in the pair loops: the same sums in the same order.
+  const auto rows = [&](std::size_t p, std::size_t end) {
+    while (p < end) {
+      const std::uint32_t k = t.k[p];
+      const double wk = w[k];
+      double sum = 0.0;
+      do {
+        sum += w[t.l[p]] * t.coef[p];
+        gamma[t.l[p]] += wk * t.coef[p];
+      } while (++p < end && t.k[p] == k);
+      gamma[k] += sum;
+    }
+  };
+  if (t.slab_start.empty()) return rows(0, t.size());
+  for_each_slab(t.passes, [&](long j) { rows(t.slab_start[j], t.slab_start[j + 1]); });
 }
 
 }  // namespace sphconv

@@ -4,14 +4,27 @@
 // flux and the scalar flux, and hidden behind a small interface so that the
 // rest of the solver is instantiated once per dimension, not once per
 // (dimension × flux × numerical flux).
+//
+// Two forms of the pair loop compute the same sums:
+//  - stored: over PairTerms built once per geometry (24 bytes per pair);
+//  - on the fly: over the cell list, the geometry of each pair (|A_kl|, n_kl,
+//    s_kl) recomputed every evaluation and nothing stored per pair — for
+//    moving particles (the pairs change every step anyway) and for pair
+//    counts beyond the memory budget.
+// Both visit the pairs in rows of equal k and slab after slab
+// (lib/slab_schedule.hpp): OpenMP threads, and results bitwise independent of
+// their number.
 #pragma once
 
 #include <memory>
 #include <string>
 
 #include "lib/flux_terms.hpp"
+#include "lib/kernel.hpp"
+#include "lib/neighbours.hpp"
 #include "lib/numerical_flux.hpp"
 #include "lib/scalar_flux.hpp"
+#include "lib/vector_field.hpp"
 
 namespace sphconv {
 
@@ -19,6 +32,18 @@ struct FluxChoice {
   FluxKind flux = FluxKind::burgers;
   double buckley_leverett_a = 1.0;
   NumericalFluxKind numerical_flux = NumericalFluxKind::godunov;
+};
+
+// The pairs of a cell list binned on x (CellList::bin), their geometry from
+// the kernel, s_kl = V(x_kl, t)·n_kl (29).
+template <int dim>
+struct OnTheFlyPairs {
+  const CellList<dim>* cells = nullptr;
+  const std::vector<Vec<dim>>* x = nullptr;
+  const Kernel<dim>* kernel = nullptr;
+  const VectorField<dim>* velocity = nullptr;
+  double t = 0.0;
+  SlabPasses passes;
 };
 
 class FluxKernel {
@@ -29,6 +54,15 @@ class FluxKernel {
   // c_max[k] = max(c_max[k], C(s, u_k, u_l)) and likewise for l with C(−s, u_l, u_k).
   virtual void pairs(const PairTerms& terms, const double* w, const double* u, double* mass_rate,
                      double* c_max) const = 0;
+
+  // The same with coef = 2|A_kl| and s computed per pair; also
+  // gamma[k] += Σ_l w_l coef (the CFL sums of (54)).
+  virtual void pairs(const OnTheFlyPairs<1>& p, const double* w, const double* u, double* mass_rate, double* c_max,
+                     double* gamma) const = 0;
+  virtual void pairs(const OnTheFlyPairs<2>& p, const double* w, const double* u, double* mass_rate, double* c_max,
+                     double* gamma) const = 0;
+  virtual void pairs(const OnTheFlyPairs<3>& p, const double* w, const double* u, double* mass_rate, double* c_max,
+                     double* gamma) const = 0;
 
   // mass_rate[k] += w_k coef g(s, u_k, b); c_max[k] = max(c_max[k], C(s, u_k, b)).
   // Returns Σ w_k coef g, the total rate of mass the boundary terms remove.
@@ -41,8 +75,13 @@ class FluxKernel {
   virtual double max_abs_df(double lo, double hi) const = 0;
   // The viscosity of global Lax–Friedrichs (ignored by the other fluxes).
   virtual void set_global_viscosity(double alpha) = 0;
+  virtual bool needs_global_viscosity() const = 0;
 };
 
 std::unique_ptr<FluxKernel> make_flux_kernel(const FluxChoice& choice);
+
+// gamma[k] += Σ_l w_l coef_kl over the stored terms (the CFL sums of (54)),
+// in the order of the loops above.
+void add_cfl_sums(const PairTerms& terms, const double* w, double* gamma);
 
 }  // namespace sphconv

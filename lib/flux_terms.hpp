@@ -5,15 +5,22 @@
 #include <cstdint>
 #include <vector>
 
+#include "lib/slab_schedule.hpp"
+
 namespace sphconv {
 
-// Pair terms of (35), half list k < l: each contributes
+// Pair terms of (35), each unordered pair once: each contributes
 //   w_k w_l coef g(s, u_k, u_l)  to the mass rate of k and the opposite to l,
 // with coef = 2 χ^κ_kl |A_kl| and s = V(x_kl, t)·n_kl (29), so that
 // conservation (27) holds by construction.
+// The terms come in rows of equal k and in slabs (lib/neighbours.hpp): terms
+// slab_start[j] .. slab_start[j + 1] belong to slab j, and passes says which
+// slabs may run at once (lib/slab_schedule.hpp).  Empty slab_start: one slab.
 struct PairTerms {
   std::vector<std::uint32_t> k, l;
   std::vector<double> coef, s;
+  std::vector<std::size_t> slab_start;
+  SlabPasses passes;
   std::size_t size() const { return k.size(); }
 };
 

@@ -69,33 +69,6 @@ double kernel_profile(KernelKind kind, int dim, double q) {
   return 0.0;
 }
 
-double kernel_profile_derivative(KernelKind kind, int dim, double q) {
-  if (q >= 1.0) return 0.0;
-  switch (kind) {
-    case KernelKind::cubic_spline: {
-      const double s = 2.0 * q;
-      const double dw_ds = s < 1.0 ? -3.0 * s + 2.25 * s * s : -0.75 * (2.0 - s) * (2.0 - s);
-      return 2.0 * dw_ds;
-    }
-    case KernelKind::quintic_spline: {
-      const double s = 3.0 * q;
-      double dw_ds = -5.0 * pow4(3.0 - s);
-      if (s < 2.0) dw_ds += 30.0 * pow4(2.0 - s);
-      if (s < 1.0) dw_ds -= 75.0 * pow4(1.0 - s);
-      return 3.0 * dw_ds;
-    }
-    case KernelKind::wendland_c2:
-      // d/dq (1-q)^3 (1+3q) = -12 q (1-q)^2;  d/dq (1-q)^4 (1+4q) = -20 q (1-q)^3
-      return dim == 1 ? -12.0 * q * (1.0 - q) * (1.0 - q) : -20.0 * q * cube(1.0 - q);
-    case KernelKind::wendland_c4:
-      // d/dq (1-q)^5 (1+5q+8q²) = -14 q (1+4q) (1-q)^4
-      // d/dq (1-q)^6 (1+6q+35q²/3) = -(56/3) q (1+5q) (1-q)^5
-      return dim == 1 ? -14.0 * q * (1.0 + 4.0 * q) * pow4(1.0 - q)
-                      : -56.0 / 3.0 * q * (1.0 + 5.0 * q) * pow5(1.0 - q);
-  }
-  return 0.0;
-}
-
 double kernel_normalisation(KernelKind kind, int dim) {
   constexpr double pi = std::numbers::pi;
   if (dim < 1 || dim > 3) throw std::invalid_argument("kernel dimension must be 1, 2 or 3");

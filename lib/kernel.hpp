@@ -22,7 +22,38 @@ std::vector<std::string> kernel_names();
 // Wendland's profiles depend on the dimension (they are positive definite in
 // R^d only for the d they are built for); the splines do not.
 double kernel_profile(KernelKind kind, int dim, double q);
-double kernel_profile_derivative(KernelKind kind, int dim, double q);
+
+// dw/dq inline: the pair loops evaluate it for every pair (the switch on a
+// loop-invariant kind costs a predicted branch, an out-of-line call did not).
+inline double kernel_profile_derivative(KernelKind kind, int dim, double q) {
+  const auto cube = [](double x) { return x * x * x; };
+  const auto pow4 = [](double x) { return x * x * x * x; };
+  const auto pow5 = [](double x) { return x * x * x * x * x; };
+  if (q >= 1.0) return 0.0;
+  switch (kind) {
+    case KernelKind::cubic_spline: {
+      const double s = 2.0 * q;
+      const double dw_ds = s < 1.0 ? -3.0 * s + 2.25 * s * s : -0.75 * (2.0 - s) * (2.0 - s);
+      return 2.0 * dw_ds;
+    }
+    case KernelKind::quintic_spline: {
+      const double s = 3.0 * q;
+      double dw_ds = -5.0 * pow4(3.0 - s);
+      if (s < 2.0) dw_ds += 30.0 * pow4(2.0 - s);
+      if (s < 1.0) dw_ds -= 75.0 * pow4(1.0 - s);
+      return 3.0 * dw_ds;
+    }
+    case KernelKind::wendland_c2:
+      // d/dq (1-q)^3 (1+3q) = -12 q (1-q)^2;  d/dq (1-q)^4 (1+4q) = -20 q (1-q)^3
+      return dim == 1 ? -12.0 * q * (1.0 - q) * (1.0 - q) : -20.0 * q * cube(1.0 - q);
+    case KernelKind::wendland_c4:
+      // d/dq (1-q)^5 (1+5q+8q²) = -14 q (1+4q) (1-q)^4
+      // d/dq (1-q)^6 (1+6q+35q²/3) = -(56/3) q (1+5q) (1-q)^5
+      return dim == 1 ? -14.0 * q * (1.0 + 4.0 * q) * pow4(1.0 - q)
+                      : -56.0 / 3.0 * q * (1.0 + 5.0 * q) * pow5(1.0 - q);
+  }
+  return 0.0;
+}
 
 // σ_d: ζ(x) = σ_d w(|x|) integrates to 1 over R^d.
 double kernel_normalisation(KernelKind kind, int dim);
@@ -31,7 +62,11 @@ template <int dim>
 class Kernel {
  public:
   Kernel(KernelKind kind, double eps)
-      : kind_(kind), eps_(eps), scale_(kernel_normalisation(kind, dim) / pow_dim(eps)) {}
+      : kind_(kind),
+        eps_(eps),
+        scale_(kernel_normalisation(kind, dim) / pow_dim(eps)),
+        inv_eps_(1.0 / eps),
+        gradient_scale_(-scale_ / eps) {}
 
   KernelKind kind() const { return kind_; }
   double support_radius() const { return eps_; }
@@ -47,9 +82,8 @@ class Kernel {
   }
 
   // |∇ζ^ε| at distance r, the magnitude |A_kl| of the pair terms of (35).
-  double gradient_norm(double r) const {
-    return -scale_ * kernel_profile_derivative(kind_, dim, r / eps_) / eps_;
-  }
+  // (Multiplications by 1/ε precomputed: the pair loops call this per pair.)
+  double gradient_norm(double r) const { return gradient_scale_ * kernel_profile_derivative(kind_, dim, r * inv_eps_); }
 
  private:
   static double pow_dim(double e) {
@@ -60,6 +94,8 @@ class Kernel {
   KernelKind kind_;
   double eps_;
   double scale_;
+  double inv_eps_;
+  double gradient_scale_;  // −σ_d ε^-d / ε
 };
 
 }  // namespace sphconv

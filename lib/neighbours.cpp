@@ -14,7 +14,25 @@ CellList<dim>::CellList(const PeriodicBox<dim>& box, double radius) : box_(box),
     if (box.periodic[i] && !(L > 2.0 * radius))
       throw std::invalid_argument("periodic box length must exceed 2 × the support radius");
     n_[i] = std::max(1L, static_cast<long>(std::floor(L / radius)));
+    if (box.periodic[i] && n_[i] == 2) n_[i] = 1;  // header: two cells would see each other twice
+    min_image_[i] = box.periodic[i] && n_[i] == 1;
     width_[i] = L / static_cast<double>(n_[i]);
+  }
+  // The forward offsets: last non-zero component positive; an axis of one
+  // cell has only the offset 0.
+  std::array<int, dim> o{};
+  o.fill(-1);
+  while (true) {
+    bool valid = true;
+    int last = 0;
+    for (int i = 0; i < dim; ++i) {
+      if (n_[i] == 1 && o[i] != 0) valid = false;
+      if (o[i] != 0) last = o[i];
+    }
+    if (valid && last > 0) forward_.push_back(o);
+    int i = 0;
+    while (i < dim && ++o[i] == 2) o[i++] = -1;
+    if (i == dim) break;
   }
 }
 
@@ -32,78 +50,52 @@ std::size_t CellList<dim>::cell_of(const Vec<dim>& x) const {
 }
 
 template <int dim>
-std::vector<std::uint32_t> CellList<dim>::cell_order(const std::vector<Vec<dim>>& x) const {
-  std::vector<std::size_t> cell(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) cell[k] = cell_of(x[k]);
-  std::vector<std::uint32_t> order(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) order[k] = static_cast<std::uint32_t>(k);
-  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return cell[a] < cell[b]; });
-  return order;
+void CellList<dim>::bin(const std::vector<Vec<dim>>& x) const {
+  std::size_t ncells = 1;
+  for (int i = 0; i < dim; ++i) ncells *= static_cast<std::size_t>(n_[i]);
+  // Counting sort of the points by cell (stable): start_[c] .. start_[c+1] in sorted_.
+  cell_.resize(x.size());
+  start_.assign(ncells + 1, 0);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    cell_[k] = static_cast<std::uint32_t>(cell_of(x[k]));
+    ++start_[cell_[k] + 1];
+  }
+  for (std::size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];
+  sorted_.resize(x.size());
+  std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
+  for (std::size_t k = 0; k < x.size(); ++k) sorted_[next[cell_[k]]++] = static_cast<std::uint32_t>(k);
 }
+
+template <int dim>
+std::vector<std::uint32_t> CellList<dim>::cell_order(const std::vector<Vec<dim>>& x) const {
+  bin(x);
+  return sorted_;
+}
+
+namespace {
+template <int dim>
+struct CollectPairs {
+  PairList<dim>& out;
+  void begin_row(std::uint32_t) {}
+  void end_row(std::uint32_t) {}
+  void pair(std::uint32_t k, std::uint32_t l, const Vec<dim>& d, double d2) {
+    out.k.push_back(k);
+    out.l.push_back(l);
+    out.d.push_back(d);
+    out.r.push_back(std::sqrt(d2));
+  }
+};
+}  // namespace
 
 template <int dim>
 void CellList<dim>::find_pairs(const std::vector<Vec<dim>>& x, PairList<dim>& out) const {
   out.clear();
-  std::size_t ncells = 1;
-  for (int i = 0; i < dim; ++i) ncells *= static_cast<std::size_t>(n_[i]);
-  // Counting sort of the points by cell: start_[c] .. start_[c+1] in sorted_.
-  start_.assign(ncells + 1, 0);
-  for (const auto& xk : x) ++start_[cell_of(xk) + 1];
-  for (std::size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];
-  sorted_.resize(x.size());
-  next_.assign(start_.begin(), start_.end() - 1);
-  for (std::size_t k = 0; k < x.size(); ++k) sorted_[next_[cell_of(x[k])]++] = static_cast<std::uint32_t>(k);
-  // The neighbouring cell indices along each axis, without repeats (a
-  // periodic axis with fewer than 3 cells wraps onto itself).
-  const double r2 = radius_ * radius_;
-  std::array<long, dim> cj{};
-  for (std::size_t c = 0; c < ncells; ++c) {
-    {
-      std::size_t rest = c;
-      for (int i = 0; i < dim; ++i) {
-        cj[i] = static_cast<long>(rest % static_cast<std::size_t>(n_[i]));
-        rest /= static_cast<std::size_t>(n_[i]);
-      }
-    }
-    std::array<std::array<long, 3>, dim> nb{};
-    std::array<int, dim> count{};
-    for (int i = 0; i < dim; ++i) {
-      for (long o = -1; o <= 1; ++o) {
-        long j = cj[i] + o;
-        if (box_.periodic[i]) j = (j % n_[i] + n_[i]) % n_[i];
-        else if (j < 0 || j >= n_[i]) continue;
-        bool seen = false;
-        for (int q = 0; q < count[i]; ++q) seen = seen || nb[i][q] == j;
-        if (!seen) nb[i][count[i]++] = j;
-      }
-    }
-    // Loop over the product of the per-axis neighbour lists.
-    std::array<int, dim> it{};
-    while (true) {
-      std::size_t b = 0, stride = 1;
-      for (int i = 0; i < dim; ++i) {
-        b += static_cast<std::size_t>(nb[i][it[i]]) * stride;
-        stride *= static_cast<std::size_t>(n_[i]);
-      }
-      for (std::uint32_t a = start_[c]; a < start_[c + 1]; ++a) {
-        const std::uint32_t k = sorted_[a];
-        for (std::uint32_t e = start_[b]; e < start_[b + 1]; ++e) {
-          const std::uint32_t l = sorted_[e];
-          if (l <= k) continue;
-          const Vec<dim> d = box_.displacement(x[k], x[l]);
-          const double d2 = d.squaredNorm();
-          if (d2 < r2) {
-            out.k.push_back(k);
-            out.l.push_back(l);
-            out.d.push_back(d);
-            out.r.push_back(std::sqrt(d2));
-          }
-        }
-      }
-      int i = 0;
-      while (i < dim && ++it[i] == count[i]) it[i++] = 0;
-      if (i == dim) break;
-    }
+  bin(x);
+  CollectPairs<dim> collect{out};
+  out.slab_start.push_back(0);
+  for (long j = 0; j < slabs(); ++j) {
+    for_each_pair_in_slab(j, x, collect);
+    out.slab_start.push_back(out.size());
   }
 }
 
@@ -121,6 +113,7 @@ void brute_force_pairs(const PeriodicBox<dim>& box, double radius, const std::ve
         out.r.push_back(d.norm());
       }
     }
+  out.slab_start = {0, out.size()};
 }
 
 template class CellList<1>;

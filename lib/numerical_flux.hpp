@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "lib/scalar_flux.hpp"
@@ -36,6 +37,13 @@ struct Godunov {
   static constexpr const char* name = "godunov";
   Flux flux;
   double operator()(double s, double u, double v) const {
+    if constexpr (std::is_same_v<Flux, BurgersFlux>) {
+      // Convex with its minimum at 0: g(s, u, v) = s max(f(max(a, 0)), f(min(b, 0)))
+      // with (a, b) = (u, v) for s ≥ 0 and (v, u) for s < 0 — the same value
+      // as the min/max below (the same f of the same argument), without branches.
+      const double a = s >= 0.0 ? u : v, b = s >= 0.0 ? v : u;
+      return s * std::max(flux.f(std::max(a, 0.0)), flux.f(std::min(b, 0.0)));
+    }
     double fmin, fmax;
     if (u <= v) {
       flux_range(flux, u, v, fmin, fmax);
@@ -55,10 +63,13 @@ struct Godunov {
 template <class Flux>
 struct Rusanov {
   static constexpr const char* name = "rusanov";
+  static constexpr bool viscous_form = true;  // g = ½(φ(u) + φ(v)) − ½ viscosity(s, u, v) (v − u)
   Flux flux;
+  double viscosity(double s, double u, double v) const {
+    return std::abs(s) * max_abs_df(flux, std::min(u, v), std::max(u, v));
+  }
   double operator()(double s, double u, double v) const {
-    const double alpha = std::abs(s) * max_abs_df(flux, std::min(u, v), std::max(u, v));
-    return 0.5 * (s * flux.f(u) + s * flux.f(v)) - 0.5 * alpha * (v - u);
+    return 0.5 * (s * flux.f(u) + s * flux.f(v)) - 0.5 * viscosity(s, u, v) * (v - u);
   }
   double C_limit(double s, double u) const {
     return 0.5 * (std::abs(s * flux.df(u)) - s * flux.df(u));
@@ -71,13 +82,15 @@ struct Rusanov {
 template <class Flux>
 struct LaxFriedrichs {
   static constexpr const char* name = "lax-friedrichs";
+  static constexpr bool viscous_form = true;
   Flux flux;
-  double viscosity = 0.0;
+  double global_viscosity = 0.0;
+  double viscosity(double, double, double) const { return global_viscosity; }
   double operator()(double s, double u, double v) const {
-    return 0.5 * (s * flux.f(u) + s * flux.f(v)) - 0.5 * viscosity * (v - u);
+    return 0.5 * (s * flux.f(u) + s * flux.f(v)) - 0.5 * global_viscosity * (v - u);
   }
-  double C_limit(double s, double u) const { return 0.5 * (viscosity - s * flux.df(u)); }
-  double Q_limit(double, double) const { return viscosity; }
+  double C_limit(double s, double u) const { return 0.5 * (global_viscosity - s * flux.df(u)); }
+  double Q_limit(double, double) const { return global_viscosity; }
 };
 
 // Engquist–Osher: g = ½(φ(u) + φ(v)) − ½ ∫_u^v |φ'(w)| dw, the integral exact
@@ -110,6 +123,38 @@ double numerical_viscosity(const G& g, double s, double u, double v) {
   if (std::abs(du) <= kIncrementLimitThreshold * (1.0 + std::abs(u) + std::abs(v)))
     return g.Q_limit(s, 0.5 * (u + v));
   return (s * g.flux.f(u) - 2.0 * g(s, u, v) + s * g.flux.f(v)) / du;
+}
+
+// A pair's Riemann problem from both sides at once: g = g(s, u, v), and the
+// incremental coefficients (30) of k, C(s, u, v), and of l, C(−s, v, u)
+// (conservation: the flux seen from l is −g).  The hot loop of (35) needs all
+// three for every pair.
+struct PairFlux {
+  double g, c_kl, c_lk;
+};
+
+template <class G>
+PairFlux pair_flux(const G& nf, double s, double u, double v) {
+  if constexpr (requires { G::viscous_form; }) {
+    // g = ½ s (f(u) + f(v)) − ½ Q (v − u) gives C(s, u, v) = ½ (Q − s [f](u, v))
+    // and C(−s, v, u) = ½ (Q + s [f](u, v)) in closed form: no division, and
+    // at v = u they are the limits C_limit of the branch in
+    // incremental_coefficient ([f](u, u) = f'(u)).
+    const double q = nf.viscosity(s, u, v);
+    const double sd = s * nf.flux.divided_difference(u, v);
+    return {0.5 * (s * nf.flux.f(u) + s * nf.flux.f(v)) - 0.5 * q * (v - u), 0.5 * (q - sd), 0.5 * (q + sd)};
+  } else {
+    // C(s, u, v) = (φ(u) − g)/(v − u) and C(−s, v, u) = (φ(v) − g)/(v − u):
+    // one division for both, the limits of (30) where v − u is round-off.
+    const double g = nf(s, u, v);
+    const double du = v - u;
+    if (std::abs(du) <= kIncrementLimitThreshold * (1.0 + std::abs(u) + std::abs(v))) {
+      const double m = 0.5 * (u + v);
+      return {g, nf.C_limit(s, m), nf.C_limit(-s, m)};
+    }
+    const double inv = 1.0 / du;
+    return {g, (s * nf.flux.f(u) - g) * inv, (s * nf.flux.f(v) - g) * inv};
+  }
 }
 
 }  // namespace sphconv

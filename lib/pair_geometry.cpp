@@ -14,7 +14,7 @@ void build_pair_geometry(const CellList<dim>& cells, const Kernel<dim>& kernel,
     const double r = out.list.r[p];
     // ∇ζ^ε(x_k − x_l) = ζ'(r) (x_k − x_l)/r with ζ' ≤ 0: it points along d = x_l − x_k.
     out.abs_a[p] = kernel.gradient_norm(r);
-    out.n[p] = r > 0.0 ? Vec<dim>(out.list.d[p] / r) : Vec<dim>::Zero();
+    out.n[p] = pair_direction(out.list.d[p], r);
     out.mid[p] = cells.box().wrap(x[out.list.k[p]] + 0.5 * out.list.d[p]);
   }
 }

@@ -10,9 +10,17 @@
 
 namespace sphconv {
 
+// n_kl of a pair at distance r > 0 (zero for coincident points); the one
+// definition of the stored and the on-the-fly pair loops, so that both give
+// the same bits.
+template <int dim>
+inline Vec<dim> pair_direction(const Vec<dim>& d, double r) {
+  return r > 0.0 ? Vec<dim>(d * (1.0 / r)) : Vec<dim>::Zero();
+}
+
 template <int dim>
 struct PairGeometry {
-  PairList<dim> list;          // k < l, d = x_l − x_k
+  PairList<dim> list;          // each pair once, d = x_l − x_k
   std::vector<double> abs_a;   // |A_kl|
   std::vector<Vec<dim>> n;     // n_kl
   std::vector<Vec<dim>> mid;   // x_kl (wrapped into the box)

@@ -3,7 +3,10 @@
 // Every flux of sphconv has this form: the direction and space dependence sit
 // in the velocity V (lib/vector_field.hpp), the nonlinearity in f.  Along a
 // pair direction n the one-dimensional flux is φ(u) = s f(u) with s = V·n, so
-// the E-fluxes of (29)/(30) need from f only its values, f', and the points
+// the E-fluxes of (29)/(30) need from f only its values, f', the divided
+// difference [f](u, v) = (f(v) − f(u))/(v − u) in closed form (it is f'(u) at
+// v = u, so the incremental coefficients need no division and no limit
+// branch: lib/numerical_flux.hpp), and the points
 // where f' and f'' vanish: extrema of φ over a state interval (Godunov), the
 // total variation of φ (Engquist–Osher) and sup |φ'| (Lax–Friedrichs) are then
 // exact, for nonconvex f as well.
@@ -26,6 +29,7 @@ struct LinearFlux {
   static constexpr const char* name = "linear";
   double f(double u) const { return u; }
   double df(double) const { return 1.0; }
+  double divided_difference(double, double) const { return 1.0; }
   FluxPoints critical_points() const { return {}; }
   FluxPoints inflection_points() const { return {}; }
 };
@@ -35,6 +39,7 @@ struct BurgersFlux {
   static constexpr const char* name = "burgers";
   double f(double u) const { return 0.5 * u * u; }
   double df(double u) const { return u; }
+  double divided_difference(double u, double v) const { return 0.5 * (u + v); }
   FluxPoints critical_points() const { return {0.0}; }
   FluxPoints inflection_points() const { return {}; }
 };
@@ -44,6 +49,7 @@ struct CubicFlux {
   static constexpr const char* name = "cubic";
   double f(double u) const { return u * u * u; }
   double df(double u) const { return 3.0 * u * u; }
+  double divided_difference(double u, double v) const { return u * u + u * v + v * v; }
   FluxPoints critical_points() const { return {0.0}; }
   FluxPoints inflection_points() const { return {0.0}; }
 };
@@ -63,6 +69,11 @@ struct BuckleyLeverettFlux {
     const double v = 1.0 - u;
     const double d = u * u + a * v * v;
     return 2.0 * a * u * v / (d * d);
+  }
+  // v²D(u) − u²D(v) = a (v − u)(u + v − 2uv), D(u) = u² + a (1 − u)².
+  double divided_difference(double u, double v) const {
+    const double du = u * u + a * (1.0 - u) * (1.0 - u), dv = v * v + a * (1.0 - v) * (1.0 - v);
+    return a * (u + v - 2.0 * u * v) / (du * dv);
   }
   FluxPoints critical_points() const { return {0.0, 1.0}; }
   FluxPoints inflection_points() const { return inflections_; }

@@ -49,6 +49,11 @@ Solver<dim>::Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::u
   if (!config_.velocity) throw std::invalid_argument("solver: the flux velocity V is required");
   if (!(config_.tau > 0.0) && !(config_.cfl > 0.0))
     throw std::invalid_argument("solver: cfl must be > 0 (or tau given)");
+  if (!stored() && config_.boundary)
+    throw std::invalid_argument("pairs on the fly do not support a boundary model yet (use stored pairs)");
+  bool periodic_last = config_.box.periodic[dim - 1];
+  passes_ = slab_passes(cells_.slabs(), periodic_last);
+  keep_geometry_ = config_.velocity->depends_on_t() || config_.advection;
   // Cell order: neighbours in memory are neighbours in space.
   particles_.permute(cells_.cell_order(particles_.x));
   const auto [lo, hi] = std::minmax_element(particles_.u.begin(), particles_.u.end());
@@ -75,10 +80,30 @@ Solver<dim>::Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::u
 
 template <int dim>
 void Solver<dim>::rebuild_geometry() {
+  if (steps_ > 0) {
+    // Moving particles drift out of cell order: restore it (O(N)), so that
+    // the pair loops keep neighbours close in memory.
+    const std::vector<std::uint32_t> order = cells_.cell_order(particles_.x);
+    bool identity = true;
+    for (std::size_t k = 0; k < order.size() && identity; ++k) identity = order[k] == k;
+    if (!identity) {
+      particles_.permute(order);
+      std::vector<double> w0(w_initial_.size());
+      for (std::size_t k = 0; k < order.size(); ++k) w0[k] = w_initial_[order[k]];
+      w_initial_.swap(w0);
+    }
+  }
+  if (!stored()) {
+    cells_.bin(particles_.x);
+    update_directions(t_);
+    return;
+  }
   build_pair_geometry(cells_, kernel_, particles_.x, geometry_);
   const std::size_t np = geometry_.size();
   terms_.k.assign(geometry_.list.k.begin(), geometry_.list.k.end());
   terms_.l.assign(geometry_.list.l.begin(), geometry_.list.l.end());
+  terms_.slab_start = geometry_.list.slab_start;
+  terms_.passes = passes_;
   terms_.coef.resize(np);
   terms_.s.resize(np);
   // (35) with χ^κ ≡ 1 unless the boundary model cuts pairs off: coef = 2 χ_kl |A_kl|.
@@ -86,24 +111,60 @@ void Solver<dim>::rebuild_geometry() {
   if (config_.boundary) config_.boundary->build(particles_, geometry_, terms_, one_sided_);
   // (54): Σ_l Γ_kl = Σ_l 2 w_l χ_kl |A_kl|, plus θ_k (forces) or the ghost Γ_kl.
   std::fill(gamma_.begin(), gamma_.end(), 0.0);
-  const auto& w = particles_.w;
-  for (std::size_t p = 0; p < np; ++p) {
-    gamma_[terms_.k[p]] += w[terms_.l[p]] * terms_.coef[p];
-    gamma_[terms_.l[p]] += w[terms_.k[p]] * terms_.coef[p];
-  }
+  add_cfl_sums(terms_, particles_.w.data(), gamma_.data());
   for (std::size_t i = 0; i < one_sided_.size(); ++i) gamma_[one_sided_.k[i]] += one_sided_.coef[i];
   update_directions(t_);
+  if (!keep_geometry_) geometry_ = PairGeometry<dim>{};  // the terms are all the loop needs
+}
+
+namespace {
+// max |V(x_kl, t)·n_kl| over the pairs, found on the fly.
+template <int dim>
+struct DirectionMax {
+  const PeriodicBox<dim>& box;
+  const std::vector<Vec<dim>>& x;
+  const VectorField<dim>& V;
+  double t;
+  double s_max = 0.0;
+  void begin_row(std::uint32_t) {}
+  void end_row(std::uint32_t) {}
+  void pair(std::uint32_t k, std::uint32_t, const Vec<dim>& d, double d2) {
+    const Vec<dim> n = pair_direction(d, std::sqrt(d2));
+    s_max = std::max(s_max, std::abs(V(box.wrap(x[k] + 0.5 * d), t).dot(n)));
+  }
+};
+
+// Neighbour counts on the fly.
+template <int dim>
+struct CountNeighbours {
+  std::vector<long>& count;
+  void begin_row(std::uint32_t) {}
+  void end_row(std::uint32_t) {}
+  void pair(std::uint32_t k, std::uint32_t l, const Vec<dim>&, double) { ++count[k], ++count[l]; }
+};
+}  // namespace
+
+template <int dim>
+OnTheFlyPairs<dim> Solver<dim>::on_the_fly_pairs(double t) const {
+  return {&cells_, &particles_.x, &kernel_, config_.velocity.get(), t, passes_};
 }
 
 template <int dim>
 void Solver<dim>::update_directions(double t) {
   const VectorField<dim>& V = *config_.velocity;
-  double s_max = 0.0;
-  for (std::size_t p = 0; p < geometry_.size(); ++p) {
-    // (29): the flux of a pair is evaluated at its midpoint x_kl.
-    terms_.s[p] = V(geometry_.mid[p], t).dot(geometry_.n[p]);
-    s_max = std::max(s_max, std::abs(terms_.s[p]));
+  if (stored() && geometry_.size() == terms_.size()) {
+    pair_s_max_ = 0.0;
+    for (std::size_t p = 0; p < geometry_.size(); ++p) {
+      // (29): the flux of a pair is evaluated at its midpoint x_kl.
+      terms_.s[p] = V(geometry_.mid[p], t).dot(geometry_.n[p]);
+      pair_s_max_ = std::max(pair_s_max_, std::abs(terms_.s[p]));
+    }
+  } else if (!stored() && flux_->needs_global_viscosity()) {
+    DirectionMax<dim> m{config_.box, particles_.x, V, t};
+    for (long j = 0; j < cells_.slabs(); ++j) cells_.for_each_pair_in_slab(j, particles_.x, m);
+    pair_s_max_ = m.s_max;
   }
+  double s_max = pair_s_max_;
   if (config_.boundary) {
     config_.boundary->update(V, t, one_sided_);
     for (double s : one_sided_.s) s_max = std::max(s_max, std::abs(s));
@@ -157,7 +218,12 @@ StepReport Solver<dim>::step(double t_max) {
 
   std::fill(mass_rate_.begin(), mass_rate_.end(), 0.0);
   std::fill(c_max_.begin(), c_max_.end(), 0.0);
-  flux_->pairs(terms_, w.data(), u.data(), mass_rate_.data(), c_max_.data());
+  if (stored()) {
+    flux_->pairs(terms_, w.data(), u.data(), mass_rate_.data(), c_max_.data());
+  } else {
+    std::fill(gamma_.begin(), gamma_.end(), 0.0);  // (54), summed by the same loop
+    flux_->pairs(on_the_fly_pairs(t_), w.data(), u.data(), mass_rate_.data(), c_max_.data(), gamma_.data());
+  }
   const double boundary_rate =
       one_sided_.size() ? flux_->one_sided(one_sided_, w.data(), u.data(), mass_rate_.data(), c_max_.data()) : 0.0;
 
@@ -266,16 +332,20 @@ void Solver<dim>::run(double t_end, const std::function<void(const Solver&, cons
 template <int dim>
 NeighbourStats Solver<dim>::neighbour_stats() const {
   std::vector<long> count(particles_.size(), 0);
-  for (std::size_t p = 0; p < geometry_.size(); ++p) {
-    ++count[geometry_.list.k[p]];
-    ++count[geometry_.list.l[p]];
+  if (stored()) {
+    for (std::size_t p = 0; p < terms_.size(); ++p) ++count[terms_.k[p]], ++count[terms_.l[p]];
+  } else {
+    CountNeighbours<dim> c{count};
+    for (long j = 0; j < cells_.slabs(); ++j) cells_.for_each_pair_in_slab(j, particles_.x, c);
   }
   NeighbourStats s;
   if (count.empty()) return s;
   const auto [mn, mx] = std::minmax_element(count.begin(), count.end());
   s.min = *mn;
   s.max = *mx;
-  s.mean = 2.0 * static_cast<double>(geometry_.size()) / static_cast<double>(count.size());
+  double total = 0.0;
+  for (long c : count) total += static_cast<double>(c);
+  s.mean = total / static_cast<double>(count.size());
   return s;
 }
 

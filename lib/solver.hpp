@@ -32,6 +32,11 @@
 
 namespace sphconv {
 
+// Where the pair loop gets its pairs (lib/flux_kernel.hpp): stored once per
+// geometry, or found and measured on the fly every step (nothing per pair in
+// memory; no boundary model yet).
+enum class PairStorage { stored, on_the_fly };
+
 template <int dim>
 struct SolverConfig {
   PeriodicBox<dim> box;
@@ -52,6 +57,7 @@ struct SolverConfig {
   // The boundary model (forces (36) or ghosts (45)); null: none (periodic
   // domains, or data that stays away from the boundary).
   std::shared_ptr<BoundaryModel<dim>> boundary;
+  PairStorage pair_storage = PairStorage::stored;
 };
 
 struct StepReport {
@@ -117,7 +123,8 @@ class Solver {
   void run(double t_end, const std::function<void(const Solver&, const StepReport&)>& on_step = {});
 
   const ParticleSet<dim>& particles() const { return particles_; }
-  const PairGeometry<dim>& pairs() const { return geometry_; }
+  // The stored pair terms (empty on the fly).  Their geometry is not kept
+  // once the terms are built unless V depends on t (its directions change).
   const PairTerms& pair_terms() const { return terms_; }
   const OneSidedTerms& boundary_terms() const { return one_sided_; }
   // Σ_l Γ_kl + θ_k (with ghosts: Σ_{l∈K∪G} Γ_kl), the CFL sums of (54).
@@ -137,6 +144,8 @@ class Solver {
  private:
   void rebuild_geometry();
   void update_directions(double t);
+  OnTheFlyPairs<dim> on_the_fly_pairs(double t) const;
+  bool stored() const { return config_.pair_storage == PairStorage::stored; }
   void move_particles(double t, double tau);
   void check_quadrature();
 
@@ -145,7 +154,10 @@ class Solver {
   std::unique_ptr<FluxKernel> flux_;
   Kernel<dim> kernel_;
   CellList<dim> cells_;
+  SlabPasses passes_;
   PairGeometry<dim> geometry_;
+  bool keep_geometry_ = false;
+  double pair_s_max_ = 0.0;  // max |s_kl| over the pairs (global Lax–Friedrichs)
   PairTerms terms_;
   OneSidedTerms one_sided_;
   std::vector<double> gamma_;  // Σ_l Γ_kl + θ_k

@@ -75,9 +75,13 @@ TEST(BoundaryRoundOff, EveryKeptThetaIsAboveRoundOffOfItsSum) {
   std::size_t cut = 0;
   for (std::size_t k = 0; k < s.particles().size(); ++k) {
     bool has_cut_pair = false;
-    for (std::size_t q = 0; q < s.pairs().size(); ++q)
-      if (s.pairs().list.k[q] == k || s.pairs().list.l[q] == k)
-        has_cut_pair = has_cut_pair || std::min(s.pairs().mid[q][0], 1.0 - s.pairs().mid[q][0]) < eps;
+    const auto& t = s.pair_terms();
+    const auto& x = s.particles().x;
+    for (std::size_t q = 0; q < t.size(); ++q)
+      if (t.k[q] == k || t.l[q] == k) {
+        const double mid = 0.5 * (x[t.k[q]][0] + x[t.l[q]][0]);  // x_kl (no wrap: walls)
+        has_cut_pair = has_cut_pair || std::min(mid, 1.0 - mid) < eps;
+      }
     cut += has_cut_pair;
   }
   EXPECT_EQ(one_sided.size(), cut);

@@ -16,10 +16,7 @@ namespace {
 template <int dim>
 std::set<std::pair<std::uint32_t, std::uint32_t>> as_set(const PairList<dim>& p) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> s;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    EXPECT_LT(p.k[i], p.l[i]);
-    s.insert({p.k[i], p.l[i]});
-  }
+  for (std::size_t i = 0; i < p.size(); ++i) s.insert(std::minmax(p.k[i], p.l[i]));
   EXPECT_EQ(s.size(), p.size()) << "a pair was listed twice";
   return s;
 }
@@ -42,6 +39,20 @@ void expect_same_as_brute_force(bool periodic, double h, double radius, double j
   // The displacements are the minimum images, identical to the oracle's.
   for (std::size_t i = 0; i < fast.size(); ++i)
     EXPECT_LT((fast.d[i] - box.displacement(p.x[fast.k[i]], p.x[fast.l[i]])).norm(), 1e-15);
+  // Rows and slabs (lib/neighbours.hpp): a slab's pairs start in its own
+  // points and end in its own or the next slab's, and each k has one row.
+  ASSERT_EQ(fast.slab_start.size(), static_cast<std::size_t>(cells.slabs()) + 1);
+  EXPECT_EQ(fast.slab_start.back(), fast.size());
+  std::set<std::uint32_t> rows_seen;
+  for (long j = 0; j < cells.slabs(); ++j)
+    for (std::size_t i = fast.slab_start[j]; i < fast.slab_start[j + 1]; ++i) {
+      EXPECT_EQ(cells.slab_of(p.x[fast.k[i]]), j);
+      const long lj = cells.slab_of(p.x[fast.l[i]]);
+      EXPECT_TRUE(lj == j || lj == (periodic ? (j + 1) % cells.slabs() : j + 1)) << "pair " << i << " of slab " << j;
+      if (i == fast.slab_start[j] || fast.k[i] != fast.k[i - 1]) {
+        EXPECT_TRUE(rows_seen.insert(fast.k[i]).second) << "row " << fast.k[i] << " split";
+      }
+    }
 }
 
 TEST(Neighbours, EqualBruteForce1D) {

@@ -22,7 +22,7 @@ void check_eflux(G g, const Case<Flux>& c) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> state(c.lo, c.hi), dir(-2.0, 2.0);
   const Godunov<Flux> godunov{c.flux};
-  if constexpr (requires { g.viscosity; }) g.viscosity = 2.0 * max_abs_df(c.flux, c.lo, c.hi);
+  if constexpr (requires { g.global_viscosity; }) g.global_viscosity = 2.0 * max_abs_df(c.flux, c.lo, c.hi);
   for (int i = 0; i < 4000; ++i) {
     const double s = dir(rng), u = state(rng);
     const double v = i % 10 == 0 ? u : state(rng);
