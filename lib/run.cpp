@@ -85,11 +85,13 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   r.spacing.assign(spacing.data(), spacing.data() + dim);
   std::shared_ptr<const reference::Field<dim>> exact_field;
   if (s.exact) exact_field = reference::make_exact<dim>(*s.exact, problem_of(s));
+  const double averages0 = thread_cpu_seconds();
   if (s.initial.kind == "exact") {
     set_cell_averages(p, *exact_field, 0.0);  // u0 = the exact solution at t = 0
   } else {
     set_cell_averages(p, *reference::make_initial<dim>(s.initial));
   }
+  r.initial_average_seconds = thread_cpu_seconds() - averages0;
   std::vector<double> w0(p.w);
   std::vector<Vec<dim>> x0(p.x);
 
@@ -137,6 +139,7 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   } catch (const std::invalid_argument& e) {
     throw SceneError(s.file + ": [discretization] " + e.what());
   }
+  r.setup_seconds = thread_cpu_seconds() - cpu0;
   r.mass_initial = solver->particles().mass();
   r.data_lo = solver->data_lo();
   r.data_hi = solver->data_hi();
@@ -173,13 +176,19 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   // time (the step before it is cut to land on it) and measures L¹(K_δ) there.
   for (double ts : options.snapshot_times) {
     if (!exact_field || !(ts < s.t_end)) break;
+    const double run0 = thread_cpu_seconds();
     solver->run(ts, on_step);
+    const double norms0 = thread_cpu_seconds();
+    r.stepping_seconds += norms0 - run0;
     const auto cells = cells_at_final_time(solver->particles(), w0, x0, static_cast<bool>(fields.advection));
     r.snapshot_t.push_back(solver->time());
     r.snapshot_l1_loc.push_back(
         error_norms(cells, *exact_field, solver->time(), box, s.errors.loc_distance, s.errors.p).l1_loc);
+    r.norms_seconds += thread_cpu_seconds() - norms0;
   }
+  const double run0 = thread_cpu_seconds();
   solver->run(s.t_end, on_step);
+  r.stepping_seconds += thread_cpu_seconds() - run0;
   const auto& q = solver->particles();
   r.particles = q.size();
   r.eps = z.eps;
@@ -207,6 +216,7 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
 
   const std::shared_ptr<const reference::Field<dim>>& exact = exact_field;
   if (exact) {
+    const double norms0 = thread_cpu_seconds();
     const auto cells = cells_at_final_time(q, w0, x0, static_cast<bool>(fields.advection));
     r.errors = error_norms(cells, *exact, r.t_end, box, s.errors.loc_distance, s.errors.p);
     r.lp_loc = r.errors->lp_loc;
@@ -218,10 +228,12 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
         r.l1_loc_spacetime += 0.5 * (t1 - r.snapshot_t[i]) * (r.snapshot_l1_loc[i] + e1);
       }
     }
+    r.norms_seconds += thread_cpu_seconds() - norms0;
   }
   // Output in creation order.
   std::vector<std::size_t> at(q.size());
   for (std::size_t k = 0; k < q.size(); ++k) at[q.id[k]] = k;
+  const double output0 = thread_cpu_seconds();
   for (std::size_t i = 0; i < q.size(); ++i) {
     const std::size_t k = at[i];
     for (int a = 0; a < dim; ++a) r.x.push_back(q.x[k][a]);
@@ -231,6 +243,8 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
                               : std::numeric_limits<double>::quiet_NaN());
   }
   r.cpu_seconds = thread_cpu_seconds() - cpu0;
+  // The output loop is dominated by u_exact at the particles: a norm's cost.
+  if (exact) r.norms_seconds += thread_cpu_seconds() - output0;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }
@@ -291,6 +305,10 @@ std::string summary_json(const Scene& s, const RunResult& r) {
       .num("cfl_number_max", r.cfl_max)
       .num("wall_seconds", r.wall_seconds)
       .num("cpu_seconds", r.cpu_seconds)
+      .num("setup_seconds", r.setup_seconds)
+      .num("initial_average_seconds", r.initial_average_seconds)
+      .num("stepping_seconds", r.stepping_seconds)
+      .num("norms_seconds", r.norms_seconds)
       .num("mass_initial", r.mass_initial)
       .num("mass_final", r.mass_final)
       .num("mass_defect", r.mass_final - r.mass_initial)

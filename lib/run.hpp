@@ -28,6 +28,12 @@ struct RunResult {
   double tau_min = 0.0, tau_max = 0.0;
   double cfl_max = 0.0;  // the largest max_k τ (θ_k + ΣΓ_kl) C_k of any step
   double wall_seconds = 0.0, cpu_seconds = 0.0;
+  // cpu_seconds split (thread CPU time): setup (particles, initial cell
+  // averages, solver construction), of which initial_average_seconds the
+  // averages (36 i); stepping (the solver's runs); norms (error norms at t_end
+  // and at the snapshots, and u_exact at the particles).  The rest of
+  // cpu_seconds (reading out the final state) is small.
+  double setup_seconds = 0.0, initial_average_seconds = 0.0, stepping_seconds = 0.0, norms_seconds = 0.0;
   double mass_initial = 0.0, mass_final = 0.0;
   double data_lo = 0.0, data_hi = 0.0;  // the bounds of (75 i)
   double u_min = 0.0, u_max = 0.0;

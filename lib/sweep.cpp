@@ -98,6 +98,10 @@ toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
     t.insert("cfl_number_max", r.cfl_max);
     t.insert("wall_seconds", r.wall_seconds);
     t.insert("cpu_seconds", r.cpu_seconds);
+    t.insert("setup_seconds", r.setup_seconds);
+    t.insert("initial_average_seconds", r.initial_average_seconds);
+    t.insert("stepping_seconds", r.stepping_seconds);
+    t.insert("norms_seconds", r.norms_seconds);
     t.insert("mass_initial", r.mass_initial);
     t.insert("mass_final", r.mass_final);
     t.insert("max_principle_violation", r.max_principle_violation);
@@ -161,6 +165,10 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
     r.cfl_max = t["cfl_number_max"].value_or(kNaN);
     r.wall_seconds = t["wall_seconds"].value_or(kNaN);
     r.cpu_seconds = t["cpu_seconds"].value_or(kNaN);
+    r.setup_seconds = t["setup_seconds"].value_or(kNaN);
+    r.initial_average_seconds = t["initial_average_seconds"].value_or(kNaN);
+    r.stepping_seconds = t["stepping_seconds"].value_or(kNaN);
+    r.norms_seconds = t["norms_seconds"].value_or(kNaN);
     r.mass_initial = t["mass_initial"].value_or(kNaN);
     r.mass_final = t["mass_final"].value_or(kNaN);
     r.max_principle_violation = t["max_principle_violation"].value_or(kNaN);
