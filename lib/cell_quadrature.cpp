@@ -108,6 +108,20 @@ struct Cell {
     if ((hi - lo).minCoeff() <= 0.0) return 0.0;
     return reference::cell_deviation(u, to_reference_box(lo, hi), t, c, q);
   }
+  // deviation() for each q of qs: a box cell is sampled once for all of them
+  // (reference::cell_deviations), other cells take one quadrature each.
+  std::vector<double> deviations(const reference::Field<dim>& u, double t, double c, const std::vector<double>& qs,
+                                 const Vec<dim>& klo, const Vec<dim>& khi, double r_max,
+                                 const std::vector<double>& clip = {}) const {
+    if (p.clip_disc_radius > 0.0 || !p.clip_polygon.empty() || !p.polar_cell.empty()) {
+      std::vector<double> out;
+      for (double q : qs) out.push_back(deviation(u, t, c, q, klo, khi, r_max, clip));
+      return out;
+    }
+    const Vec<dim> lo = p.cell_lo[k].cwiseMax(klo), hi = p.cell_hi[k].cwiseMin(khi);
+    if ((hi - lo).minCoeff() <= 0.0) return std::vector<double>(qs.size(), 0.0);
+    return reference::cell_deviations(u, to_reference_box(lo, hi), t, c, qs);
+  }
 };
 
 }  // namespace
@@ -140,22 +154,29 @@ ErrorNorms error_norms(const ParticleSet<dim>& p, const reference::Field<dim>& e
   }
   double l2sq = 0.0, l2sq_loc = 0.0;
   std::vector<double> lp(p_loc.size(), 0.0);
+  // The exponents of K_δ: 1 and 2 (L¹_loc, L²_loc), then those of p_loc
+  // that are neither (p = 1 or 2 of p_loc are the same integrals).
+  std::vector<double> q_loc{1.0, 2.0};
+  std::vector<std::size_t> at_loc(p_loc.size());
+  for (std::size_t i = 0; i < p_loc.size(); ++i) {
+    at_loc[i] = p_loc[i] == 1.0 ? 0 : p_loc[i] == 2.0 ? 1 : q_loc.size();
+    if (at_loc[i] == q_loc.size()) q_loc.push_back(p_loc[i]);
+  }
   for (std::size_t k = 0; k < p.size(); ++k) {
     const Cell<dim> cell{p, k};
-    const double l1 = cell.deviation(exact, t, p.u[k], 1.0, lo, hi, R);
-    const double l2 = cell.deviation(exact, t, p.u[k], 2.0, lo, hi, R);
+    // A cell inside K_δ (most of them) has B_k ∩ K_δ = B_k: its local
+    // integrals are the whole cell's, not worth a second quadrature.
+    const bool inside = cell.inside(klo, khi, R - delta, inner);
+    std::vector<double> whole = cell.deviations(exact, t, p.u[k], inside ? q_loc : std::vector<double>{1.0, 2.0}, lo, hi, R);
+    const std::vector<double> local =
+        inside ? std::move(whole) : cell.deviations(exact, t, p.u[k], q_loc, klo, khi, R - delta, inner);
+    const double l1 = inside ? local[0] : whole[0], l2 = inside ? local[1] : whole[1];
     e.l1 += l1;
     l2sq += l2;
     e.linf = std::max(e.linf, std::abs(p.u[k] - exact(to_reference_point(p.x[k]), t)));
-    // A cell inside K_δ (most of them) has B_k ∩ K_δ = B_k: its local
-    // integrals are the ones just taken, not worth a second quadrature.
-    const bool inside = cell.inside(klo, khi, R - delta, inner);
-    e.l1_loc += inside ? l1 : cell.deviation(exact, t, p.u[k], 1.0, klo, khi, R - delta, inner);
-    l2sq_loc += inside ? l2 : cell.deviation(exact, t, p.u[k], 2.0, klo, khi, R - delta, inner);
-    for (std::size_t i = 0; i < p_loc.size(); ++i)
-      lp[i] += inside && p_loc[i] == 1.0   ? l1
-               : inside && p_loc[i] == 2.0 ? l2
-                                           : cell.deviation(exact, t, p.u[k], p_loc[i], klo, khi, R - delta, inner);
+    e.l1_loc += local[0];
+    l2sq_loc += local[1];
+    for (std::size_t i = 0; i < p_loc.size(); ++i) lp[i] += local[at_loc[i]];
   }
   e.l2 = std::sqrt(l2sq);
   e.l2_loc = std::sqrt(l2sq_loc);

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/chebyshev_cell.hpp"
 #include "reference/level_tangency.hpp"
 #include "reference/piece_integral.hpp"
 #include "reference/roots.hpp"
@@ -199,11 +200,17 @@ double checked(double value, double error, double scale,
 }  // namespace
 
 template <int dim>
-double cell_integral(const Field<dim>& u, const Box<dim>& cell, double t) {
+double cell_integral_adaptive(const Field<dim>& u, const Box<dim>& cell, double t) {
   Integrator<dim> in(u, cell, t, [](double v) { return v; }, nullptr);
   double err = 0.0;
   const double v = in.run(&err);
   return checked(v, err, std::abs(v), cell);
+}
+
+template <int dim>
+double cell_integral(const Field<dim>& u, const Box<dim>& cell, double t) {
+  const ChebyshevCell<dim> fixed(u, cell, t);
+  return fixed.ok() ? fixed.integral() : cell_integral_adaptive(u, cell, t);
 }
 
 template <int dim>
@@ -212,8 +219,8 @@ double cell_average(const Field<dim>& u, const Box<dim>& cell, double t) {
 }
 
 template <int dim>
-double cell_deviation(const Field<dim>& u, const Box<dim>& cell, double t,
-                      double c, double p) {
+double cell_deviation_adaptive(const Field<dim>& u, const Box<dim>& cell, double t,
+                               double c, double p) {
   if (!(p >= 1.0)) throw std::invalid_argument("cell_deviation: p >= 1");
   std::function<double(double)> g;
   if (p == 1.0)
@@ -228,11 +235,36 @@ double cell_deviation(const Field<dim>& u, const Box<dim>& cell, double t,
   return checked(v, err, v, cell);
 }
 
+template <int dim>
+std::vector<double> cell_deviations(const Field<dim>& u, const Box<dim>& cell, double t,
+                                    double c, const std::vector<double>& ps) {
+  for (double p : ps)
+    if (!(p >= 1.0)) throw std::invalid_argument("cell_deviation: p >= 1");
+  const ChebyshevCell<dim> fixed(u, cell, t);
+  std::vector<double> out;
+  for (double p : ps) {
+    const auto v = fixed.deviation(c, p);
+    out.push_back(v ? *v : cell_deviation_adaptive(u, cell, t, c, p));
+  }
+  return out;
+}
+
+template <int dim>
+double cell_deviation(const Field<dim>& u, const Box<dim>& cell, double t,
+                      double c, double p) {
+  return cell_deviations(u, cell, t, c, {p}).front();
+}
+
 #define SPHCONV_INSTANTIATE(d)                                              \
   template double cell_integral<d>(const Field<d>&, const Box<d>&, double); \
   template double cell_average<d>(const Field<d>&, const Box<d>&, double);  \
   template double cell_deviation<d>(const Field<d>&, const Box<d>&, double, \
-                                    double, double);
+                                    double, double);                        \
+  template std::vector<double> cell_deviations<d>(const Field<d>&, const Box<d>&, double, \
+                                                  double, const std::vector<double>&); \
+  template double cell_integral_adaptive<d>(const Field<d>&, const Box<d>&, double); \
+  template double cell_deviation_adaptive<d>(const Field<d>&, const Box<d>&, double, \
+                                             double, double);
 SPHCONV_INSTANTIATE(1)
 SPHCONV_INSTANTIATE(2)
 SPHCONV_INSTANTIATE(3)

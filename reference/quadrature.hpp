@@ -2,6 +2,8 @@
 // engine that serves initial values (36 i) and error norms of (23).
 #pragma once
 
+#include <vector>
+
 #include "reference/field.hpp"
 
 namespace sphconv::reference {
@@ -9,6 +11,10 @@ namespace sphconv::reference {
 // Absolute accuracy requested from every cell integral, relative to |B|.
 inline constexpr double kCellTolerance = 1e-12;
 
+// Each cell takes a fixed Chebyshev rule where the field has no break on it
+// and the rule converges (chebyshev_cell.hpp), the adaptive path below
+// otherwise.
+//
 // ∫_B u(x, t) dx.
 template <int dim>
 double cell_integral(const Field<dim>& u, const Box<dim>& cell, double t);
@@ -22,5 +28,20 @@ double cell_average(const Field<dim>& u, const Box<dim>& cell, double t);
 template <int dim>
 double cell_deviation(const Field<dim>& u, const Box<dim>& cell, double t,
                       double c, double p);
+
+// ∫_B |c − u(x, t)|^p for each p of ps, from one sampling of the cell where
+// the fixed rule applies (chebyshev_cell.hpp): what error norms ask of a cell.
+template <int dim>
+std::vector<double> cell_deviations(const Field<dim>& u, const Box<dim>& cell, double t,
+                                    double c, const std::vector<double>& ps);
+
+// The adaptive path alone (every cell split at its breaks and level
+// crossings, iterated Gauss–Kronrod): what the functions above fall back to
+// where the fixed rule does not apply, and what tests compare it with.
+template <int dim>
+double cell_integral_adaptive(const Field<dim>& u, const Box<dim>& cell, double t);
+template <int dim>
+double cell_deviation_adaptive(const Field<dim>& u, const Box<dim>& cell, double t,
+                               double c, double p);
 
 }  // namespace sphconv::reference

@@ -1,0 +1,384 @@
+// The fixed-rule path of the cell quadrature (chebyshev_cell.hpp).
+#include "reference/chebyshev_cell.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "reference/gauss_kronrod_unit.hpp"
+#include "reference/level_tangency.hpp"
+#include "reference/roots.hpp"
+
+namespace sphconv::reference {
+
+namespace chebyshev {
+
+const std::vector<double>& cos_table(int n) {
+  static const auto make = [](int m) {
+    std::vector<double> c(2 * m);
+    for (int i = 0; i < 2 * m; ++i) c[i] = std::cos(std::numbers::pi * i / m);
+    return c;
+  };
+  static const std::vector<double> t8 = make(8), t16 = make(16), t32 = make(32);
+  if (n == 8) return t8;
+  if (n == 16) return t16;
+  if (n == 32) return t32;
+  thread_local std::vector<double> other;
+  other = make(n);
+  return other;
+}
+
+std::vector<double> coefficients(const std::vector<double>& f) {
+  const int n = static_cast<int>(f.size()) - 1;
+  std::vector<double> a(n + 1, 0.0);
+  if (n == 0) {
+    a[0] = f[0];
+    return a;
+  }
+  // cos(π j k / n) = cos(π i / n) with i = j k mod 2n: 2n values, exact
+  // at the symmetric points.
+  const std::vector<double>& cs = cos_table(n);
+  for (int k = 0; k <= n; ++k) {
+    double s = 0.0;
+    for (int j = 0; j <= n; ++j) s += (j == 0 || j == n ? 0.5 : 1.0) * f[j] * cs[(j * k) % (2 * n)];
+    a[k] = (k == 0 || k == n ? 1.0 : 2.0) * s / n;
+  }
+  return a;
+}
+
+double value(const std::vector<double>& a, double x) {
+  double b1 = 0.0, b2 = 0.0;
+  for (std::size_t k = a.size(); k-- > 1;) {
+    const double b0 = a[k] + 2.0 * x * b1 - b2;
+    b2 = b1;
+    b1 = b0;
+  }
+  return a.empty() ? 0.0 : a[0] + x * b1 - b2;
+}
+
+std::vector<double> antiderivative(const std::vector<double>& a) {
+  const std::size_t n = a.size();
+  std::vector<double> A(n + 1, 0.0);
+  auto at = [&](std::size_t k) { return k < n ? a[k] : 0.0; };
+  for (std::size_t k = 1; k <= n; ++k)
+    A[k] = ((k == 1 ? 2.0 : 1.0) * at(k - 1) - at(k + 1)) / (2.0 * static_cast<double>(k));
+  return A;
+}
+
+double t_integral(std::size_t m) { return m % 2 ? 0.0 : 2.0 / (1.0 - static_cast<double>(m * m)); }
+double t_product(std::size_t k, std::size_t l) { return 0.5 * (t_integral(k + l) + t_integral(k > l ? k - l : l - k)); }
+
+std::vector<double> derivative(const std::vector<double>& a) {
+  const std::size_t n = a.size();
+  if (n <= 1) return {0.0};
+  std::vector<double> d(n + 1, 0.0);
+  for (std::size_t k = n - 1; k-- > 0;) d[k] = d[k + 2] + 2.0 * static_cast<double>(k + 1) * a[k + 1];
+  d[0] *= 0.5;
+  d.resize(n - 1);
+  return d;
+}
+
+double integral(const std::vector<double>& a) {
+  double s = 0.0;
+  for (std::size_t k = 0; k < a.size(); k += 2) s += a[k] * t_integral(k);
+  return s;
+}
+
+double square_integral(const std::vector<double>& a) {
+  double s = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    for (std::size_t l = 0; l < a.size(); ++l) s += a[k] * a[l] * t_product(k, l);
+  return s;
+}
+
+std::vector<double> roots(const std::vector<double>& a, double lo, double hi) {
+  std::vector<double> out;
+  if (!(hi > lo) || a.size() <= 1) return out;
+  const auto d = derivative(a);
+  const auto P = [&](double x) { return value(a, x); };
+  const auto D = [&](double x) { return value(d, x); };
+  // Eight samples per degree: a polynomial of degree n has at most n roots
+  // and n − 1 extrema, so a sign change of P or P' between two samples is
+  // almost always one root or one extremum.
+  const int m = 8 * static_cast<int>(a.size());
+  double x0 = lo, p0 = P(lo), d0 = D(lo);
+  for (int i = 1; i <= m; ++i) {
+    const double x1 = i == m ? hi : lo + (hi - lo) * i / m;
+    const double p1 = P(x1), d1 = D(x1);
+    if (p1 == 0.0 && i < m) out.push_back(x1);
+    if (p0 != 0.0 && p1 != 0.0 && (p0 > 0) != (p1 > 0)) {
+      out.push_back(bracketed_root(P, x0, x1, p0, p1));
+    } else if (p0 != 0.0 && p1 != 0.0 && d0 != 0.0 && d1 != 0.0 && (d0 > 0) != (d1 > 0)) {
+      // An extremum between samples of one sign: two roots if it has the other.
+      const double xe = bracketed_root(D, x0, x1, d0, d1), pe = P(xe);
+      if (pe != 0.0 && (pe > 0) != (p0 > 0)) {
+        out.push_back(bracketed_root(P, x0, xe, p0, pe));
+        out.push_back(bracketed_root(P, xe, x1, pe, p1));
+      }
+    }
+    x0 = x1, p0 = p1, d0 = d1;
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::remove_if(out.begin(), out.end(), [&](double x) { return !(x > lo && x < hi); }), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// ∫_{lo}^{hi} |P| over the pieces between the roots of P, from the antiderivative.
+double abs_integral(const std::vector<double>& a, double lo, double hi) {
+  const auto Q = antiderivative(a);
+  std::vector<double> s = roots(a, lo, hi);
+  s.insert(s.begin(), lo);
+  s.push_back(hi);
+  double sum = 0.0, q0 = value(Q, lo);
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    const double q1 = value(Q, s[i + 1]);
+    sum += std::abs(q1 - q0);
+    q0 = q1;
+  }
+  return sum;
+}
+
+}  // namespace chebyshev
+
+namespace {
+
+constexpr int kDegrees[] = {8, 16, 32};
+
+template <int dim>
+double half_width(const Box<dim>& b, int i) {
+  return 0.5 * (b.hi[i] - b.lo[i]);
+}
+
+// Whether the interpolant converged: `tail` is the largest coefficient with
+// an index ≥ n − 1 along some axis, `before` the largest with an index
+// n − 3 or n − 2; tail × tail/before estimates the first coefficient left
+// out (geometric decay, as for a field analytic on the cell).  A kink the
+// field did not list decays like k⁻², tail/before ≈ 1, and is refused.
+bool converged(const std::vector<double>& a, int n, int dim, double scale) {
+  double tail = 0.0, before = 0.0;
+  const int m = n + 1;
+  for (int k = 0; k < (dim == 2 ? m : 1); ++k)
+    for (int l = 0; l < m; ++l) {
+      const int top = dim == 2 ? std::max(k, l) : l;
+      const double v = std::abs(a[dim == 2 ? k * m + l : l]);
+      if (top >= n - 1) tail = std::max(tail, v);
+      else if (top >= n - 3) before = std::max(before, v);
+    }
+  if (tail == 0.0) return true;
+  // The decay over the last two bands is the factor to the first
+  // coefficient left out: the interpolation error's estimate.
+  return tail <= 1e-10 * scale && tail * std::min(1.0, tail / before) <= kChebyshevTail * scale;
+}
+
+}  // namespace
+
+template <int dim>
+ChebyshevCell<dim>::ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, double t) : cell_(cell) {
+  if constexpr (dim > 2) {
+    (void)u, (void)t;
+    return;
+  } else {
+    for (int i = 0; i < dim; ++i)
+      if (!(cell.hi[i] > cell.lo[i])) return;
+    if constexpr (dim == 1) {
+      if (!u.breaks(cell.lo, 0, cell.lo[0], cell.hi[0], t).empty()) return;
+    } else {
+      if (!u.section_breaks(cell.lo, 0, cell, t).empty()) return;
+      for (double x : {cell.lo[0], cell.hi[0]})
+        if (!u.breaks(Point<2>{x, cell.lo[1]}, 1, cell.lo[1], cell.hi[1], t).empty()) return;
+    }
+    for (int n : kDegrees) {
+      if (dim == 2 && n > 16) break;
+      if (!sample(u, t, n)) return;  // a grid line with a break
+      if (converged(a_, n, dim, scale_)) {
+        ok_ = true;
+        return;
+      }
+    }
+  }
+}
+
+template <int dim>
+bool ChebyshevCell<dim>::sample(const Field<dim>& u, double t, int n) {
+  const int m = n + 1, half = n_ ? n / n_ : 0;  // the previous grid is every half-th point
+  const int mo = n_ + 1;
+  std::vector<double> x(m);
+  std::vector<double> f(dim == 2 ? m * m : m);
+  const std::vector<double>& cs = chebyshev::cos_table(n);
+  auto node = [&](int axis, int i) { return 0.5 * (cell_.lo[axis] + cell_.hi[axis]) + half_width(cell_, axis) * cs[i]; };
+  if constexpr (dim == 1) {
+    for (int i = 0; i < m; ++i)
+      f[i] = half && i % half == 0 ? f_[i / half] : u(Point<1>{node(0, i)}, t);
+    a_ = chebyshev::coefficients(f);
+  } else if constexpr (dim == 2) {
+    for (int i = 0; i < m; ++i) {
+      const double x0 = node(0, i);
+      const bool old_row = half && i % half == 0;
+      // The inner lines of the grid: a break on one (a discontinuity that
+      // enters and leaves through the same side) sends the cell to the
+      // adaptive path, as it would split there.
+      if (!old_row && !u.breaks(Point<2>{x0, cell_.lo[1]}, 1, cell_.lo[1], cell_.hi[1], t).empty()) return false;
+      for (int j = 0; j < m; ++j)
+        f[i * m + j] = old_row && j % half == 0 ? f_[(i / half) * mo + j / half] : u(Point<2>{x0, node(1, j)}, t);
+    }
+    // Transform along axis 1 for each row, then along axis 0 for each column.
+    std::vector<double> row(m), b(m * m);
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < m; ++j) row[j] = f[i * m + j];
+      const auto c = chebyshev::coefficients(row);
+      for (int l = 0; l < m; ++l) b[i * m + l] = c[l];
+    }
+    a_.assign(m * m, 0.0);
+    for (int l = 0; l < m; ++l) {
+      for (int i = 0; i < m; ++i) row[i] = b[i * m + l];
+      const auto c = chebyshev::coefficients(row);
+      for (int k = 0; k < m; ++k) a_[k * m + l] = c[k];
+    }
+  } else {
+    (void)u, (void)t;
+    return false;
+  }
+  f_ = std::move(f);
+  n_ = n;
+  scale_ = 0.0;
+  for (double v : f_) scale_ = std::max(scale_, std::abs(v));
+  return true;
+}
+
+template <int dim>
+double ChebyshevCell<dim>::integral() const {
+  double jac = 1.0;
+  for (int i = 0; i < dim; ++i) jac *= half_width(cell_, i);
+  if constexpr (dim == 1) {
+    return jac * chebyshev::integral(a_);
+  } else {
+    const int m = n_ + 1;
+    double s = 0.0;
+    for (int k = 0; k < m; k += 2)
+      for (int l = 0; l < m; l += 2) s += a_[k * m + l] * chebyshev::t_integral(k) * chebyshev::t_integral(l);
+    return jac * s;
+  }
+}
+
+template <int dim>
+std::optional<double> ChebyshevCell<dim>::deviation(double c, double p) const {
+  if (!ok_) return std::nullopt;
+  double jac = 1.0;
+  for (int i = 0; i < dim; ++i) jac *= half_width(cell_, i);
+  std::vector<double> a = a_;
+  a[0] -= c;  // P − c
+  if (p == 2.0) {
+    if constexpr (dim == 1) {
+      return jac * chebyshev::square_integral(a);
+    } else {
+      // Σ a_kl a_k'l' M_kk' M_ll', M_kl = ∫ T_k T_l, in two contractions.
+      const int m = n_ + 1;
+      std::vector<double> M(m * m), T(m * m, 0.0);
+      for (int k = 0; k < m; ++k)
+        for (int l = 0; l < m; ++l) M[k * m + l] = chebyshev::t_product(k, l);
+      for (int k = 0; k < m; ++k)
+        for (int kk = 0; kk < m; ++kk)
+          for (int l = 0; l < m; ++l) T[k * m + l] += M[k * m + kk] * a[kk * m + l];  // (M a)_kl
+      double s = 0.0;
+      for (int l = 0; l < m; ++l)
+        for (int ll = 0; ll < m; ++ll) {
+          double g = 0.0;  // Σ_k a_kl (M a)_kl'
+          for (int k = 0; k < m; ++k) g += a[k * m + l] * T[k * m + ll];
+          s += g * M[l * m + ll];
+        }
+      return jac * s;
+    }
+  }
+  if (p != 1.0) return std::nullopt;
+  if constexpr (dim == 1) {
+    return jac * chebyshev::abs_integral(a, -1.0, 1.0);
+  } else {
+    return abs_deviation(c);
+  }
+}
+
+template <int dim>
+std::optional<double> ChebyshevCell<dim>::abs_deviation(double c) const {
+  if constexpr (dim != 2) {
+    (void)c;
+    return std::nullopt;
+  } else {
+    const int m = n_ + 1;
+    const double jac = half_width(cell_, 0) * half_width(cell_, 1);
+    std::vector<double> a = a_;
+    a[0] -= c;
+    // One sign on the whole cell: |T_k| ≤ 1 bounds the rest by its coefficients.
+    double rest = 0.0;
+    for (int i = 1; i < m * m; ++i) rest += std::abs(a[i]);
+    if (std::abs(a[0]) > rest) {
+      double s = 0.0;
+      for (int k = 0; k < m; k += 2)
+        for (int l = 0; l < m; l += 2)
+          s += a[k * m + l] * (2.0 / (1.0 - double(k * k))) * (2.0 / (1.0 - double(l * l)));
+      return jac * std::abs(s);
+    }
+    // An axis along which P is strictly monotone (the same bound on ∂P).
+    auto monotone_margin = [&](int axis) {
+      std::vector<double> d(m * m, 0.0), line(m);
+      for (int o = 0; o < m; ++o) {
+        for (int i = 0; i < m; ++i) line[i] = axis == 0 ? a[i * m + o] : a[o * m + i];
+        const auto dl = chebyshev::derivative(line);
+        for (std::size_t i = 0; i < dl.size(); ++i) (axis == 0 ? d[i * m + o] : d[o * m + i]) = dl[i];
+      }
+      double r = 0.0;
+      for (int i = 1; i < m * m; ++i) r += std::abs(d[i]);
+      return std::abs(d[0]) - r;
+    };
+    const double m0 = monotone_margin(0), m1 = monotone_margin(1);
+    if (!(std::max(m0, m1) > 0.0)) return std::nullopt;
+    const int in = m1 >= m0 ? 1 : 0;
+    // The inner line at outer coordinate s, and its ends.
+    auto inner = [&](double s) {
+      std::vector<double> line(m), col(m);
+      for (int i = 0; i < m; ++i) {
+        for (int o = 0; o < m; ++o) col[o] = in == 1 ? a[o * m + i] : a[i * m + o];
+        line[i] = chebyshev::value(col, s);
+      }
+      return line;
+    };
+    auto F = [&](double s) {
+      const auto line = inner(s);
+      const auto Q = chebyshev::antiderivative(line);
+      const double lo = chebyshev::value(line, -1.0), hi = chebyshev::value(line, 1.0);
+      const double q_lo = chebyshev::value(Q, -1.0), q_hi = chebyshev::value(Q, 1.0);
+      if (lo == 0.0 || hi == 0.0 || (lo > 0) == (hi > 0)) return std::abs(q_hi - q_lo);
+      const double r = bracketed_root([&](double v) { return chebyshev::value(line, v); }, -1.0, 1.0, lo, hi);
+      const double q_r = chebyshev::value(Q, r);
+      return std::abs(q_r - q_lo) + std::abs(q_hi - q_r);
+    };
+    // The outer integrand has kinks where the root leaves through a side
+    // (the roots of P = c on the two sides along the outer axis).
+    std::vector<double> s{-1.0, 1.0};
+    for (double side : {-1.0, 1.0}) {
+      std::vector<double> edge(m), line(m);
+      for (int o = 0; o < m; ++o) {
+        for (int i = 0; i < m; ++i) line[i] = in == 1 ? a[o * m + i] : a[i * m + o];
+        edge[o] = chebyshev::value(line, side);
+      }
+      const auto r = chebyshev::roots(edge, -1.0, 1.0);
+      s.insert(s.end(), r.begin(), r.end());
+    }
+    std::sort(s.begin(), s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+    double sum = 0.0;
+    for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+      double err = 0.0, L1 = 0.0;
+      const double tol = 1e-14;
+      sum += gauss_kronrod_unit(F, s[i], s[i + 1], 6, tol, &err, &L1, tol * (s[i + 1] - s[i]) * (scale_ + std::abs(c)));
+      if (!(err <= 1e2 * tol * std::max(L1, (s[i + 1] - s[i]) * (scale_ + std::abs(c))))) return std::nullopt;
+    }
+    return jac * sum;
+  }
+}
+
+template class ChebyshevCell<1>;
+template class ChebyshevCell<2>;
+template class ChebyshevCell<3>;
+
+}  // namespace sphconv::reference

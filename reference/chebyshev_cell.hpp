@@ -1,0 +1,83 @@
+// The fixed-rule path of the cell quadrature: a cell on which the field has
+// no break is sampled once on a tensor grid of Chebyshev points, and every
+// integral the caller asks of it (∫u, ∫|c − u|, ∫(c − u)²) is taken in
+// closed form from the interpolant's Chebyshev series, with no further
+// evaluation of the field.
+//
+// Why it is exact enough: on a cell where u is analytic, the Chebyshev
+// coefficients decay geometrically, and the last ones, times their decay,
+// estimate the interpolation error; the rule is accepted only when that is
+// below kChebyshevTail × max|u| (else the caller takes the adaptive path of
+// quadrature.cpp).  ∫|c − u| is split at the roots of P = c: in 1D all of
+// them (sampling of P and P', refined to round-off); in 2D only where P is
+// strictly monotone along one axis (one root per line, found on the
+// polynomial; the outer integrand is then smooth between the points where
+// the level curve leaves through the cell's sides, which are split at) or
+// where P − c has one sign.  Other cells (a level curve turning inside the
+// cell, near an extremum of u), other p, and 3D return nullopt.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "reference/field.hpp"
+
+namespace sphconv::reference {
+
+// The interpolation error (relative to max|u| on the grid) below which the
+// interpolant stands for u.
+inline constexpr double kChebyshevTail = 1e-15;
+
+template <int dim>
+class ChebyshevCell {
+ public:
+  // Samples u on `cell` at time t if the field reports no break there
+  // (the same questions the adaptive path asks: breaks on the cell's corner
+  // lines and grid lines, section breaks of the outer axis).
+  ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, double t);
+
+  // Whether the interpolant stands for u on the cell (no break, and its
+  // coefficients converged).
+  bool ok() const { return ok_; }
+  int degree() const { return n_; }  // of the interpolant per axis (0 before sampling)
+
+  // ∫_B u (requires ok()).
+  double integral() const;
+
+  // ∫_B |c − u|^p for p = 1 or 2, or nullopt where this path cannot take it.
+  std::optional<double> deviation(double c, double p) const;
+
+ private:
+  bool sample(const Field<dim>& u, double t, int n);
+  std::optional<double> abs_deviation(double c) const;
+
+  Box<dim> cell_;
+  bool ok_ = false;
+  int n_ = 0;                 // polynomial degree per axis
+  std::vector<double> f_;     // u on the grid, f[i0 * (n + 1) + i1] (2D), f[i] (1D)
+  std::vector<double> a_;     // coefficients a[k0 * (n + 1) + k1] (2D), a[k] (1D)
+  double scale_ = 0.0;        // max |u| on the grid
+};
+
+// Chebyshev series on [−1, 1] (coefficients a_k of T_k, a_0 not halved).
+namespace chebyshev {
+const std::vector<double>& cos_table(int n);  // cos(π i / n), i < 2n
+// The coefficients of the interpolant through f_j = f(cos(π j / n)), j = 0..n.
+std::vector<double> coefficients(const std::vector<double>& f);
+double value(const std::vector<double>& a, double x);
+// Coefficients of an antiderivative (degree + 1).
+std::vector<double> antiderivative(const std::vector<double>& a);
+std::vector<double> derivative(const std::vector<double>& a);
+double integral(const std::vector<double>& a);  // ∫_{-1}^{1}
+double t_integral(std::size_t m);                 // ∫_{-1}^{1} T_m
+double t_product(std::size_t k, std::size_t l);   // ∫_{-1}^{1} T_k T_l
+double square_integral(const std::vector<double>& a);  // ∫_{-1}^{1} P²
+// The roots of P in the open interval (lo, hi) ⊂ [−1, 1], sorted, with the
+// pairs around an extremum that sampling steps over.
+std::vector<double> roots(const std::vector<double>& a, double lo, double hi);
+// ∫_{lo}^{hi} |P|, split at those roots.
+double abs_integral(const std::vector<double>& a, double lo, double hi);
+}  // namespace chebyshev
+
+}  // namespace sphconv::reference
