@@ -144,6 +144,9 @@ double abs_integral(const std::vector<double>& a, double lo, double hi) {
 namespace {
 
 constexpr int kDegrees[] = {8, 16, 32};
+// Quadrant levels for ∫|P| where P is neither of one sign nor monotone
+// along an axis (the level curve turns inside the cell, near an extremum).
+constexpr int kQuadrantDepth = 3;
 
 template <int dim>
 double half_width(const Box<dim>& b, int i) {
@@ -181,16 +184,22 @@ ChebyshevCell<dim>::ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, dou
   } else {
     for (int i = 0; i < dim; ++i)
       if (!(cell.hi[i] > cell.lo[i])) return;
+    // A listed break need not be one: the seams of a periodic box are listed
+    // whether or not u0 jumps there.  Such a cell is tried at the first
+    // degree only, and kept only if its coefficients decay (a jump's decay
+    // like 1/k, a kink's like 1/k², and are refused).
+    bool listed = false;
     if constexpr (dim == 1) {
-      if (!u.breaks(cell.lo, 0, cell.lo[0], cell.hi[0], t).empty()) return;
+      listed = !u.breaks(cell.lo, 0, cell.lo[0], cell.hi[0], t).empty();
     } else {
-      if (!u.section_breaks(cell.lo, 0, cell, t).empty()) return;
+      listed = !u.section_breaks(cell.lo, 0, cell, t).empty();
       for (double x : {cell.lo[0], cell.hi[0]})
-        if (!u.breaks(Point<2>{x, cell.lo[1]}, 1, cell.lo[1], cell.hi[1], t).empty()) return;
+        listed = listed || !u.breaks(Point<2>{x, cell.lo[1]}, 1, cell.lo[1], cell.hi[1], t).empty();
     }
+    listed_ = listed;
     for (int n : kDegrees) {
-      if (dim == 2 && n > 16) break;
-      if (!sample(u, t, n)) return;  // a grid line with a break
+      if ((dim == 2 && n > 16) || (listed_ && n > kDegrees[0])) break;
+      if (!sample(u, t, n)) return;
       if (converged(a_, n, dim, scale_)) {
         ok_ = true;
         return;
@@ -216,9 +225,11 @@ bool ChebyshevCell<dim>::sample(const Field<dim>& u, double t, int n) {
       const double x0 = node(0, i);
       const bool old_row = half && i % half == 0;
       // The inner lines of the grid: a break on one (a discontinuity that
-      // enters and leaves through the same side) sends the cell to the
-      // adaptive path, as it would split there.
-      if (!old_row && !u.breaks(Point<2>{x0, cell_.lo[1]}, 1, cell_.lo[1], cell_.hi[1], t).empty()) return false;
+      // enters and leaves through the same side) counts as a listed break.
+      if (!listed_ && !old_row && !u.breaks(Point<2>{x0, cell_.lo[1]}, 1, cell_.lo[1], cell_.hi[1], t).empty()) {
+        listed_ = true;
+        if (n > kDegrees[0]) return false;
+      }
       for (int j = 0; j < m; ++j)
         f[i * m + j] = old_row && j % half == 0 ? f_[(i / half) * mo + j / half] : u(Point<2>{x0, node(1, j)}, t);
     }
@@ -298,16 +309,47 @@ std::optional<double> ChebyshevCell<dim>::deviation(double c, double p) const {
   }
 }
 
-template <int dim>
-std::optional<double> ChebyshevCell<dim>::abs_deviation(double c) const {
-  if constexpr (dim != 2) {
-    (void)c;
-    return std::nullopt;
-  } else {
-    const int m = n_ + 1;
-    const double jac = half_width(cell_, 0) * half_width(cell_, 1);
-    std::vector<double> a = a_;
-    a[0] -= c;
+namespace {
+
+std::optional<double> abs_integral_2d(const std::vector<double>& a, int m, double scale, int depth);
+
+// P on [−1, 1]² re-expanded on each quadrant (the same degree: exact up to
+// round-off), each quadrant taken by abs_integral_2d one level deeper.
+std::optional<double> quadrants(const std::vector<double>& a, int m, double scale, int depth) {
+  const int n = m - 1;
+  const std::vector<double>& cs = chebyshev::cos_table(n);
+  double sum = 0.0;
+  std::vector<double> col(m), line(m), b(m * m), f(m), q(m * m);
+  for (double c0 : {-0.5, 0.5})
+    for (double c1 : {-0.5, 0.5}) {
+      // Coefficients along axis 1 at each grid x of the quadrant, then transform.
+      for (int i = 0; i < m; ++i) {
+        const double x = c0 + 0.5 * cs[i];
+        for (int l = 0; l < m; ++l) {
+          for (int k = 0; k < m; ++k) col[k] = a[k * m + l];
+          line[l] = chebyshev::value(col, x);  // P(x, ·) as a series in y
+        }
+        for (int j = 0; j < m; ++j) f[j] = chebyshev::value(line, c1 + 0.5 * cs[j]);
+        const auto c = chebyshev::coefficients(f);
+        for (int l = 0; l < m; ++l) b[i * m + l] = c[l];
+      }
+      for (int l = 0; l < m; ++l) {
+        for (int i = 0; i < m; ++i) f[i] = b[i * m + l];
+        const auto c = chebyshev::coefficients(f);
+        for (int k = 0; k < m; ++k) q[k * m + l] = c[k];
+      }
+      const auto v = abs_integral_2d(q, m, scale, depth - 1);
+      if (!v) return std::nullopt;
+      sum += 0.25 * *v;
+    }
+  return sum;
+}
+
+// ∫_{[−1,1]²} |P| for P = Σ a_kl T_k T_l: P of one sign (bounded by its
+// coefficients), or strictly monotone along one axis (one root per line of
+// that axis, and the outer integrand smooth between the sides' roots);
+// else, up to `depth` times, the four quadrants; else nullopt.
+std::optional<double> abs_integral_2d(const std::vector<double>& a, int m, double scale, int depth) {
     // One sign on the whole cell: |T_k| ≤ 1 bounds the rest by its coefficients.
     double rest = 0.0;
     for (int i = 1; i < m * m; ++i) rest += std::abs(a[i]);
@@ -316,7 +358,7 @@ std::optional<double> ChebyshevCell<dim>::abs_deviation(double c) const {
       for (int k = 0; k < m; k += 2)
         for (int l = 0; l < m; l += 2)
           s += a[k * m + l] * (2.0 / (1.0 - double(k * k))) * (2.0 / (1.0 - double(l * l)));
-      return jac * std::abs(s);
+      return std::abs(s);
     }
     // An axis along which P is strictly monotone (the same bound on ∂P).
     auto monotone_margin = [&](int axis) {
@@ -331,7 +373,7 @@ std::optional<double> ChebyshevCell<dim>::abs_deviation(double c) const {
       return std::abs(d[0]) - r;
     };
     const double m0 = monotone_margin(0), m1 = monotone_margin(1);
-    if (!(std::max(m0, m1) > 0.0)) return std::nullopt;
+    if (!(std::max(m0, m1) > 0.0)) return depth > 0 ? quadrants(a, m, scale, depth) : std::nullopt;
     const int in = m1 >= m0 ? 1 : 0;
     // The inner line at outer coordinate s, and its ends.
     auto inner = [&](double s) {
@@ -370,10 +412,25 @@ std::optional<double> ChebyshevCell<dim>::abs_deviation(double c) const {
     for (std::size_t i = 0; i + 1 < s.size(); ++i) {
       double err = 0.0, L1 = 0.0;
       const double tol = 1e-14;
-      sum += gauss_kronrod_unit(F, s[i], s[i + 1], 6, tol, &err, &L1, tol * (s[i + 1] - s[i]) * (scale_ + std::abs(c)));
-      if (!(err <= 1e2 * tol * std::max(L1, (s[i + 1] - s[i]) * (scale_ + std::abs(c))))) return std::nullopt;
+      sum += gauss_kronrod_unit(F, s[i], s[i + 1], 6, tol, &err, &L1, tol * (s[i + 1] - s[i]) * scale);
+      if (!(err <= 1e2 * tol * std::max(L1, (s[i + 1] - s[i]) * scale))) return std::nullopt;
     }
-    return jac * sum;
+    return sum;
+}
+
+}  // namespace
+
+template <int dim>
+std::optional<double> ChebyshevCell<dim>::abs_deviation(double c) const {
+  if constexpr (dim != 2) {
+    (void)c;
+    return std::nullopt;
+  } else {
+    std::vector<double> a = a_;
+    a[0] -= c;
+    const auto v = abs_integral_2d(a, n_ + 1, scale_ + std::abs(c), kQuadrantDepth);
+    if (!v) return std::nullopt;
+    return half_width(cell_, 0) * half_width(cell_, 1) * *v;
   }
 }
 
