@@ -1,0 +1,138 @@
+// The fixed Chebyshev rule of smooth cells (reference/chebyshev_cell.hpp)
+// against closed forms and against the adaptive path it stands in for.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "reference/chebyshev_cell.hpp"
+#include "reference/quadrature.hpp"
+
+namespace sphconv::reference {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// sin 2π(x + y) (2D) or sin 2πx (1D): an oblique plane wave, no breaks.
+template <int dim>
+struct Wave final : Field<dim> {
+  double operator()(const Point<dim>& x, double) const override {
+    double s = 0.0;
+    for (double v : x) s += v;
+    return std::sin(2 * pi * s);
+  }
+};
+
+// A kink the field does not list: |x − 0.305|.
+struct UnlistedKink final : Field<1> {
+  double operator()(const Point<1>& x, double) const override { return std::abs(x[0] - 0.305); }
+};
+
+// A jump at x = 0.305, listed.
+struct Step final : Field<1> {
+  double operator()(const Point<1>& x, double) const override { return x[0] < 0.305 ? 1.0 : 0.0; }
+  std::vector<double> breaks(const Point<1>&, int, double a, double b, double) const override {
+    return a < 0.305 && 0.305 < b ? std::vector<double>{0.305} : std::vector<double>{};
+  }
+};
+
+TEST(ChebyshevSeries, RootsAndAbsIntegralOfAKnownPolynomial) {
+  // P = T_2 − 0.5 = 2x² − 1.5: roots ±√0.75; ∫|P| over [−1, 1] in closed form.
+  const std::vector<double> a{-0.5, 0.0, 1.0};
+  const auto r = chebyshev::roots(a, -1.0, 1.0);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_NEAR(r[0], -std::sqrt(0.75), 1e-15);
+  EXPECT_NEAR(r[1], std::sqrt(0.75), 1e-15);
+  const double x0 = std::sqrt(0.75);
+  auto Q = [](double x) { return 2 * x * x * x / 3 - 1.5 * x; };
+  const double exact = 2 * (std::abs(Q(x0) - Q(0.0)) + std::abs(Q(1.0) - Q(x0)));
+  EXPECT_NEAR(chebyshev::abs_integral(a, -1.0, 1.0), exact, 1e-15);
+  EXPECT_NEAR(chebyshev::integral(a), 2.0 * 2 / 3 - 3.0, 1e-15);
+  EXPECT_NEAR(chebyshev::square_integral(a), 2 * (4.0 / 5 - 2 * 1.5 * 2 / 3 + 1.5 * 1.5), 1e-14);
+}
+
+TEST(ChebyshevSeries, RootPairBetweenSamples) {
+  // P = (x − 0.3)² − 1e-6: two roots 2e-3 apart, closer than the sampling step.
+  const std::vector<double> a{0.5 + 0.09 - 1e-6, -0.6, 0.5};  // x² = (T_0 + T_2)/2
+  const auto r = chebyshev::roots(a, -1.0, 1.0);
+  // A near-double root: round-off δP of the coefficients moves each root by
+  // δP/|P'| = 1e-16/2e-3 = 5e-14.
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_NEAR(r[0], 0.299, 1e-13);
+  EXPECT_NEAR(r[1], 0.301, 1e-13);
+}
+
+TEST(ChebyshevCell, SineCellIntegralsMatchClosedForms) {
+  const Wave<2> u;
+  for (double h : {0.04, 0.01}) {
+    const Box<2> b{{0.3, 0.1}, {0.3 + h, 0.1 + h}};
+    const ChebyshevCell<2> cell(u, b, 0.0);
+    ASSERT_TRUE(cell.ok()) << h;
+    EXPECT_EQ(cell.degree(), 8) << h;
+    // ∫∫ sin 2π(x + y) = −[sin 2π(x + y)]/(4π²) over the corners.
+    auto S = [](double x, double y) { return -std::sin(2 * pi * (x + y)) / (4 * pi * pi); };
+    const double exact = S(b.hi[0], b.hi[1]) - S(b.hi[0], b.lo[1]) - S(b.lo[0], b.hi[1]) + S(b.lo[0], b.lo[1]);
+    // The closed form cancels four corner terms of size 1/(4π²) ≈ 2.5e-2:
+    // a few of their ulps (3.5e-18) is all either side can be trusted to.
+    EXPECT_NEAR(cell.integral(), exact, 2e-17) << h;
+    EXPECT_NEAR(cell.integral(), cell_integral_adaptive(u, b, 0.0), 2e-17) << h;
+  }
+}
+
+TEST(ChebyshevCell, DeviationsMatchTheAdaptivePath) {
+  const Wave<2> u;
+  // Cells on the flank (monotone), at the crest (the level curve turns
+  // inside: quadrants), and a level c outside the cell's range (one sign).
+  for (const Box<2>& b : {Box<2>{{0.3, 0.1}, {0.34, 0.14}}, Box<2>{{0.105, 0.105}, {0.145, 0.145}},
+                          Box<2>{{0.6, 0.2}, {0.61, 0.21}}}) {
+    const double avg = cell_average(u, b, 0.0), vol = (b.hi[0] - b.lo[0]) * (b.hi[1] - b.lo[1]);
+    const ChebyshevCell<2> cell(u, b, 0.0);
+    ASSERT_TRUE(cell.ok());
+    for (double c : {avg, avg + 0.01, 2.0})
+      for (double p : {1.0, 2.0}) {
+        const auto v = cell.deviation(c, p);
+        ASSERT_TRUE(v.has_value()) << b.lo[0] << " c " << c << " p " << p;
+        EXPECT_NEAR(*v, cell_deviation_adaptive(u, b, 0.0, c, p), 1e-13 * vol) << b.lo[0] << " c " << c << " p " << p;
+      }
+  }
+}
+
+TEST(ChebyshevCell, OneDimensionalDeviationsMatchClosedForms) {
+  const Wave<1> u;
+  const Box<1> b{{0.2}, {0.23}};
+  const ChebyshevCell<1> cell(u, b, 0.0);
+  ASSERT_TRUE(cell.ok());
+  // c = sin(2π·0.215): one root at 0.215; ∫|c − sin 2πx| on each side.
+  const double r = 0.215, c = std::sin(2 * pi * r);
+  auto G = [&](double x) { return c * x + std::cos(2 * pi * x) / (2 * pi); };  // ∫(c − sin 2πx)
+  const double exact = std::abs(G(r) - G(b.lo[0])) + std::abs(G(b.hi[0]) - G(r));
+  EXPECT_NEAR(*cell.deviation(c, 1.0), exact, 1e-17);
+  EXPECT_NEAR(*cell.deviation(c, 1.0), cell_deviation_adaptive(u, b, 0.0, c, 1.0), 1e-17);
+  EXPECT_NEAR(*cell.deviation(c, 2.0), cell_deviation_adaptive(u, b, 0.0, c, 2.0), 1e-17);
+  EXPECT_FALSE(cell.deviation(c, 1.5).has_value());  // other p: the adaptive path
+}
+
+TEST(ChebyshevCell, RefusesKinksAndJumps) {
+  // The coefficients of a kink decay like k⁻², of a jump like k⁻¹: refused
+  // (the adaptive path takes them, with their splits).
+  EXPECT_FALSE(ChebyshevCell<1>(UnlistedKink(), {{0.3}, {0.31}}, 0.0).ok());
+  EXPECT_FALSE(ChebyshevCell<1>(Step(), {{0.3}, {0.31}}, 0.0).ok());
+  EXPECT_TRUE(ChebyshevCell<1>(Step(), {{0.31}, {0.32}}, 0.0).ok());
+  // And the public functions still give the split answers there.
+  EXPECT_NEAR(cell_integral<1>(Step(), {{0.3}, {0.31}}, 0.0), 0.005, 1e-16);
+  EXPECT_NEAR(cell_deviation<1>(UnlistedKink(), {{0.3}, {0.31}}, 0.0, 0.0, 1.0),
+              cell_deviation_adaptive<1>(UnlistedKink(), {{0.3}, {0.31}}, 0.0, 0.0, 1.0), 1e-17);
+}
+
+TEST(ChebyshevCell, BatchedDeviationsEqualSingleOnes) {
+  const Wave<2> u;
+  const Box<2> b{{0.3, 0.1}, {0.34, 0.14}};
+  const auto v = cell_deviations(u, b, 0.0, 0.2, {1.0, 2.0, 3.0});
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0], cell_deviation(u, b, 0.0, 0.2, 1.0));
+  EXPECT_EQ(v[1], cell_deviation(u, b, 0.0, 0.2, 2.0));
+  EXPECT_EQ(v[2], cell_deviation_adaptive(u, b, 0.0, 0.2, 3.0));
+}
+
+}  // namespace
+}  // namespace sphconv::reference
