@@ -184,10 +184,6 @@ ChebyshevCell<dim>::ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, dou
   } else {
     for (int i = 0; i < dim; ++i)
       if (!(cell.hi[i] > cell.lo[i])) return;
-    // A listed break need not be one: the seams of a periodic box are listed
-    // whether or not u0 jumps there.  Such a cell is tried at the first
-    // degree only, and kept only if its coefficients decay (a jump's decay
-    // like 1/k, a kink's like 1/k², and are refused).
     bool listed = false;
     if constexpr (dim == 1) {
       listed = !u.breaks(cell.lo, 0, cell.lo[0], cell.hi[0], t).empty();
@@ -196,9 +192,11 @@ ChebyshevCell<dim>::ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, dou
       for (double x : {cell.lo[0], cell.hi[0]})
         listed = listed || !u.breaks(Point<2>{x, cell.lo[1]}, 1, cell.lo[1], cell.hi[1], t).empty();
     }
-    listed_ = listed;
+    // Not tried where a break is listed: a grid that misses a small feature
+    // (a disc between the points) would see no jump at all.
+    if (listed) return;
     for (int n : kDegrees) {
-      if ((dim == 2 && n > 16) || (listed_ && n > kDegrees[0])) break;
+      if (dim == 2 && n > 16) break;
       if (!sample(u, t, n)) return;
       if (converged(a_, n, dim, scale_)) {
         ok_ = true;
@@ -225,11 +223,9 @@ bool ChebyshevCell<dim>::sample(const Field<dim>& u, double t, int n) {
       const double x0 = node(0, i);
       const bool old_row = half && i % half == 0;
       // The inner lines of the grid: a break on one (a discontinuity that
-      // enters and leaves through the same side) counts as a listed break.
-      if (!listed_ && !old_row && !u.breaks(Point<2>{x0, cell_.lo[1]}, 1, cell_.lo[1], cell_.hi[1], t).empty()) {
-        listed_ = true;
-        if (n > kDegrees[0]) return false;
-      }
+      // enters and leaves through the same side) sends the cell to the
+      // adaptive path.
+      if (!old_row && !u.breaks(Point<2>{x0, cell_.lo[1]}, 1, cell_.lo[1], cell_.hi[1], t).empty()) return false;
       for (int j = 0; j < m; ++j)
         f[i * m + j] = old_row && j % half == 0 ? f_[(i / half) * mo + j / half] : u(Point<2>{x0, node(1, j)}, t);
     }

@@ -32,9 +32,9 @@ inline constexpr double kChebyshevTail = 1e-15;
 template <int dim>
 class ChebyshevCell {
  public:
-  // Samples u on `cell` at time t (the first degree only where the field
-  // lists a break there: on the cell's corner lines, grid lines, or the
-  // outer axis's section breaks, the questions the adaptive path asks).
+  // Samples u on `cell` at time t unless the field lists a break there (on
+  // the cell's corner lines, grid lines, or the outer axis's section
+  // breaks: the questions the adaptive path asks).
   ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, double t);
 
   // Whether the interpolant stands for u on the cell (no break, and its
@@ -54,7 +54,6 @@ class ChebyshevCell {
 
   Box<dim> cell_;
   bool ok_ = false;
-  bool listed_ = false;       // the field listed a break on the cell
   int n_ = 0;                 // polynomial degree per axis
   std::vector<double> f_;     // u on the grid, f[i0 * (n + 1) + i1] (2D), f[i] (1D)
   std::vector<double> a_;     // coefficients a[k0 * (n + 1) + k1] (2D), a[k] (1D)
