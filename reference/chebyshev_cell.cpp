@@ -246,6 +246,13 @@ bool ChebyshevCell<dim>::sample(const Field<dim>& u, double t, int n) {
     (void)u, (void)t;
     return false;
   }
+  // A constant cell (u ≡ c on a plateau: the normal case of an error norm)
+  // keeps its exact coefficients: ∫|c − u|^p is then exactly 0, not the
+  // round-off of the transform.
+  if (std::all_of(f.begin(), f.end(), [&](double v) { return v == f[0]; })) {
+    std::fill(a_.begin(), a_.end(), 0.0);
+    a_[0] = f[0];
+  }
   f_ = std::move(f);
   n_ = n;
   scale_ = 0.0;

@@ -42,7 +42,7 @@ void expect_cheap(const DomainShape& d, const Box<2>& cell, double xi) {
   const double levels[] = {xi, std::sin(2 * std::numbers::pi * xi)};
   for (int f = 0; f < 2; ++f) {
     Counting<2> u(*fields[f]);
-    (void)cell_deviation(u, cell, 0.0, levels[f], 1.0);
+    (void)cell_deviation_adaptive(u, cell, 0.0, levels[f], 1.0);
     const long box = u.count;
     u.count = 0;
     (void)cell_deviation_clipped<2>(u, cell, d, 0.0, levels[f], 1.0);

@@ -131,13 +131,13 @@ void expect_cost_of_state_like_generic(const Field<dim>& u, const Box<dim>& cell
   Counting<dim> cu(u);
   for (double p : {1.0, 2.0}) {
     cu.count = 0;
-    cell_deviation<dim>(cu, cell, t, generic, p);
+    cell_deviation_adaptive<dim>(cu, cell, t, generic, p);
     const long base = cu.count;
     ASSERT_GT(base, 0);
     for (double c : states) {
       for (double d : {c, std::nextafter(c, 2.0), std::nextafter(c, -2.0)}) {
         cu.count = 0;
-        cell_deviation<dim>(cu, cell, t, d, p);
+        cell_deviation_adaptive<dim>(cu, cell, t, d, p);
         EXPECT_LE(cu.count, 3 * base) << "dim " << dim << " c=" << d << " p=" << p
                                       << " (generic c: " << base << ")";
       }
