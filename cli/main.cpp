@@ -72,7 +72,7 @@ int cmd_list() {
   return 0;
 }
 
-int cmd_run(const std::string& path, const std::string& out, const std::vector<std::string>& sets) {
+int cmd_run(const std::string& path, const std::string& out, const std::vector<std::string>& sets, int threads) {
   const Scene scene = load_scene(path, sets);
   const bool tty = stderr_is_terminal();
   Progress progress;
@@ -81,18 +81,20 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
       if (steps % 50 == 0)
         std::cerr << "\r  t = " << std::setprecision(4) << t << " / " << t_end << ", step " << steps << std::flush;
     };
-  const RunResult r = run_scene(scene, progress);
+  RunOptions options;
+  options.threads = threads;
+  const RunResult r = run_scene(scene, options, progress);
   if (tty) std::cerr << "\r" << std::string(50, ' ') << "\r";
   const std::string dir = out.empty() ? "out/" + std::filesystem::path(path).stem().string() : out;
   write_run_outputs(scene, r, dir);
   std::cout << "N = " << r.particles << ", mean neighbours " << r.mean_neighbours << ", steps " << r.steps
-            << ", wall " << r.wall_seconds << " s";
+            << ", " << r.threads << " thread(s), pairs " << r.pairs << ", wall " << r.wall_seconds << " s";
   if (r.errors) std::cout << ", L1 error " << r.errors->l1 << ", L2 error " << r.errors->l2;
   std::cout << "\nwrote " << dir << "/summary.json, " << dir << "/particles.csv and " << dir << "/particles.vtk\n";
   return 0;
 }
 
-int cmd_sweep(const std::string& path, const std::string& out, int jobs, const std::vector<std::string>& sets,
+int cmd_sweep(const std::string& path, const std::string& out, int jobs, int threads, const std::vector<std::string>& sets,
               bool print_commands, const std::string& collect, int point, bool quick, bool reuse_stale) {
   const Study study = path.empty() ? default_study() : load_study(path, sets);
   if (print_commands) {
@@ -110,6 +112,7 @@ int cmd_sweep(const std::string& path, const std::string& out, int jobs, const s
   }
   SweepOptions opt;
   opt.jobs = jobs;
+  opt.threads = threads;
   opt.progress = stderr_is_terminal();
   opt.out_dir = !collect.empty() ? collect : out;
   opt.collect_only = !collect.empty();
@@ -201,13 +204,14 @@ int main(int argc, char** argv) {
 
   std::string scene_path, out, points_file, collect;
   std::vector<std::string> sets;
-  int jobs = 1, point = -1;
+  int jobs = 1, point = -1, threads = 0;
   bool print_commands = false, quick = false, reuse_stale = false;
 
   auto* run = app.add_subcommand("run", "run one scene; writes DIR/summary.json and DIR/particles.csv");
   run->add_option("SCENE", scene_path, "scene file (TOML)")->required();
   run->add_option("--out", out, "output directory (default out/<scene name>)");
   run->add_option("--set", sets, "override a scene key, e.g. discretization.h=0.005");
+  run->add_option("--threads", threads, "threads of the pair loops (default: all cores)")->check(CLI::Range(1, 256));
   std::string max_work, max_steps;
   run->add_option("--max-work", max_work, "raise or lower [limits] max_work (estimated evaluations, README.md)");
   run->add_option("--max-steps", max_steps, "raise or lower [limits] max_steps");
@@ -216,6 +220,8 @@ int main(int argc, char** argv) {
   sweep->add_option("STUDY", scene_path, "study file (TOML: a scene plus [sweep])");
   sweep->add_option("--out", out, "output directory for errors.csv, rates.csv, table.md, table.tex");
   sweep->add_option("--jobs", jobs, "points run in parallel")->check(CLI::Range(1, 64));
+  sweep->add_option("--threads", threads, "threads of each point's pair loops (default: cores / jobs)")
+      ->check(CLI::Range(1, 256));
   sweep->add_option("--set", sets, "override a key of the study's scene");
   sweep->add_option("--max-work", max_work, "raise or lower [limits] max_work of every point");
   sweep->add_option("--max-steps", max_steps, "raise or lower [limits] max_steps of every point");
@@ -233,13 +239,20 @@ int main(int argc, char** argv) {
   app.add_subcommand("list", "the built-in kernels, fluxes, numerical fluxes, domains, data, solutions");
 
   BenchConfig bench_config;
-  std::vector<int> bench_dims{1, 2, 3};
-  auto* bench = app.add_subcommand("bench", "the pair-loop benchmark; one JSON object per configuration");
+  std::vector<int> bench_dims{2};
+  auto* bench = app.add_subcommand("bench", "full steps of the scheme against a plain loop; one JSON object per configuration");
   bench->add_option("--dimensions", bench_dims, "dimensions to run")->check(CLI::Range(1, 3));
-  bench->add_option("--eps-over-h", bench_config.eps_over_h, "ε/h");
+  bench->add_option("--particles", bench_config.particles, "N (rounded to a lattice)")->check(CLI::PositiveNumber);
+  bench->add_option("--eps-over-h", bench_config.eps_over_h, "ε/h")->check(CLI::PositiveNumber);
   bench->add_option("--flux", bench_config.flux, "scalar flux");
   bench->add_option("--numerical-flux", bench_config.numerical_flux, "numerical flux");
-  bench->add_option("--seconds", bench_config.min_seconds, "CPU seconds per configuration");
+  bench->add_option("--data", bench_config.data, "random | smooth");
+  bench->add_flag("--moving", bench_config.moving, "advect the particles (pairs rebuilt every step)");
+  bench->add_flag("--shuffled", bench_config.shuffled, "hand the particles over in random order");
+  bench->add_option("--pairs", bench_config.pairs, "stored | on-the-fly");
+  bench->add_option("--threads", bench_config.threads, "threads of the step")->check(CLI::PositiveNumber);
+  bench->add_option("--repeats", bench_config.repeats, "steps timed (the median is reported)")->check(CLI::PositiveNumber);
+  bench->add_flag("!--no-plain", bench_config.plain, "skip the plain loop");
 
   // Usage errors exit 2 with CLI11's message (its own codes, 105–109, are
   // outside the documented 0–3); --help exits 0.
@@ -252,15 +265,14 @@ int main(int argc, char** argv) {
   if (!max_work.empty()) sets.push_back("limits.max_work=" + max_work);
   if (!max_steps.empty()) sets.push_back("limits.max_steps=" + max_steps);
   try {
-    if (run->parsed()) return cmd_run(scene_path, out, sets);
-    if (sweep->parsed()) return cmd_sweep(scene_path, out, jobs, sets, print_commands, collect, point, quick, reuse_stale);
+    if (run->parsed()) return cmd_run(scene_path, out, sets, threads);
+    if (sweep->parsed()) return cmd_sweep(scene_path, out, jobs, threads, sets, print_commands, collect, point, quick, reuse_stale);
     if (exact->parsed()) return cmd_exact(scene_path, points_file, sets);
     if (bench->parsed()) {
       for (int d : bench_dims) {
         BenchConfig c = bench_config;
         c.dimension = d;
-        c.h = d == 1 ? 1e-5 : d == 2 ? 2.5e-3 : 2e-2;  // ~1e5 particles
-        std::cout << run_pair_loop_benchmark(c) << "\n";
+        std::cout << run_pair_loop_benchmark(c) << std::endl;
       }
       return 0;
     }

@@ -1,25 +1,33 @@
-// The pair-loop benchmark behind `sphconv bench`: the hot loop of (35) —
-// every pair's E-flux, the scatter of ± the mass flow, and both incremental
-// coefficients — timed on periodic lattices, one JSON object per
-// configuration.
+// The benchmark behind `sphconv bench`: full steps of the scheme (the pair
+// loop of (35) with both incremental coefficients, the CFL sums, the update,
+// and for moving particles the motion, the re-sort and the neighbour search)
+// on periodic lattices, against a plain cell-list loop doing the same work,
+// one JSON object per configuration (README.md, "Performance").
 #pragma once
 
 #include <string>
-#include <vector>
 
 namespace sphconv {
 
 struct BenchConfig {
   int dimension = 2;
-  double h = 0.005;
-  double eps_over_h = 3.0;
+  long particles = 160000;     // N (rounded to a lattice)
+  double eps_over_h = 3.5;
   std::string flux = "burgers";
   std::string numerical_flux = "godunov";
-  double min_seconds = 0.5;  // repeat the loop for at least this much CPU time
+  std::string data = "random";  // random (u uniform in [0, 1]) | smooth (a sine wave)
+  bool moving = false;          // advect the particles: pairs rebuilt every step
+  bool shuffled = false;        // hand the particles over in random order
+  std::string pairs = "stored"; // stored | on-the-fly
+  int threads = 1;
+  int repeats = 7;              // steps timed; the median is reported
+  bool plain = true;            // also time the plain loop
 };
 
-// One JSON object (a single line) with N, pairs, repetitions and the
-// measured pair interactions per second of CPU time (one thread).
+// One JSON object (a single line): N, mean neighbours, median seconds per
+// step (wall and CPU of all threads), unordered pairs per second, bytes per
+// particle (resident memory of the solver), a checksum of the right-hand
+// side, and the plain loop's figures and the ratio.
 std::string run_pair_loop_benchmark(const BenchConfig& config);
 
 }  // namespace sphconv

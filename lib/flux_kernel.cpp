@@ -30,10 +30,35 @@ struct RowSums {
   double uk = 0.0, wk = 0.0, rate = 0.0, gamma = 0.0, c = 0.0;
 };
 
-// The on-the-fly pair of (35): geometry as build_pair_geometry computes it
-// (lib/pair_geometry.hpp), then the contribution above.
+// A row is processed in chunks: the contributions of a chunk into a buffer,
+// then added in pair order.
+constexpr std::size_t kRowChunk = 64;
+struct RowBuffer {
+  alignas(64) double flow[kRowChunk], c_kl[kRowChunk], c_lk[kRowChunk];
+};
+
+inline void scatter(const RowBuffer& buf, std::size_t n, const std::uint32_t* L, RowSums& row, double* rate,
+                    double* c_max) {
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::uint32_t l = L[j];
+    row.rate += buf.flow[j];
+    rate[l] -= buf.flow[j];
+    row.c = std::max(row.c, buf.c_kl[j]);
+    c_max[l] = std::max(c_max[l], buf.c_lk[j]);
+  }
+}
+
+// The on-the-fly pairs of (35): the cell list hands over each pair of row k
+// (l, d = x_l − x_k, r²); a chunk of them gets its geometry as
+// build_pair_geometry computes it (lib/pair_geometry.hpp), then the
+// contribution above, then the scatter: the same operations in the same
+// order as the stored loop, so both give the same bits.
 template <int dim, class G>
 struct OnTheFlyVisitor {
+  OnTheFlyVisitor(const G& g_, const OnTheFlyPairs<dim>& in_, bool constant, const Vec<dim>& v0, const double* w_,
+                  const double* u_, double* rate_, double* c_max_, double* gamma_)
+      : g(g_), in(in_), constant_velocity(constant), velocity(v0), w(w_), u(u_), rate(rate_), c_max(c_max_),
+        gamma(gamma_) {}
   const G& g;
   const OnTheFlyPairs<dim>& in;
   const bool constant_velocity;
@@ -41,23 +66,48 @@ struct OnTheFlyVisitor {
   const double *w, *u;
   double *rate, *c_max, *gamma;
   RowSums row{};
+  std::size_t n = 0;
+  std::uint32_t l_of[kRowChunk];
+  double d2_of[kRowChunk];
+  Vec<dim> d_of[kRowChunk];
+  double coef_of[kRowChunk], s_of[kRowChunk];
+  RowBuffer buf;
 
-  void begin_row(std::uint32_t k) { row = {k, u[k], w[k], 0.0, 0.0, c_max[k]}; }
-  void pair(std::uint32_t k, std::uint32_t l, const Vec<dim>& d, double d2) {
-    const double r = std::sqrt(d2);
-    const double coef = 2.0 * in.kernel->gradient_norm(r);
-    const Vec<dim> n = pair_direction(d, r);
-    const double s = constant_velocity ? velocity.dot(n)
-                                       : (*in.velocity)(in.cells->box().wrap((*in.x)[k] + 0.5 * d), in.t).dot(n);
-    const auto c = contribution(g, row.wk, w[l], coef, s, row.uk, u[l]);
-    row.rate += c.flow;
-    rate[l] -= c.flow;
-    row.gamma += w[l] * coef;
-    gamma[l] += row.wk * coef;
-    row.c = std::max(row.c, c.c_kl);
-    c_max[l] = std::max(c_max[l], c.c_lk);
+  void begin_row(std::uint32_t k) {
+    row = {k, u[k], w[k], 0.0, 0.0, c_max[k]};
+    n = 0;
+  }
+  void pair(std::uint32_t, std::uint32_t l, const Vec<dim>& d, double d2) {
+    l_of[n] = l;
+    d_of[n] = d;
+    d2_of[n] = d2;
+    if (++n == kRowChunk) flush();
+  }
+  void flush() {
+    for (std::size_t j = 0; j < n; ++j) {
+      const double r = std::sqrt(d2_of[j]);
+      coef_of[j] = 2.0 * in.kernel->gradient_norm(r);
+      const Vec<dim> nkl = pair_direction(d_of[j], r);
+      s_of[j] = constant_velocity ? velocity.dot(nkl)
+                                  : (*in.velocity)(in.cells->box().wrap((*in.x)[row.k] + 0.5 * d_of[j]), in.t).dot(nkl);
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::uint32_t l = l_of[j];
+      const auto c = contribution(g, row.wk, w[l], coef_of[j], s_of[j], row.uk, u[l]);
+      buf.flow[j] = c.flow;
+      buf.c_kl[j] = c.c_kl;
+      buf.c_lk[j] = c.c_lk;
+    }
+    scatter(buf, n, l_of, row, rate, c_max);
+    // (54): the CFL sums, in pair order as add_cfl_sums takes them.
+    for (std::size_t j = 0; j < n; ++j) {
+      row.gamma += w[l_of[j]] * coef_of[j];
+      gamma[l_of[j]] += row.wk * coef_of[j];
+    }
+    n = 0;
   }
   void end_row(std::uint32_t k) {
+    flush();
     rate[k] += row.rate;
     gamma[k] += row.gamma;
     c_max[k] = row.c;
@@ -76,18 +126,27 @@ class FluxKernelOf final : public FluxKernel {
     const double* coef = t.coef.data();
     const double* s = t.s.data();
     const auto rows = [&](std::size_t p, std::size_t end) {
+      RowBuffer buf;
       while (p < end) {
-        RowSums row{K[p], u[K[p]], w[K[p]], 0.0, 0.0, c_max[K[p]]};
-        do {
-          const std::uint32_t l = L[p];
-          const auto c = contribution(g_, row.wk, w[l], coef[p], s[p], row.uk, u[l]);
-          row.rate += c.flow;
-          mass_rate[l] -= c.flow;
-          row.c = std::max(row.c, c.c_kl);
-          c_max[l] = std::max(c_max[l], c.c_lk);
-        } while (++p < end && K[p] == row.k);
-        mass_rate[row.k] += row.rate;
-        c_max[row.k] = row.c;
+        const std::uint32_t k = K[p];
+        std::size_t row_end = p + 1;
+        while (row_end < end && K[row_end] == k) ++row_end;
+        RowSums row{k, u[k], w[k], 0.0, 0.0, c_max[k]};
+        for (std::size_t q = p; q < row_end; q += kRowChunk) {
+          const std::size_t n = std::min(kRowChunk, row_end - q);
+          // A map over the chunk (it vectorises: gathers of u_l, w_l), then
+          // the sums and the scatter to the l in pair order.
+          for (std::size_t j = 0; j < n; ++j) {
+            const auto c = contribution(g_, row.wk, w[L[q + j]], coef[q + j], s[q + j], row.uk, u[L[q + j]]);
+            buf.flow[j] = c.flow;
+            buf.c_kl[j] = c.c_kl;
+            buf.c_lk[j] = c.c_lk;
+          }
+          scatter(buf, n, L + q, row, mass_rate, c_max);
+        }
+        p = row_end;
+        mass_rate[k] += row.rate;
+        c_max[k] = row.c;
       }
     };
     if (t.slab_start.empty()) return rows(0, t.size());
@@ -139,7 +198,7 @@ class FluxKernelOf final : public FluxKernel {
     const bool constant = !V.depends_on_x() && !V.depends_on_t();
     const Vec<dim> v0 = V(Vec<dim>::Zero(), p.t);
     for_each_slab(p.passes, [&](long j) {
-      OnTheFlyVisitor<dim, G> visitor{g_, p, constant, v0, w, u, rate, c_max, gamma};
+      OnTheFlyVisitor<dim, G> visitor(g_, p, constant, v0, w, u, rate, c_max, gamma);
       p.cells->for_each_pair_in_slab(j, *p.x, visitor);
     });
   }

@@ -36,7 +36,7 @@ template <class Flux>
 struct Godunov {
   static constexpr const char* name = "godunov";
   Flux flux;
-  double operator()(double s, double u, double v) const {
+  [[gnu::always_inline]] double operator()(double s, double u, double v) const {
     if constexpr (std::is_same_v<Flux, BurgersFlux>) {
       // Convex with its minimum at 0: g(s, u, v) = s max(f(max(a, 0)), f(min(b, 0)))
       // with (a, b) = (u, v) for s ≥ 0 and (v, u) for s < 0 — the same value
@@ -65,7 +65,7 @@ struct Rusanov {
   static constexpr const char* name = "rusanov";
   static constexpr bool viscous_form = true;  // g = ½(φ(u) + φ(v)) − ½ viscosity(s, u, v) (v − u)
   Flux flux;
-  double viscosity(double s, double u, double v) const {
+  [[gnu::always_inline]] double viscosity(double s, double u, double v) const {
     return std::abs(s) * max_abs_df(flux, std::min(u, v), std::max(u, v));
   }
   double operator()(double s, double u, double v) const {
@@ -133,8 +133,10 @@ struct PairFlux {
   double g, c_kl, c_lk;
 };
 
+// Always inlined: an out-of-line call per pair cost more than the flux (g++ -O2
+// would not inline it into the pair loops on its own).
 template <class G>
-PairFlux pair_flux(const G& nf, double s, double u, double v) {
+[[gnu::always_inline]] inline PairFlux pair_flux(const G& nf, double s, double u, double v) {
   if constexpr (requires { G::viscous_form; }) {
     // g = ½ s (f(u) + f(v)) − ½ Q (v − u) gives C(s, u, v) = ½ (Q − s [f](u, v))
     // and C(−s, v, u) = ½ (Q + s [f](u, v)) in closed form: no division, and
@@ -146,14 +148,16 @@ PairFlux pair_flux(const G& nf, double s, double u, double v) {
   } else {
     // C(s, u, v) = (φ(u) − g)/(v − u) and C(−s, v, u) = (φ(v) − g)/(v − u):
     // one division for both, the limits of (30) where v − u is round-off.
+    // Both branches are computed and one selected, so that a loop over pairs
+    // vectorises (1/du may be ∞ on the branch not taken).
     const double g = nf(s, u, v);
     const double du = v - u;
-    if (std::abs(du) <= kIncrementLimitThreshold * (1.0 + std::abs(u) + std::abs(v))) {
-      const double m = 0.5 * (u + v);
-      return {g, nf.C_limit(s, m), nf.C_limit(-s, m)};
-    }
+    const bool at_limit = std::abs(du) <= kIncrementLimitThreshold * (1.0 + std::abs(u) + std::abs(v));
+    const double m = 0.5 * (u + v);
     const double inv = 1.0 / du;
-    return {g, (s * nf.flux.f(u) - g) * inv, (s * nf.flux.f(v) - g) * inv};
+    const double c_kl = at_limit ? nf.C_limit(s, m) : (s * nf.flux.f(u) - g) * inv;
+    const double c_lk = at_limit ? nf.C_limit(-s, m) : (s * nf.flux.f(v) - g) * inv;
+    return {g, c_kl, c_lk};
   }
 }
 

@@ -17,7 +17,11 @@
 #include "lib/scene_particles.hpp"
 #include "lib/solver.hpp"
 #include "lib/vtk.hpp"
+#include "lib/work_estimate.hpp"
 #include "reference/quadrature.hpp"
+#include "lib/slab_schedule.hpp"
+
+#include <omp.h>
 
 namespace sphconv {
 
@@ -74,8 +78,12 @@ ParticleSet<dim> cells_at_final_time(ParticleSet<dim> p, const std::vector<doubl
 template <int dim>
 RunResult run_in(const Scene& s, const RunOptions& options, const Progress& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
+  const int threads = options.threads > 0 ? options.threads : omp_get_num_procs();
+  omp_set_num_threads(threads);
   const double cpu0 = thread_cpu_seconds();
+  const double worker0 = worker_cpu_seconds();
   RunResult r;
+  r.threads = threads;
   r.dimension = dim;
   const auto& z = s.discretization;
   const PeriodicBox<dim> box = scene_box<dim>(s);
@@ -133,6 +141,9 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
                                            : "no boundary model (data away from the boundary)");
   }
 
+  c.pair_storage = pair_storage_of(s, estimate_work(s));
+  r.pairs = pair_storage_name(c.pair_storage);
+  r.modelled.push_back(c.pair_storage == PairStorage::stored ? "pairs stored" : "pairs computed on the fly");
   std::unique_ptr<Solver<dim>> solver;
   try {
     solver = std::make_unique<Solver<dim>>(c, std::move(p), make_flux_kernel(flux_choice(s)));
@@ -242,7 +253,10 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
     r.u_exact.push_back(exact ? (*exact)(to_reference_point(q.x[k]), r.t_end)
                               : std::numeric_limits<double>::quiet_NaN());
   }
-  r.cpu_seconds = thread_cpu_seconds() - cpu0;
+  // All threads: this one's, and what the pair loops' other threads spent.
+  const double workers = worker_cpu_seconds() - worker0;
+  r.stepping_seconds += workers;
+  r.cpu_seconds = thread_cpu_seconds() - cpu0 + workers;
   // The output loop is dominated by u_exact at the particles: a norm's cost.
   if (exact) r.norms_seconds += thread_cpu_seconds() - output0;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -304,6 +318,8 @@ std::string summary_json(const Scene& s, const RunResult& r) {
       .num("tau_max", r.tau_max)
       .num("cfl_number_max", r.cfl_max)
       .num("wall_seconds", r.wall_seconds)
+      .integer("threads", r.threads)
+      .str("pairs", r.pairs)
       .num("cpu_seconds", r.cpu_seconds)
       .num("setup_seconds", r.setup_seconds)
       .num("initial_average_seconds", r.initial_average_seconds)

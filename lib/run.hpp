@@ -28,7 +28,10 @@ struct RunResult {
   double tau_min = 0.0, tau_max = 0.0;
   double cfl_max = 0.0;  // the largest max_k τ (θ_k + ΣΓ_kl) C_k of any step
   double wall_seconds = 0.0, cpu_seconds = 0.0;
-  // cpu_seconds split (thread CPU time): setup (particles, initial cell
+  int threads = 1;             // threads of the pair loops
+  std::string pairs;           // "stored" | "on-the-fly" (lib/pair_storage.hpp)
+  // cpu_seconds counts every thread of the run (the pair loops' threads
+  // included in stepping_seconds).  Its split: setup (particles, initial cell
   // averages, solver construction), of which initial_average_seconds the
   // averages (36 i); stepping (the solver's runs); norms (error norms at t_end
   // and at the snapshots, and u_exact at the particles).  The rest of
@@ -84,6 +87,7 @@ RunResult run_scene(const Scene& scene, const Progress& progress = {});
 // takes up to one more step per snapshot than the same run without.
 struct RunOptions {
   std::vector<double> snapshot_times;
+  int threads = 0;  // threads of the pair loops; 0: all cores
 };
 RunResult run_scene(const Scene& scene, const RunOptions& options, const Progress& progress = {});
 

@@ -102,7 +102,7 @@ void flux_range(const Flux& flux, double lo, double hi, double& fmin, double& fm
 
 // sup |f'| over [lo, hi]: endpoints and interior inflection points.
 template <class Flux>
-double max_abs_df(const Flux& flux, double lo, double hi) {
+[[gnu::always_inline]] inline double max_abs_df(const Flux& flux, double lo, double hi) {
   double m = std::max(std::abs(flux.df(lo)), std::abs(flux.df(hi)));
   for (double p : flux.inflection_points())
     if (p > lo && p < hi) m = std::max(m, std::abs(flux.df(p)));

@@ -538,6 +538,9 @@ Scene parse_scene(toml::table table, const std::string& file) {
   for (const char* k : {"jitter", "seed"})
     if (disc.has(k) && z.particles != "jittered")
       disc.fail(k, std::string("no ") + k + " unless particles = \"jittered\"", '"' + z.particles + '"');
+  z.pairs = disc.string("pairs", "auto", "auto | stored | on-the-fly");
+  if (z.pairs != "auto" && z.pairs != "stored" && z.pairs != "on-the-fly")
+    disc.fail("pairs", "auto | stored | on-the-fly", '"' + z.pairs + '"');
   z.jitter = disc.number("jitter", 0.5, "a number in [0, 1]");
   if (!(z.jitter >= 0.0 && z.jitter <= 1.0)) disc.fail("jitter", "a number in [0, 1]");
   // The seed is read as the integer it is (all of int64's range is a valid seed).
@@ -597,6 +600,11 @@ Scene parse_scene(toml::table table, const std::string& file) {
   if (!(s.limits.max_steps > 0.0)) limits.fail("max_steps", "a number > 0");
   s.limits.max_pairs = limits.number("max_pairs", s.limits.max_pairs, "a number > 0 (stored particle pairs)");
   if (!(s.limits.max_pairs > 0.0)) limits.fail("max_pairs", "a number > 0");
+  s.limits.max_pair_memory =
+      limits.number("max_pair_memory", s.limits.max_pair_memory, "a number > 0 (bytes of stored pairs)");
+  if (!(s.limits.max_pair_memory > 0.0)) limits.fail("max_pair_memory", "a number > 0");
+  if (z.pairs == "on-the-fly" && s.boundary.method != "none")
+    disc.fail("pairs", "stored or auto with a boundary model (pairs on the fly do not support one yet)", "\"on-the-fly\"");
   top.node("domain"), top.node("model"), top.node("initial"), top.node("scheme"), top.node("boundary"),
       top.node("discretization"), top.node("exact"), top.node("errors"), top.node("limits");
   for (Section* sec : {&top, &domain, &model, &initial, &scheme, &boundary, &disc, &exact, &errors, &limits}) sec->finish();

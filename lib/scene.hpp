@@ -70,6 +70,7 @@ struct Scene {
     std::string particles = "lattice"; // lattice | jittered
     double jitter = 0.5;
     std::uint64_t seed = 1;
+    std::string pairs = "auto";        // auto | stored | on-the-fly (lib/pair_storage.hpp)
   } discretization;
 
   std::optional<reference::Spec> exact;
@@ -85,6 +86,7 @@ struct Scene {
     double max_work = 3e10;   // estimated evaluations (pair fluxes, quadrature points × their cost)
     double max_steps = 1e6;   // time steps (also enforced while running)
     double max_pairs = 5e7;   // stored particle pairs (memory: ~100 bytes each)
+    double max_pair_memory = 2e9;  // bytes of stored pairs; beyond, pairs = "auto" computes them on the fly
   } limits;
 
   toml::table resolved;  // the scene as run (after --set), for provenance

@@ -26,16 +26,12 @@
 #include "lib/kernel.hpp"
 #include "lib/neighbours.hpp"
 #include "lib/pair_geometry.hpp"
+#include "lib/pair_storage.hpp"
 #include "lib/particles.hpp"
 #include "lib/source.hpp"
 #include "lib/vector_field.hpp"
 
 namespace sphconv {
-
-// Where the pair loop gets its pairs (lib/flux_kernel.hpp): stored once per
-// geometry, or found and measured on the fly every step (nothing per pair in
-// memory; no boundary model yet).
-enum class PairStorage { stored, on_the_fly };
 
 template <int dim>
 struct SolverConfig {

@@ -19,6 +19,8 @@
 #include <sstream>
 #include <thread>
 
+#include <omp.h>
+
 #include <boost/math/distributions/students_t.hpp>
 
 #include "lib/domain.hpp"
@@ -483,8 +485,19 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
       line << ", ~" << std::fixed << std::setprecision(0) << elapsed * work_left / work_done << " s left";
     std::cerr << line.str() << "    " << std::flush;
   };
+  // Largest points first: the last point to start is then a small one, so
+  // --jobs J keeps J cores busy to the end (in study order the largest point
+  // came last and ran alone).
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return work[a] > work[b]; });
+  const int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(points.size())));
+  // --jobs and --threads share the cores: each point's pair loops get
+  // cores / jobs threads unless --threads says otherwise.
+  const int threads = opt.threads > 0 ? opt.threads : std::max(1, omp_get_num_procs() / jobs);
   auto worker = [&] {
-    for (std::size_t i; (i = next++) < points.size();) {
+    for (std::size_t n; (n = next++) < points.size();) {
+      const std::size_t i = order[n];
       const auto& pt = points[i];
       const auto stem = dir.empty() ? std::filesystem::path() : dir / "points" / ("point-" + std::to_string(i));
       if (opt.only_point >= 0 && static_cast<int>(i) != opt.only_point) continue;
@@ -521,7 +534,9 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
           print_progress(i, steps, false);
         };
       try {
-        o.result = run_scene(pt.scene, pt.run_options, progress);
+        RunOptions run_options = pt.run_options;
+        run_options.threads = threads;
+        o.result = run_scene(pt.scene, run_options, progress);
         if (!stem.empty() && opt.keep_particles) write_file_atomically(stem.string() + ".particles.csv", particles_csv(*o.result));
         o.result->x.clear(), o.result->w.clear(), o.result->u.clear(), o.result->u_exact.clear();
       } catch (const BlowUp& e) {
@@ -547,7 +562,6 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
       if (opt.progress) print_progress(i, out.points[i].result ? out.points[i].result->steps : 0, true);
     }
   };
-  const int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(points.size())));
   out.jobs = jobs;
   std::vector<std::thread> pool;
   for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);

@@ -110,6 +110,7 @@ struct SweepOutcome {
 struct SweepOptions {
   std::string out_dir;  // empty: nothing written
   int jobs = 1;
+  int threads = 0;            // threads of each point's pair loops; 0: cores / jobs
   bool progress = false;      // a progress line on stderr (set it only when stderr is a terminal)
   int only_point = -1;        // >= 0: run this point alone (a job-array task)
   bool collect_only = false;  // build tables from finished points, run none

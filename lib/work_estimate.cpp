@@ -187,13 +187,18 @@ WorkEstimate estimate_work(const Scene& s) {
   }
 }
 
+PairStorage pair_storage_of(const Scene& s, const WorkEstimate& w) {
+  return choose_pair_storage(s.discretization.pairs, w.pairs, s.dimension, s.boundary.method != "none",
+                             s.model.advection.kind != "none", s.limits.max_pair_memory);
+}
+
 void check_work(const Scene& s) {
   const WorkEstimate w = estimate_work(s);
   const auto& lim = s.limits;
   const std::string sizes = "N ≈ " + number(w.particles) + " particles, " + number(w.neighbours) + " neighbours each";
   const bool fixed_tau = s.discretization.tau > 0.0;
   // !(x <= limit): NaN and ∞ are refused too.
-  if (!(w.pairs <= lim.max_pairs))
+  if (pair_storage_of(s, w) == PairStorage::stored && !(w.pairs <= lim.max_pairs))
     throw SceneError(scene_key_error(s, "discretization", "h",
                                      "at most [limits] max_pairs = " + number(lim.max_pairs) + " stored pairs; " + sizes +
                                          " give " + number(w.pairs) +

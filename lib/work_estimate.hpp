@@ -19,6 +19,7 @@
 
 #include <string>
 
+#include "lib/pair_storage.hpp"
 #include "lib/scene.hpp"
 
 namespace sphconv {
@@ -37,6 +38,10 @@ struct WorkEstimate {
 };
 
 WorkEstimate estimate_work(const Scene& scene);
+
+// How the scene's run will hold its pairs ([discretization] pairs, [limits]
+// max_pair_memory, lib/pair_storage.hpp), from the estimate.
+PairStorage pair_storage_of(const Scene& scene, const WorkEstimate& estimate);
 
 // Throws SceneError, naming the key that drives it and how to raise the
 // limit, if the estimate exceeds scene.limits.

@@ -1,0 +1,94 @@
+// The two pair loops (lib/flux_kernel.hpp) and the thread schedule
+// (lib/slab_schedule.hpp): stored pairs and pairs on the fly give the same
+// bits, and so do 1 and 2 threads; mass is conserved (27) to round-off on
+// every path.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <random>
+
+#include "lib/boundary_model.hpp"
+#include "lib/domain.hpp"
+#include "lib/particles.hpp"
+#include "lib/solver.hpp"
+
+namespace sphconv {
+namespace {
+
+template <int dim>
+std::vector<double> run(PairStorage storage, int threads, bool moving, NumericalFluxKind nf, bool space_dependent,
+                        double* mass_drift = nullptr) {
+  omp_set_num_threads(threads);
+  PeriodicBox<dim> box;
+  box.periodic.fill(true);
+  auto p = make_jittered_lattice(box, dim == 1 ? 0.002 : dim == 2 ? 0.02 : 0.08, 0.5, 7);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (double& u : p.u) u = U(rng);
+  SolverConfig<dim> c;
+  c.box = box;
+  c.eps = dim == 1 ? 0.011 : dim == 2 ? 0.07 : 0.25;
+  c.cfl = 0.5;
+  if (space_dependent)
+    c.velocity = std::make_shared<SineField<dim>>(1.0, 0.0, 1.0);
+  else
+    c.velocity = std::make_shared<ConstantField<dim>>(Vec<dim>::Ones());
+  if (moving) c.advection = std::make_shared<ConstantField<dim>>(Vec<dim>::Constant(0.7));
+  c.pair_storage = storage;
+  Solver<dim> s(c, p, make_flux_kernel({FluxKind::burgers, 1.0, nf}));
+  const double m0 = s.particles().mass();
+  for (int i = 0; i < 12; ++i) s.step(1.0);
+  if (mass_drift) *mass_drift = std::abs(s.particles().mass() - m0);
+  std::vector<double> u(s.particles().size());
+  for (std::size_t k = 0; k < u.size(); ++k) u[s.particles().id[k]] = s.particles().u[k];
+  omp_set_num_threads(omp_get_num_procs());
+  return u;
+}
+
+template <int dim>
+void expect_same_bits(bool moving, NumericalFluxKind nf, bool space_dependent) {
+  double drift = 0.0;
+  const auto ref = run<dim>(PairStorage::stored, 1, moving, nf, space_dependent, &drift);
+  EXPECT_LT(drift, 1e-13);
+  const auto stored2 = run<dim>(PairStorage::stored, 2, moving, nf, space_dependent);
+  const auto fly1 = run<dim>(PairStorage::on_the_fly, 1, moving, nf, space_dependent, &drift);
+  EXPECT_LT(drift, 1e-13);
+  const auto fly2 = run<dim>(PairStorage::on_the_fly, 2, moving, nf, space_dependent);
+  ASSERT_EQ(ref.size(), fly1.size());
+  std::size_t differ_threads = 0, differ_fly = 0, differ_fly2 = 0;
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    differ_threads += ref[k] != stored2[k];
+    differ_fly += ref[k] != fly1[k];
+    differ_fly2 += ref[k] != fly2[k];
+  }
+  EXPECT_EQ(differ_threads, 0u) << "stored, 1 vs 2 threads";
+  EXPECT_EQ(differ_fly, 0u) << "stored vs on the fly";
+  EXPECT_EQ(differ_fly2, 0u) << "stored vs on the fly, 2 threads";
+}
+
+TEST(PairStorage, SameBits1D) { expect_same_bits<1>(false, NumericalFluxKind::godunov, false); }
+TEST(PairStorage, SameBits2D) {
+  for (auto nf : {NumericalFluxKind::godunov, NumericalFluxKind::rusanov, NumericalFluxKind::lax_friedrichs,
+                  NumericalFluxKind::engquist_osher})
+    expect_same_bits<2>(false, nf, false);
+}
+TEST(PairStorage, SameBits3D) { expect_same_bits<3>(false, NumericalFluxKind::rusanov, false); }
+TEST(PairStorage, SameBitsSpaceDependentVelocity) { expect_same_bits<2>(false, NumericalFluxKind::godunov, true); }
+TEST(PairStorage, SameBitsMovingParticles) { expect_same_bits<2>(true, NumericalFluxKind::godunov, false); }
+
+TEST(PairStorage, OnTheFlyRefusesABoundaryModel) {
+  PeriodicBox<1> box;
+  SolverConfig<1> c;
+  c.box = box;
+  c.eps = 0.05;
+  c.velocity = std::make_shared<ConstantField<1>>(Vec<1>(1.0));
+  c.pair_storage = PairStorage::on_the_fly;
+  auto domain = std::make_shared<BoxDomain<1>>(box);
+  c.boundary = std::make_shared<BoundaryForces<1>>(domain, Kernel<1>(KernelKind::wendland_c2, c.eps), 0.05,
+                                                   [](const Vec<1>&, double) { return 0.0; });
+  EXPECT_THROW(Solver<1>(c, make_lattice(box, 0.01), make_flux_kernel({})), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sphconv
