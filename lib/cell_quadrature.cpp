@@ -91,29 +91,40 @@ struct Cell {
       return reference::cell_deviation_clipped(u, box, shape, t, c, q);
     }
     if constexpr (dim == 2)
-      if (!p.polar_cell.empty()) {
-        const auto cell = polar(r_max);
-        if (!(cell.r1 > cell.r0)) return 0.0;
-        try {
-          return reference::cell_deviation_polar(u, cell, t, c, q);
-        } catch (const std::runtime_error& e) {
-          std::ostringstream m;
-          m.precision(17);
-          m << e.what() << " [ring cell of particle " << p.id[k] << ": r in (" << cell.r0 << ", " << cell.r1
-            << "), theta in (" << cell.theta0 << ", " << cell.theta1 << "), c = " << c << ", p = " << q << ", t = " << t << "]";
-          throw std::runtime_error(m.str());
-        }
-      }
+      if (!p.polar_cell.empty()) return polar_deviations(u, t, c, {q}, r_max).front();
     const Vec<dim> lo = p.cell_lo[k].cwiseMax(klo), hi = p.cell_hi[k].cwiseMin(khi);
     if ((hi - lo).minCoeff() <= 0.0) return 0.0;
     return reference::cell_deviation(u, to_reference_box(lo, hi), t, c, q);
   }
-  // deviation() for each q of qs: a box cell is sampled once for all of them
-  // (reference::cell_deviations), other cells take one quadrature each.
+  // ∫_{B_k ∩ {r ≤ r_max}} |c − u|^q for each q of qs, B_k a ring cell: one
+  // sampling of the cell for all of them where the fixed rule applies.
+  std::vector<double> polar_deviations(const reference::Field<dim>& u, double t, double c, const std::vector<double>& qs,
+                                       double r_max) const {
+    if constexpr (dim == 2) {
+      const auto cell = polar(r_max);
+      if (!(cell.r1 > cell.r0)) return std::vector<double>(qs.size(), 0.0);
+      try {
+        return reference::cell_deviations_polar(u, cell, t, c, qs);
+      } catch (const std::runtime_error& e) {
+        std::ostringstream m;
+        m.precision(17);
+        m << e.what() << " [ring cell of particle " << p.id[k] << ": r in (" << cell.r0 << ", " << cell.r1
+          << "), theta in (" << cell.theta0 << ", " << cell.theta1 << "), c = " << c << ", p = " << (qs.size() == 1 ? qs[0] : 0.0) << ", t = " << t << "]";
+        throw std::runtime_error(m.str());
+      }
+    } else {
+      (void)u, (void)t, (void)c, (void)r_max;
+      return std::vector<double>(qs.size(), 0.0);
+    }
+  }
+  // deviation() for each q of qs: a box or ring cell is sampled once for all
+  // of them (reference::cell_deviations, cell_deviations_polar), clipped
+  // cells take one quadrature each.
   std::vector<double> deviations(const reference::Field<dim>& u, double t, double c, const std::vector<double>& qs,
                                  const Vec<dim>& klo, const Vec<dim>& khi, double r_max,
                                  const std::vector<double>& clip = {}) const {
-    if (p.clip_disc_radius > 0.0 || !p.clip_polygon.empty() || !p.polar_cell.empty()) {
+    if (!p.polar_cell.empty()) return polar_deviations(u, t, c, qs, r_max);
+    if (p.clip_disc_radius > 0.0 || !p.clip_polygon.empty()) {
       std::vector<double> out;
       for (double q : qs) out.push_back(deviation(u, t, c, q, klo, khi, r_max, clip));
       return out;

@@ -14,19 +14,48 @@ namespace sphconv::reference {
 namespace chebyshev {
 
 const std::vector<double>& cos_table(int n) {
-  static const auto make = [](int m) {
-    std::vector<double> c(2 * m);
-    for (int i = 0; i < 2 * m; ++i) c[i] = std::cos(std::numbers::pi * i / m);
-    return c;
-  };
-  static const std::vector<double> t8 = make(8), t16 = make(16), t32 = make(32);
-  if (n == 8) return t8;
-  if (n == 16) return t16;
-  if (n == 32) return t32;
+  // Every degree the rules use (8, 16, 32, and one more along r for the
+  // radial weight), built once.
+  static constexpr int kMax = 64;
+  static const auto tables = [] {
+    std::vector<std::vector<double>> t(kMax + 1);
+    for (int m = 1; m <= kMax; ++m) {
+      t[m].resize(2 * m);
+      for (int i = 0; i < 2 * m; ++i) t[m][i] = std::cos(std::numbers::pi * i / m);
+    }
+    return t;
+  }();
+  if (n >= 1 && n <= kMax) return tables[n];
   thread_local std::vector<double> other;
-  other = make(n);
+  other.resize(2 * std::max(n, 0));
+  for (int i = 0; i < 2 * n; ++i) other[i] = std::cos(std::numbers::pi * i / n);
   return other;
 }
+
+namespace {
+// cos(π j k / n) for j, k = 0..n, row k: the matrix of the transform below,
+// built once per degree the rules use.
+const std::vector<double>& cos_matrix(int n) {
+  static constexpr int kMax = 64;
+  static const auto tables = [] {
+    std::vector<std::vector<double>> t(kMax + 1);
+    for (int m = 1; m <= kMax; ++m) {
+      const std::vector<double>& cs = cos_table(m);
+      t[m].resize((m + 1) * (m + 1));
+      for (int k = 0; k <= m; ++k)
+        for (int j = 0; j <= m; ++j) t[m][k * (m + 1) + j] = cs[(j * k) % (2 * m)];
+    }
+    return t;
+  }();
+  if (n >= 1 && n <= kMax) return tables[n];
+  thread_local std::vector<double> other;
+  const std::vector<double>& cs = cos_table(n);
+  other.resize((n + 1) * (n + 1));
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j) other[k * (n + 1) + j] = cs[(j * k) % (2 * n)];
+  return other;
+}
+}  // namespace
 
 std::vector<double> coefficients(const std::vector<double>& f) {
   const int n = static_cast<int>(f.size()) - 1;
@@ -37,10 +66,14 @@ std::vector<double> coefficients(const std::vector<double>& f) {
   }
   // cos(π j k / n) = cos(π i / n) with i = j k mod 2n: 2n values, exact
   // at the symmetric points.
-  const std::vector<double>& cs = cos_table(n);
+  const std::vector<double>& C = cos_matrix(n);
+  thread_local std::vector<double> g;
+  g.resize(n + 1);
+  for (int j = 0; j <= n; ++j) g[j] = (j == 0 || j == n ? 0.5 : 1.0) * f[j];
   for (int k = 0; k <= n; ++k) {
+    const double* row = &C[k * (n + 1)];
     double s = 0.0;
-    for (int j = 0; j <= n; ++j) s += (j == 0 || j == n ? 0.5 : 1.0) * f[j] * cs[(j * k) % (2 * n)];
+    for (int j = 0; j <= n; ++j) s += g[j] * row[j];
     a[k] = (k == 0 || k == n ? 1.0 : 2.0) * s / n;
   }
   return a;
@@ -177,11 +210,17 @@ bool converged(const std::vector<double>& a, int n, int dim, double scale) {
 }  // namespace
 
 template <int dim>
-ChebyshevCell<dim>::ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, double t) : cell_(cell) {
+ChebyshevCell<dim>::ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, double t, Measure measure)
+    : cell_(cell), measure_(measure) {
   if constexpr (dim > 2) {
     (void)u, (void)t;
     return;
   } else {
+    if (measure == Measure::radial) {
+      if (dim != 2 || !(cell.lo[0] >= 0.0)) return;
+      rm_ = 0.5 * (cell.lo[0] + cell.hi[0]);
+      hr_ = half_width(cell, 0);
+    }
     for (int i = 0; i < dim; ++i)
       if (!(cell.hi[i] > cell.lo[i])) return;
     bool listed = false;
@@ -261,6 +300,22 @@ bool ChebyshevCell<dim>::sample(const Field<dim>& u, double t, int n) {
 }
 
 template <int dim>
+double ChebyshevCell<dim>::axis0_integral(int k) const {
+  // s T_k = (T_{k+1} + T_{|k−1|})/2.
+  const double plain = chebyshev::t_integral(k);
+  if (measure_ == Measure::plain) return plain;
+  return rm_ * plain + hr_ * chebyshev::t_product(1, k);
+}
+
+template <int dim>
+double ChebyshevCell<dim>::axis0_product(int k, int l) const {
+  const double plain = chebyshev::t_product(k, l);
+  if (measure_ == Measure::plain) return plain;
+  // T_k T_l = (T_{k+l} + T_{|k−l|})/2, each times s as above.
+  return rm_ * plain + 0.5 * hr_ * (chebyshev::t_product(1, k + l) + chebyshev::t_product(1, k > l ? k - l : l - k));
+}
+
+template <int dim>
 double ChebyshevCell<dim>::integral() const {
   double jac = 1.0;
   for (int i = 0; i < dim; ++i) jac *= half_width(cell_, i);
@@ -269,8 +324,11 @@ double ChebyshevCell<dim>::integral() const {
   } else {
     const int m = n_ + 1;
     double s = 0.0;
-    for (int k = 0; k < m; k += 2)
-      for (int l = 0; l < m; l += 2) s += a_[k * m + l] * chebyshev::t_integral(k) * chebyshev::t_integral(l);
+    for (int k = 0; k < m; ++k) {
+      const double w = axis0_integral(k);
+      if (w == 0.0) continue;
+      for (int l = 0; l < m; l += 2) s += a_[k * m + l] * w * chebyshev::t_integral(l);
+    }
     return jac * s;
   }
 }
@@ -286,20 +344,24 @@ std::optional<double> ChebyshevCell<dim>::deviation(double c, double p) const {
     if constexpr (dim == 1) {
       return jac * chebyshev::square_integral(a);
     } else {
-      // Σ a_kl a_k'l' M_kk' M_ll', M_kl = ∫ T_k T_l, in two contractions.
+      // Σ a_kl a_k'l' M0_kk' M1_ll', M_kl = ∫ T_k T_l (times the weight along
+      // axis 0), in two contractions.
       const int m = n_ + 1;
-      std::vector<double> M(m * m), T(m * m, 0.0);
+      std::vector<double> M0(m * m), M1(m * m), T(m * m, 0.0);
       for (int k = 0; k < m; ++k)
-        for (int l = 0; l < m; ++l) M[k * m + l] = chebyshev::t_product(k, l);
+        for (int l = 0; l < m; ++l) {
+          M1[k * m + l] = chebyshev::t_product(k, l);
+          M0[k * m + l] = axis0_product(k, l);
+        }
       for (int k = 0; k < m; ++k)
         for (int kk = 0; kk < m; ++kk)
-          for (int l = 0; l < m; ++l) T[k * m + l] += M[k * m + kk] * a[kk * m + l];  // (M a)_kl
+          for (int l = 0; l < m; ++l) T[k * m + l] += M0[k * m + kk] * a[kk * m + l];  // (M0 a)_kl
       double s = 0.0;
       for (int l = 0; l < m; ++l)
         for (int ll = 0; ll < m; ++ll) {
-          double g = 0.0;  // Σ_k a_kl (M a)_kl'
+          double g = 0.0;  // Σ_k a_kl (M0 a)_kl'
           for (int k = 0; k < m; ++k) g += a[k * m + l] * T[k * m + ll];
-          s += g * M[l * m + ll];
+          s += g * M1[l * m + ll];
         }
       return jac * s;
     }
@@ -431,7 +493,30 @@ std::optional<double> ChebyshevCell<dim>::abs_deviation(double c) const {
   } else {
     std::vector<double> a = a_;
     a[0] -= c;
-    const auto v = abs_integral_2d(a, n_ + 1, scale_ + std::abs(c), kQuadrantDepth);
+    int m = n_ + 1;
+    double scale = scale_ + std::abs(c);
+    if (measure_ == Measure::radial) {
+      // (P − c) r(s), r = rm + hr s ≥ 0: one degree more along axis 0 (and,
+      // to keep the array square, along axis 1), s T_0 = T_1,
+      // s T_k = (T_{k+1} + T_{k−1})/2.
+      const int w = m + 1;
+      std::vector<double> b(w * w, 0.0);
+      for (int k = 0; k < m; ++k)
+        for (int l = 0; l < m; ++l) {
+          const double v = a[k * m + l];
+          b[k * w + l] += rm_ * v;
+          if (k == 0) {
+            b[1 * w + l] += hr_ * v;
+          } else {
+            b[(k + 1) * w + l] += 0.5 * hr_ * v;
+            b[(k - 1) * w + l] += 0.5 * hr_ * v;
+          }
+        }
+      a = std::move(b);
+      m = w;
+      scale *= rm_ + hr_;
+    }
+    const auto v = abs_integral_2d(a, m, scale, kQuadrantDepth);
     if (!v) return std::nullopt;
     return half_width(cell_, 0) * half_width(cell_, 1) * *v;
   }

@@ -15,6 +15,12 @@
 // the level curve leaves through the cell's sides, which are split at) or
 // where P − c has one sign.  Other cells (a level curve turning inside the
 // cell, near an extremum of u), other p, and 3D return nullopt.
+//
+// Polar cells (polar.hpp) are boxes in (r, θ) with the measure r dr dθ
+// (Measure::radial, axis 0 = r): u(r, θ) is as analytic there as in x, and
+// the weight r, linear in r, is taken exactly — ∫ P r, ∫ (P − c)² r from the
+// series, ∫ |P − c| r = ∫ |(P − c) r| (r ≥ 0 has no roots inside) from the
+// series of the product, one degree higher in r.
 #pragma once
 
 #include <cstddef>
@@ -29,13 +35,18 @@ namespace sphconv::reference {
 // interpolant stands for u.
 inline constexpr double kChebyshevTail = 1e-15;
 
+// What a cell's integrals are taken against: dx, or (2D, polar cells in
+// (r, θ) coordinates) r dr dθ with r the coordinate of axis 0.
+enum class Measure { plain, radial };
+
 template <int dim>
 class ChebyshevCell {
  public:
   // Samples u on `cell` at time t unless the field lists a break there (on
   // the cell's corner lines, grid lines, or the outer axis's section
   // breaks: the questions the adaptive path asks).
-  ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, double t);
+  ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, double t,
+                Measure measure = Measure::plain);
 
   // Whether the interpolant stands for u on the cell (no break, and its
   // coefficients converged).
@@ -52,7 +63,14 @@ class ChebyshevCell {
   bool sample(const Field<dim>& u, double t, int n);
   std::optional<double> abs_deviation(double c) const;
 
+  // ∫_{−1}^{1} T_k w along axis 0, w the measure's weight (1 or r(s)).
+  double axis0_integral(int k) const;
+  // ∫_{−1}^{1} T_k T_l w along axis 0.
+  double axis0_product(int k, int l) const;
+
   Box<dim> cell_;
+  Measure measure_ = Measure::plain;
+  double rm_ = 1.0, hr_ = 0.0;  // r(s) = rm + hr s on axis 0 (radial), else w = 1
   bool ok_ = false;
   int n_ = 0;                 // polynomial degree per axis
   std::vector<double> f_;     // u on the grid, f[i0 * (n + 1) + i1] (2D), f[i] (1D)

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "reference/chebyshev_cell.hpp"
 #include "reference/level_tangency.hpp"
 #include "reference/piece_integral.hpp"
 #include "reference/quadrature.hpp"
@@ -148,24 +149,90 @@ double polar_run(const Field<2>& u, const PolarCell& cell, double t,
   return sum;
 }
 
+// u in the coordinates (r, θ) of a polar cell (axis 0 = r, axis 1 = θ),
+// with its breaks in those coordinates: on arcs (θ at fixed r) the field's
+// arc_breaks, on rays (r at fixed θ) its line_breaks, and as the outer
+// splits of an iterated ∫ dr ∫ dθ its radial_breaks and the breaks along
+// the cell's rays — the questions polar_run asks.
+class PolarView final : public Field<2> {
+ public:
+  PolarView(const Field<2>& u, const Point<2>& c) : u_(u), c_(c) {}
+  double operator()(const Point<2>& x, double t) const override {
+    return u_(Point<2>{c_[0] + x[0] * std::cos(x[1]), c_[1] + x[0] * std::sin(x[1])}, t);
+  }
+  std::vector<double> breaks(const Point<2>& x0, int axis, double a, double b,
+                             double t) const override {
+    if (axis == 1) return u_.arc_breaks(c_, x0[0], a, b, t);
+    return u_.line_breaks(c_, Point<2>{std::cos(x0[1]), std::sin(x0[1])}, a, b, t);
+  }
+  std::vector<double> section_breaks(const Point<2>& x0, int axis, const Box<2>& cell,
+                                     double t) const override {
+    if (axis == 1) return breaks(x0, 1, cell.lo[1], cell.hi[1], t);
+    std::vector<double> s = u_.radial_breaks(c_, cell.lo[0], cell.hi[0], t);
+    for (double th : {cell.lo[1], cell.hi[1]}) {
+      const auto b = breaks(Point<2>{0.0, th}, 0, cell.lo[0], cell.hi[0], t);
+      s.insert(s.end(), b.begin(), b.end());
+    }
+    return s;
+  }
+
+ private:
+  const Field<2>& u_;
+  Point<2> c_;
+};
+
+Box<2> polar_box(const PolarCell& cell) { return Box<2>{{cell.r0, cell.theta0}, {cell.r1, cell.theta1}}; }
+
+void check_polar(const PolarCell& cell) {
+  if (!(cell.r1 > cell.r0 && cell.r0 >= 0 && cell.theta1 > cell.theta0))
+    throw std::invalid_argument("polar cell: need 0 <= r0 < r1, θ0 < θ1");
+}
+
 }  // namespace
 
 double polar_area(const PolarCell& cell) {
   return 0.5 * (cell.r1 * cell.r1 - cell.r0 * cell.r0) * (cell.theta1 - cell.theta0);
 }
 
-double cell_integral_polar(const Field<2>& u, const PolarCell& cell, double t) {
+double cell_integral_polar_adaptive(const Field<2>& u, const PolarCell& cell, double t) {
   return polar_run(u, cell, t, [](double v) { return v; }, nullptr);
+}
+
+double cell_integral_polar(const Field<2>& u, const PolarCell& cell, double t) {
+  check_polar(cell);
+  const PolarView view(u, cell.center);
+  const ChebyshevCell<2> fixed(view, polar_box(cell), t, Measure::radial);
+  return fixed.ok() ? fixed.integral() : cell_integral_polar_adaptive(u, cell, t);
 }
 
 double cell_average_polar(const Field<2>& u, const PolarCell& cell, double t) {
   return cell_integral_polar(u, cell, t) / polar_area(cell);
 }
 
-double cell_deviation_polar(const Field<2>& u, const PolarCell& cell, double t,
-                            double c, double p) {
+double cell_deviation_polar_adaptive(const Field<2>& u, const PolarCell& cell, double t,
+                                     double c, double p) {
   if (!(p >= 1.0)) throw std::invalid_argument("cell_deviation_polar: p >= 1");
   return polar_run(u, cell, t, [c, p](double v) { return std::pow(std::abs(c - v), p); }, &c);
+}
+
+std::vector<double> cell_deviations_polar(const Field<2>& u, const PolarCell& cell, double t,
+                                          double c, const std::vector<double>& ps) {
+  for (double p : ps)
+    if (!(p >= 1.0)) throw std::invalid_argument("cell_deviation_polar: p >= 1");
+  check_polar(cell);
+  const PolarView view(u, cell.center);
+  const ChebyshevCell<2> fixed(view, polar_box(cell), t, Measure::radial);
+  std::vector<double> out;
+  for (double p : ps) {
+    const auto v = fixed.deviation(c, p);
+    out.push_back(v ? *v : cell_deviation_polar_adaptive(u, cell, t, c, p));
+  }
+  return out;
+}
+
+double cell_deviation_polar(const Field<2>& u, const PolarCell& cell, double t,
+                            double c, double p) {
+  return cell_deviations_polar(u, cell, t, c, {p}).front();
 }
 
 }  // namespace sphconv::reference

@@ -7,6 +7,8 @@
 // all of reference/'s 2D fields do.
 #pragma once
 
+#include <vector>
+
 #include "reference/field.hpp"
 
 namespace sphconv::reference {
@@ -29,5 +31,18 @@ double cell_average_polar(const Field<2>& u, const PolarCell& cell, double t);
 // ∫_cell |c − u|^p, split also where u = c.
 double cell_deviation_polar(const Field<2>& u, const PolarCell& cell, double t,
                             double c, double p);
+
+// ∫_cell |c − u|^p for each p of ps, from one sampling of the cell where the
+// fixed rule applies.
+std::vector<double> cell_deviations_polar(const Field<2>& u, const PolarCell& cell, double t,
+                                          double c, const std::vector<double>& ps);
+
+// Each function above takes the fixed Chebyshev rule of chebyshev_cell.hpp
+// in (r, θ) (Measure::radial) where u lists no break on the cell (radial
+// breaks, breaks along its rays and arcs) and the rule converges, the
+// adaptive path below otherwise; tests compare the two.
+double cell_integral_polar_adaptive(const Field<2>& u, const PolarCell& cell, double t);
+double cell_deviation_polar_adaptive(const Field<2>& u, const PolarCell& cell, double t,
+                                     double c, double p);
 
 }  // namespace sphconv::reference
