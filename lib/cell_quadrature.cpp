@@ -44,7 +44,7 @@ struct Cell {
     return reference::disc_shape(p.disc_center[0], p.disc_center[1], radius);
   }
   static reference::DomainShape polygon(const std::vector<double>& vertices) { return reference::polygon_shape(vertices); }
-  // B_k ⊂ K, K as in deviation() (the polygon `clip` is convex, so B_k is
+  // B_k ⊂ K, K as in deviations() (the polygon `clip` is convex, so B_k is
   // inside if its corners are).
   bool inside(const Vec<dim>& klo, const Vec<dim>& khi, double r_max, const std::vector<double>& clip) const {
     if constexpr (dim == 2) {
@@ -72,30 +72,6 @@ struct Cell {
       if (p.cell_lo[k][i] < klo[i] || p.cell_hi[k][i] > khi[i]) return false;
     return true;
   }
-  // ∫_{B_k ∩ K} |c − u|^q with K = the box [klo, khi], the disc r ≤ r_max or
-  // (clipped cells) the polygon `clip`; 0 if the intersection is empty.
-  double deviation(const reference::Field<dim>& u, double t, double c, double q, const Vec<dim>& klo,
-                   const Vec<dim>& khi, double r_max, const std::vector<double>& clip = {}) const {
-    if constexpr (dim == 2)
-      if (p.clip_disc_radius > 0.0) {
-        if (!(r_max > 0.0)) return 0.0;
-        const auto box = to_reference_box(p.cell_lo[k], p.cell_hi[k]);
-        const auto shape = disc(r_max);
-        if (!(reference::clipped_volume(box, shape) > 0.0)) return 0.0;
-        return reference::cell_deviation_clipped(u, box, shape, t, c, q);
-      }
-    if (!p.clip_polygon.empty()) {
-      const auto box = to_reference_box(p.cell_lo[k], p.cell_hi[k]);
-      const auto shape = polygon(clip.empty() ? p.clip_polygon : clip);
-      if (!(reference::clipped_volume(box, shape) > 0.0)) return 0.0;
-      return reference::cell_deviation_clipped(u, box, shape, t, c, q);
-    }
-    if constexpr (dim == 2)
-      if (!p.polar_cell.empty()) return polar_deviations(u, t, c, {q}, r_max).front();
-    const Vec<dim> lo = p.cell_lo[k].cwiseMax(klo), hi = p.cell_hi[k].cwiseMin(khi);
-    if ((hi - lo).minCoeff() <= 0.0) return 0.0;
-    return reference::cell_deviation(u, to_reference_box(lo, hi), t, c, q);
-  }
   // ∫_{B_k ∩ {r ≤ r_max}} |c − u|^q for each q of qs, B_k a ring cell: one
   // sampling of the cell for all of them where the fixed rule applies.
   std::vector<double> polar_deviations(const reference::Field<dim>& u, double t, double c, const std::vector<double>& qs,
@@ -117,17 +93,20 @@ struct Cell {
       return std::vector<double>(qs.size(), 0.0);
     }
   }
-  // deviation() for each q of qs: a box or ring cell is sampled once for all
-  // of them (reference::cell_deviations, cell_deviations_polar), clipped
-  // cells take one quadrature each.
+  // ∫_{B_k ∩ K} |c − u|^q for each q of qs, K = the box [klo, khi], the disc
+  // r ≤ r_max or (clipped cells) the polygon `clip`; 0 if the intersection
+  // is empty.  A cell the fixed rule takes is sampled once for all q
+  // (reference::cell_deviations*).
   std::vector<double> deviations(const reference::Field<dim>& u, double t, double c, const std::vector<double>& qs,
                                  const Vec<dim>& klo, const Vec<dim>& khi, double r_max,
                                  const std::vector<double>& clip = {}) const {
     if (!p.polar_cell.empty()) return polar_deviations(u, t, c, qs, r_max);
-    if (p.clip_disc_radius > 0.0 || !p.clip_polygon.empty()) {
-      std::vector<double> out;
-      for (double q : qs) out.push_back(deviation(u, t, c, q, klo, khi, r_max, clip));
-      return out;
+    if ((dim == 2 && p.clip_disc_radius > 0.0) || !p.clip_polygon.empty()) {
+      const auto box = to_reference_box(p.cell_lo[k], p.cell_hi[k]);
+      const auto shape = p.clip_disc_radius > 0.0 ? disc(r_max) : polygon(clip.empty() ? p.clip_polygon : clip);
+      if ((p.clip_disc_radius > 0.0 && !(r_max > 0.0)) || !(reference::clipped_volume(box, shape) > 0.0))
+        return std::vector<double>(qs.size(), 0.0);
+      return reference::cell_deviations_clipped(u, box, shape, t, c, qs);
     }
     const Vec<dim> lo = p.cell_lo[k].cwiseMax(klo), hi = p.cell_hi[k].cwiseMin(khi);
     if ((hi - lo).minCoeff() <= 0.0) return std::vector<double>(qs.size(), 0.0);

@@ -204,6 +204,22 @@ class ClippedField final : public Field<2> {
   std::vector<Point<2>> v_;
 };
 
+// The point strictly inside the disc or (crossing number) the polygon.
+bool point_inside(const Point<2>& x, const DomainShape& d) {
+  if (d.shape == "disc") {
+    const double dx = x[0] - d.center[0], dy = x[1] - d.center[1];
+    return dx * dx + dy * dy < d.radius * d.radius;
+  }
+  bool in = false;
+  const std::size_t m = d.vertices.size() / 2;
+  for (std::size_t i = 0, j = m - 1; i < m; j = i++) {
+    const double px = d.vertices[2 * i], py = d.vertices[2 * i + 1];
+    const double qx = d.vertices[2 * j], qy = d.vertices[2 * j + 1];
+    if ((py > x[1]) != (qy > x[1]) && x[0] < (qx - px) * (x[1] - py) / (qy - py) + px) in = !in;
+  }
+  return in;
+}
+
 template <int dim>
 bool intersect_box(Box<dim>& cell, const DomainShape& d) {
   for (int i = 0; i < dim; ++i) {
@@ -233,9 +249,49 @@ double with_clip(const Field<dim>& u, Box<dim> cell, const DomainShape& d, Op op
 
 }  // namespace
 
+bool box_inside(const Box<2>& cell, const DomainShape& d) {
+  if (d.shape != "disc" && d.shape != "polygon") return false;
+  if (d.shape == "polygon" && d.vertices.size() < 6) return false;
+  for (double x : {cell.lo[0], cell.hi[0]})
+    for (double y : {cell.lo[1], cell.hi[1]})
+      if (!point_inside(Point<2>{x, y}, d)) return false;
+  // A disc is convex: its corners inside hold the box.  A polygon (not
+  // necessarily convex) also must not reach into the box: no edge may meet
+  // it (Liang–Barsky clip of each edge to the closed box).
+  if (d.shape == "disc") return true;
+  const std::size_t m = d.vertices.size() / 2;
+  for (std::size_t i = 0; i < m; ++i) {
+    const double px = d.vertices[2 * i], py = d.vertices[2 * i + 1];
+    const double dx = d.vertices[2 * ((i + 1) % m)] - px, dy = d.vertices[2 * ((i + 1) % m) + 1] - py;
+    double s0 = 0.0, s1 = 1.0;
+    const double p0[2] = {px, py}, dir[2] = {dx, dy};
+    for (int k = 0; k < 2 && s0 <= s1; ++k) {
+      if (dir[k] == 0.0) {
+        if (p0[k] < cell.lo[k] || p0[k] > cell.hi[k]) s1 = -1.0;
+        continue;
+      }
+      double a = (cell.lo[k] - p0[k]) / dir[k], b = (cell.hi[k] - p0[k]) / dir[k];
+      if (a > b) std::swap(a, b);
+      s0 = std::max(s0, a), s1 = std::min(s1, b);
+    }
+    if (s0 <= s1) return false;
+  }
+  return true;
+}
+
+namespace {
+template <int dim>
+bool inside(const Box<dim>& cell, const DomainShape& d) {
+  if constexpr (dim == 2) return box_inside(cell, d);
+  (void)cell, (void)d;
+  return false;
+}
+}  // namespace
+
 template <int dim>
 double cell_integral_clipped(const Field<dim>& u, const Box<dim>& cell,
                              const DomainShape& d, double t) {
+  if (inside(cell, d)) return cell_integral(u, cell, t);
   return with_clip(u, cell, d, [t](const Field<dim>& f, const Box<dim>& b) {
     return cell_integral(f, b, t);
   });
@@ -243,6 +299,11 @@ double cell_integral_clipped(const Field<dim>& u, const Box<dim>& cell,
 
 template <int dim>
 double clipped_volume(const Box<dim>& cell, const DomainShape& d) {
+  if (inside(cell, d)) {
+    double v = 1.0;
+    for (int i = 0; i < dim; ++i) v *= cell.hi[i] - cell.lo[i];
+    return v;
+  }
   const ConstantField<dim> one(1.0);
   return cell_integral_clipped(one, cell, d, 0.0);
 }
@@ -258,6 +319,7 @@ double cell_average_clipped(const Field<dim>& u, const Box<dim>& cell,
 template <int dim>
 double cell_deviation_clipped(const Field<dim>& u, const Box<dim>& cell,
                               const DomainShape& d, double t, double c, double p) {
+  if (inside(cell, d)) return cell_deviation(u, cell, t, c, p);
   // Outside Ω the clipped field is 0, so subtract the outside part |c|^p |B \ Ω|.
   double vol = 1.0;
   for (int i = 0; i < dim; ++i) vol *= cell.hi[i] - cell.lo[i];
@@ -271,7 +333,20 @@ double cell_deviation_clipped(const Field<dim>& u, const Box<dim>& cell,
   return all - std::pow(std::abs(c), p) * (vol - clipped_volume(cell, d));
 }
 
+template <int dim>
+std::vector<double> cell_deviations_clipped(const Field<dim>& u, const Box<dim>& cell,
+                                            const DomainShape& d, double t, double c,
+                                            const std::vector<double>& ps) {
+  if (inside(cell, d)) return cell_deviations(u, cell, t, c, ps);
+  std::vector<double> out;
+  for (double p : ps) out.push_back(cell_deviation_clipped(u, cell, d, t, c, p));
+  return out;
+}
+
 #define SPHCONV_INSTANTIATE(d)                                                              \
+  template std::vector<double> cell_deviations_clipped<d>(const Field<d>&, const Box<d>&,  \
+                                                          const DomainShape&, double, double, \
+                                                          const std::vector<double>&);     \
   template double cell_integral_clipped<d>(const Field<d>&, const Box<d>&,                 \
                                            const DomainShape&, double);                    \
   template double clipped_volume<d>(const Box<d>&, const DomainShape&);                    \

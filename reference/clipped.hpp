@@ -8,6 +8,8 @@
 // too: fields with discontinuities must implement both (as for polar cells).
 #pragma once
 
+#include <vector>
+
 #include "reference/domain.hpp"
 #include "reference/field.hpp"
 
@@ -32,5 +34,17 @@ template <int dim>
 double cell_deviation_clipped(const Field<dim>& u, const Box<dim>& cell,
                               const DomainShape& domain, double t, double c,
                               double p);
+
+// ∫_{B ∩ Ω} |c − u|^p for each p of ps (one sampling of a cell inside Ω).
+template <int dim>
+std::vector<double> cell_deviations_clipped(const Field<dim>& u, const Box<dim>& cell,
+                                            const DomainShape& domain, double t, double c,
+                                            const std::vector<double>& ps);
+
+// Whether B ⊂ Ω (closed B in open Ω): then B ∩ Ω = B, the clip boundary is
+// no break of the cell, and each function above is the box cell's
+// (quadrature.hpp: the fixed rule where u has no break on B).  Discs and
+// polygons (2D) only; false for the others.
+bool box_inside(const Box<2>& cell, const DomainShape& domain);
 
 }  // namespace sphconv::reference
