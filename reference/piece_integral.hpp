@@ -4,14 +4,22 @@
 // square-root end singularity (a curved discontinuity tangent to the
 // section), which tanh–sinh integrates at its double-exponential rate where
 // bisection would need ~30 levels.  Slivers (pieces shorter than
-// sliver·scale, artefacts of splitting points that agree to round-off) take
-// the midpoint rule: their integral is far below the tolerance.
+// sliver·scale or than 16 ulps of their ends: artefacts of splitting points
+// that agree to round-off, such as one crossing of a clip edge computed by
+// two formulas) take the midpoint rule: their integral is far below the
+// tolerance.  (Without the ulp bound a piece of 3 ulps at x ≈ 0.67 in a cell
+// of width 0.02, holding the jump at the edge, passes for a piece and goes
+// to tanh–sinh: ~10^4 evaluations for an integral of 1e-17.)
 //
 // A piece has converged when its error estimate is below rel_tol × its L1
 // norm or below abs_tol (absolute, for the whole piece: callers pass the
 // accuracy their cell asks for on the piece's share of it), whichever is
 // larger; an integrand ≡ 0 up to round-off meets only the latter, at once.
 #pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include <boost/math/quadrature/tanh_sinh.hpp>
 
@@ -29,7 +37,8 @@ template <class F>
 double piece_integral(const F& f, double a, double b, double scale,
                       const PieceRule& rule, double* error,
                       double abs_tol = 0.0) {
-  if (b - a < rule.sliver * scale) {
+  const double ulps = 16 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b));
+  if (b - a < std::max(rule.sliver * scale, ulps)) {
     *error = 0.0;
     return (b - a) * f(0.5 * (a + b));
   }
