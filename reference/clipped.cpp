@@ -20,7 +20,7 @@ class ClippedField final : public Field<2> {
   // level: c of ∫|c − u|^p, whose level curve's crossings of the clip
   // boundary are splits too (nullptr for plain integrals).
   ClippedField(const Field<2>& u, const DomainShape& d, const double* level = nullptr)
-      : u_(u), d_(d), level_(level) {
+      : u_(u), d_(d), level_(level), disc_(d.shape == "disc") {
     for (std::size_t i = 0; i + 1 < d.vertices.size(); i += 2)
       v_.push_back({d.vertices[i], d.vertices[i + 1]});
   }
@@ -33,7 +33,7 @@ class ClippedField final : public Field<2> {
                              double t) const override {
     auto out = u_.breaks(x0, axis, a, b, t);
     const int o = 1 - axis;
-    if (d_.shape == "disc") {
+    if (disc_) {
       const double q = x0[o] - d_.center[o];
       if (std::abs(q) < d_.radius) {
         const double h = std::sqrt(d_.radius * d_.radius - q * q);
@@ -56,7 +56,7 @@ class ClippedField final : public Field<2> {
     auto out = Field<2>::section_breaks(x0, axis, cell, t);  // corner lines
     const auto inner = u_.section_breaks(x0, axis, cell, t);
     out.insert(out.end(), inner.begin(), inner.end());
-    if (d_.shape == "disc") {
+    if (disc_) {
       out.push_back(d_.center[axis] - d_.radius);  // tangency
       out.push_back(d_.center[axis] + d_.radius);
     } else {
@@ -101,7 +101,7 @@ class ClippedField final : public Field<2> {
                                        kLevelNoise * std::abs(*level_)))
           out.push_back(point(s)[axis]);
     };
-    if (d_.shape == "disc") {
+    if (disc_) {
       const Point<2> c{d_.center[0], d_.center[1]};
       const double r = d_.radius;
       auto point = [&](double th) {
@@ -184,7 +184,7 @@ class ClippedField final : public Field<2> {
   }
 
   bool inside(const Point<2>& x) const {
-    if (d_.shape == "disc") {
+    if (disc_) {
       const double dx = x[0] - d_.center[0], dy = x[1] - d_.center[1];
       return dx * dx + dy * dy < d_.radius * d_.radius;
     }
@@ -201,6 +201,7 @@ class ClippedField final : public Field<2> {
   const Field<2>& u_;
   const DomainShape& d_;
   const double* level_;
+  bool disc_;  // else a polygon (a string compare per evaluation is not free)
   std::vector<Point<2>> v_;
 };
 
