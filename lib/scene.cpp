@@ -603,6 +603,8 @@ Scene parse_scene(toml::table table, const std::string& file) {
   s.limits.max_pair_memory =
       limits.number("max_pair_memory", s.limits.max_pair_memory, "a number > 0 (bytes of stored pairs)");
   if (!(s.limits.max_pair_memory > 0.0)) limits.fail("max_pair_memory", "a number > 0");
+  s.limits.max_particles = limits.number("max_particles", s.limits.max_particles, "a number > 0 (particles)");
+  if (!(s.limits.max_particles > 0.0)) limits.fail("max_particles", "a number > 0");
   if (z.pairs == "on-the-fly" && s.boundary.method != "none")
     disc.fail("pairs", "stored or auto with a boundary model (pairs on the fly do not support one yet)", "\"on-the-fly\"");
   top.node("domain"), top.node("model"), top.node("initial"), top.node("scheme"), top.node("boundary"),

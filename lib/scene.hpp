@@ -87,6 +87,7 @@ struct Scene {
     double max_steps = 1e6;   // time steps (also enforced while running)
     double max_pairs = 5e7;   // stored particle pairs (memory: ~100 bytes each)
     double max_pair_memory = 2e9;  // bytes of stored pairs; beyond, pairs = "auto" computes them on the fly
+    double max_particles = 2e7;    // particles (memory: a few hundred bytes each, pairs on the fly or not)
   } limits;
 
   toml::table resolved;  // the scene as run (after --set), for provenance

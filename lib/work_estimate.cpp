@@ -198,6 +198,10 @@ void check_work(const Scene& s) {
   const std::string sizes = "N ≈ " + number(w.particles) + " particles, " + number(w.neighbours) + " neighbours each";
   const bool fixed_tau = s.discretization.tau > 0.0;
   // !(x <= limit): NaN and ∞ are refused too.
+  if (!(w.particles <= lim.max_particles))
+    throw SceneError(scene_key_error(s, "discretization", "h",
+                                     "at most [limits] max_particles = " + number(lim.max_particles) + " particles; " +
+                                         sizes + " (raise the limit with --set limits.max_particles=N if the memory is there)"));
   if (pair_storage_of(s, w) == PairStorage::stored && !(w.pairs <= lim.max_pairs))
     throw SceneError(scene_key_error(s, "discretization", "h",
                                      "at most [limits] max_pairs = " + number(lim.max_pairs) + " stored pairs; " + sizes +

@@ -176,7 +176,15 @@ TEST(Scene, WorkBeyondTheLimitsIsRefusedBeforeRunning) {
   EXPECT_NE(message_of(kGood, {"t_end=1e308"}).find("[top level] t_end: expected at most [limits] max_steps"), std::string::npos);
   EXPECT_NE(message_of(kGood, {"discretization.tau=5e-324"}).find("[discretization] tau: expected at most [limits] max_steps"),
             std::string::npos);
-  EXPECT_NE(message_of(kGood, {"discretization.h=1e-19"}).find("[discretization] h: expected at most [limits] max_pairs"),
+  EXPECT_NE(message_of(kGood, {"discretization.h=1e-19"}).find("[discretization] h: expected at most [limits] max_particles"),
+            std::string::npos);
+  // 1e7 particles with 1e6 neighbours: stored pairs are refused by max_pairs;
+  // on the fly (what auto picks beyond max_pair_memory) they are only work.
+  EXPECT_NE(message_of(kGood, {"discretization.h=1e-7", "discretization.pairs=\"stored\""})
+                .find("[discretization] h: expected at most [limits] max_pairs"),
+            std::string::npos);
+  EXPECT_NE(message_of(kGood, {"discretization.h=1e-7"}).find("expected at most [limits] max_work"), std::string::npos);
+  EXPECT_NE(message_of(kGood, {"discretization.pairs=\"cached\""}).find("[discretization] pairs: expected auto | stored | on-the-fly"),
             std::string::npos);
   EXPECT_NE(message_of(replaced(kGood, "kind = \"sine\"", "kind = \"square\"\nperiod = 1e-9\nend = 0.2500000005"))
                 .find("[initial] kind: expected at most [limits] max_work"),

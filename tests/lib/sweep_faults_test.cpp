@@ -143,20 +143,21 @@ TEST(SweepFaults, KilledSweepResumesToTheTablesOfAnUninterruptedOne) {
   const fs::path study = dir / "study.toml", killed = dir / "killed", whole = dir / "whole";
   std::ofstream(study) << kStudy;
   const pid_t pid = spawn({"sweep", study.string(), "--out", killed.string()});
+  // The largest point (the finest, point 4) runs first (lib/sweep.cpp).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(killed / "points" / "point-0.toml") && std::chrono::steady_clock::now() < deadline)
+  while (!fs::exists(killed / "points" / "point-4.toml") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  ASSERT_TRUE(fs::exists(killed / "points" / "point-0.toml"));
+  ASSERT_TRUE(fs::exists(killed / "points" / "point-4.toml"));
   kill(pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);
   // Killed mid-way: points left to run and no tables (else the test proves nothing).
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
   ASSERT_FALSE(fs::exists(killed / "errors.csv"));
-  ASSERT_FALSE(fs::exists(killed / "points" / "point-4.toml"));
-  const auto first_record = read(killed / "points" / "point-0.toml");
+  ASSERT_FALSE(fs::exists(killed / "points" / "point-0.toml"));
+  const auto first_record = read(killed / "points" / "point-4.toml");
   EXPECT_EQ(wait_exit_code(spawn({"sweep", study.string(), "--out", killed.string()})), 0);
-  EXPECT_EQ(read(killed / "points" / "point-0.toml"), first_record);  // reused, not rerun
+  EXPECT_EQ(read(killed / "points" / "point-4.toml"), first_record);  // reused, not rerun
   EXPECT_EQ(wait_exit_code(spawn({"sweep", study.string(), "--out", whole.string()})), 0);
   EXPECT_EQ(untimed_csv(killed / "errors.csv"), untimed_csv(whole / "errors.csv"));
   EXPECT_EQ(read(killed / "rates.csv"), read(whole / "rates.csv"));
