@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt without the errno branch (nothing here reads errno), so that the pair
+# loops' square roots vectorise; results are unchanged (IEEE sqrt either way).
+add_compile_options(-fno-math-errno)
 
 # Every dependency is a Debian package (scripts/install-deps installs them).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

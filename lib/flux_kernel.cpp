@@ -37,15 +37,22 @@ struct RowBuffer {
   alignas(64) double flow[kRowChunk], c_kl[kRowChunk], c_lk[kRowChunk];
 };
 
-inline void scatter(const RowBuffer& buf, std::size_t n, const std::uint32_t* L, RowSums& row, double* rate,
-                    double* c_max) {
+// (The pointers are restrict and the sums locals: otherwise every store to
+// rate[l] may alias the row's sums and buffers, and they are reloaded per pair.)
+inline void scatter(const RowBuffer& buf, std::size_t n, const std::uint32_t* __restrict L, RowSums& row,
+                    double* __restrict rate, double* __restrict c_max) {
+  const double* __restrict flow = buf.flow;
+  const double* __restrict c_kl = buf.c_kl;
+  const double* __restrict c_lk = buf.c_lk;
+  double sum = row.rate, c = row.c;
   for (std::size_t j = 0; j < n; ++j) {
     const std::uint32_t l = L[j];
-    row.rate += buf.flow[j];
-    rate[l] -= buf.flow[j];
-    row.c = std::max(row.c, buf.c_kl[j]);
-    c_max[l] = std::max(c_max[l], buf.c_lk[j]);
+    sum += flow[j];
+    rate[l] -= flow[j];
+    c = std::max(c, c_kl[j]);
+    c_max[l] = std::max(c_max[l], c_lk[j]);
   }
+  row.rate = sum, row.c = c;
 }
 
 // The on-the-fly pairs of (35): the cell list hands over each pair of row k
@@ -70,7 +77,7 @@ struct OnTheFlyVisitor {
   std::uint32_t l_of[kRowChunk];
   double d2_of[kRowChunk];
   Vec<dim> d_of[kRowChunk];
-  double coef_of[kRowChunk], s_of[kRowChunk];
+  double coef_of[kRowChunk], s_of[kRowChunk], r_of[kRowChunk];
   RowBuffer buf;
 
   void begin_row(std::uint32_t k) {
@@ -84,26 +91,49 @@ struct OnTheFlyVisitor {
     if (++n == kRowChunk) flush();
   }
   void flush() {
-    for (std::size_t j = 0; j < n; ++j) {
-      const double r = std::sqrt(d2_of[j]);
-      coef_of[j] = 2.0 * in.kernel->gradient_norm(r);
-      const Vec<dim> nkl = pair_direction(d_of[j], r);
-      s_of[j] = constant_velocity ? velocity.dot(nkl)
-                                  : (*in.velocity)(in.cells->box().wrap((*in.x)[row.k] + 0.5 * d_of[j]), in.t).dot(nkl);
+    const std::size_t count = n;
+    const std::uint32_t* __restrict ls = l_of;
+    const double* __restrict d2s = d2_of;
+    const Vec<dim>* __restrict ds = d_of;
+    double* __restrict coefs = coef_of;
+    double* __restrict ss = s_of;
+    const double* __restrict wl = w;
+    const double* __restrict ul = u;
+    double* __restrict rs = r_of;
+#pragma omp simd
+    for (std::size_t j = 0; j < count; ++j) rs[j] = std::sqrt(d2s[j]);
+    in.kernel->gradient_norms(rs, coefs, count);
+#pragma omp simd
+    for (std::size_t j = 0; j < count; ++j) coefs[j] *= 2.0;
+    if (constant_velocity) {
+#pragma omp simd
+      for (std::size_t j = 0; j < count; ++j) ss[j] = velocity.dot(pair_direction(ds[j], rs[j]));
+    } else {
+      for (std::size_t j = 0; j < count; ++j)
+        ss[j] = (*in.velocity)(in.cells->box().wrap((*in.x)[row.k] + 0.5 * ds[j]), in.t)
+                    .dot(pair_direction(ds[j], rs[j]));
     }
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::uint32_t l = l_of[j];
-      const auto c = contribution(g, row.wk, w[l], coef_of[j], s_of[j], row.uk, u[l]);
-      buf.flow[j] = c.flow;
-      buf.c_kl[j] = c.c_kl;
-      buf.c_lk[j] = c.c_lk;
+    const double wk = row.wk, uk = row.uk;
+    double* __restrict flow = buf.flow;
+    double* __restrict c_kl = buf.c_kl;
+    double* __restrict c_lk = buf.c_lk;
+#pragma omp simd
+    for (std::size_t j = 0; j < count; ++j) {
+      const std::uint32_t l = ls[j];
+      const auto c = contribution(g, wk, wl[l], coefs[j], ss[j], uk, ul[l]);
+      flow[j] = c.flow;
+      c_kl[j] = c.c_kl;
+      c_lk[j] = c.c_lk;
     }
-    scatter(buf, n, l_of, row, rate, c_max);
+    scatter(buf, count, ls, row, rate, c_max);
     // (54): the CFL sums, in pair order as add_cfl_sums takes them.
-    for (std::size_t j = 0; j < n; ++j) {
-      row.gamma += w[l_of[j]] * coef_of[j];
-      gamma[l_of[j]] += row.wk * coef_of[j];
+    double* __restrict gam = gamma;
+    double sum = row.gamma;
+    for (std::size_t j = 0; j < count; ++j) {
+      sum += wl[ls[j]] * coefs[j];
+      gam[ls[j]] += wk * coefs[j];
     }
+    row.gamma = sum;
     n = 0;
   }
   void end_row(std::uint32_t k) {
@@ -121,26 +151,31 @@ class FluxKernelOf final : public FluxKernel {
 
   void pairs(const PairTerms& t, const double* w, const double* u, double* mass_rate,
              double* c_max) const override {
-    const std::uint32_t* K = t.k.data();
-    const std::uint32_t* L = t.l.data();
-    const double* coef = t.coef.data();
-    const double* s = t.s.data();
+    const std::uint32_t* __restrict K = t.k.data();
+    const std::uint32_t* __restrict L = t.l.data();
+    const double* __restrict coef = t.coef.data();
+    const double* __restrict s = t.s.data();
     const auto rows = [&](std::size_t p, std::size_t end) {
       RowBuffer buf;
+      double* __restrict flow = buf.flow;
+      double* __restrict c_kl = buf.c_kl;
+      double* __restrict c_lk = buf.c_lk;
       while (p < end) {
         const std::uint32_t k = K[p];
         std::size_t row_end = p + 1;
         while (row_end < end && K[row_end] == k) ++row_end;
         RowSums row{k, u[k], w[k], 0.0, 0.0, c_max[k]};
+        const double wk = row.wk, uk = row.uk;
         for (std::size_t q = p; q < row_end; q += kRowChunk) {
           const std::size_t n = std::min(kRowChunk, row_end - q);
           // A map over the chunk (it vectorises: gathers of u_l, w_l), then
           // the sums and the scatter to the l in pair order.
+#pragma omp simd
           for (std::size_t j = 0; j < n; ++j) {
-            const auto c = contribution(g_, row.wk, w[L[q + j]], coef[q + j], s[q + j], row.uk, u[L[q + j]]);
-            buf.flow[j] = c.flow;
-            buf.c_kl[j] = c.c_kl;
-            buf.c_lk[j] = c.c_lk;
+            const auto c = contribution(g_, wk, w[L[q + j]], coef[q + j], s[q + j], uk, u[L[q + j]]);
+            flow[j] = c.flow;
+            c_kl[j] = c.c_kl;
+            c_lk[j] = c.c_lk;
           }
           scatter(buf, n, L + q, row, mass_rate, c_max);
         }

@@ -5,6 +5,7 @@
 // normalisation σ_d that makes ∫_{R^d} ζ = 1; README.md lists w and σ_d.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,7 @@ double kernel_profile(KernelKind kind, int dim, double q);
 
 // dw/dq inline: the pair loops evaluate it for every pair (the switch on a
 // loop-invariant kind costs a predicted branch, an out-of-line call did not).
-inline double kernel_profile_derivative(KernelKind kind, int dim, double q) {
+[[gnu::always_inline]] inline double kernel_profile_derivative(KernelKind kind, int dim, double q) {
   const auto cube = [](double x) { return x * x * x; };
   const auto pow4 = [](double x) { return x * x * x * x; };
   const auto pow5 = [](double x) { return x * x * x * x * x; };
@@ -82,6 +83,21 @@ class Kernel {
   }
 
   // |∇ζ^ε| at distance r, the magnitude |A_kl| of the pair terms of (35).
+  // out[j] = gradient_norm(r[j]): the same arithmetic, the switch on the
+  // kind outside the loop so that the loop vectorises.
+  void gradient_norms(const double* __restrict r, double* __restrict out, std::size_t n) const {
+    const auto run = [&](KernelKind kind) {
+#pragma omp simd
+      for (std::size_t j = 0; j < n; ++j)
+        out[j] = gradient_scale_ * kernel_profile_derivative(kind, dim, r[j] * inv_eps_);
+    };
+    switch (kind_) {
+      case KernelKind::cubic_spline: return run(KernelKind::cubic_spline);
+      case KernelKind::quintic_spline: return run(KernelKind::quintic_spline);
+      case KernelKind::wendland_c2: return run(KernelKind::wendland_c2);
+      case KernelKind::wendland_c4: return run(KernelKind::wendland_c4);
+    }
+  }
   // (Multiplications by 1/ε precomputed: the pair loops call this per pair.)
   double gradient_norm(double r) const { return gradient_scale_ * kernel_profile_derivative(kind_, dim, r * inv_eps_); }
 

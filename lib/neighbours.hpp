@@ -100,6 +100,16 @@ template <int dim>
 void brute_force_pairs(const PeriodicBox<dim>& box, double radius, const std::vector<Vec<dim>>& x,
                        PairList<dim>& out);
 
+// A candidate to the visitor if it is within the radius.  (Handing every
+// candidate to the on-the-fly loop and keeping the near ones without a branch
+// was measured slower: 59 against 75 M pairs/s.)
+template <class Visitor, int dim>
+[[gnu::always_inline]] inline void offer(Visitor& visitor, std::uint32_t k, std::uint32_t l, const Vec<dim>& d,
+                                         double r2) {
+  const double d2 = d.squaredNorm();
+  if (d2 < r2) visitor.pair(k, l, d, d2);
+}
+
 template <int dim>
 template <class Visitor>
 void CellList<dim>::for_each_pair_in_slab(long j, const std::vector<Vec<dim>>& x, Visitor& visitor) const {
@@ -156,8 +166,7 @@ void CellList<dim>::for_each_pair_in_slab(long j, const std::vector<Vec<dim>>& x
         const std::uint32_t l = sorted_[e];
         Vec<dim> d = x[l] - xk;
         if (any_min_image) minimum_image(d);
-        const double d2 = d.squaredNorm();
-        if (d2 < r2) visitor.pair(k, l, d, d2);
+        offer(visitor, k, l, d, r2);
       }
       for (int q = 0; q < count; ++q) {
         const std::size_t b = cells[q];
@@ -167,8 +176,7 @@ void CellList<dim>::for_each_pair_in_slab(long j, const std::vector<Vec<dim>>& x
           const std::uint32_t l = sorted_[e];
           Vec<dim> d = (x[l] - xks) + shift[q];
           if (any_min_image) minimum_image(d);
-          const double d2 = d.squaredNorm();
-          if (d2 < r2) visitor.pair(k, l, d, d2);
+          offer(visitor, k, l, d, r2);
         }
       }
       visitor.end_row(k);
