@@ -68,8 +68,8 @@ void plain_loop(const G& g, const PeriodicBox<dim>& box, const Kernel<dim>& kern
       for (std::uint32_t l : bins[index(b)]) {
         if (l == k) continue;
         const Vec<dim> d = box.displacement(x[k], x[l]);
+        if (!(d.squaredNorm() < eps * eps)) continue;
         const double r = d.norm();
-        if (!(r < eps)) continue;
         const double coef = 2.0 * kernel.gradient_norm(r);
         const double s = V.dot(d / r);
         const double flux = g(s, u[k], u[l]);

@@ -145,6 +145,24 @@ template <class G>
     const double q = nf.viscosity(s, u, v);
     const double sd = s * nf.flux.divided_difference(u, v);
     return {0.5 * (s * nf.flux.f(u) + s * nf.flux.f(v)) - 0.5 * q * (v - u), 0.5 * (q - sd), 0.5 * (q + sd)};
+  } else if constexpr (std::is_same_v<G, Godunov<BurgersFlux>>) {
+    // Closed forms, seen with σ = |s| ≥ 0 and states (a, b) = (u, v) for
+    // s ≥ 0, (v, u) for s < 0 (g(s, u, v) = −g(−s, v, u) swaps the two C's):
+    // g = s max(f(a⁺), f(b⁻)), and
+    //   g = s f(a), a ≥ 0 (k upwind):       C_kl = 0,               C_lk = σ (a + b)/2
+    //   a < 0 < b (transonic rarefaction):  C_kl = σ a²/(2(b − a)), C_lk = σ b²/(2(b − a))
+    //   otherwise, g = s f(b), b ≤ 0:       C_kl = −σ (a + b)/2,    C_lk = 0
+    // (the quotients of (30) with the divided difference (a + b)/2; no
+    // division but in the rarefaction, where b − a > max(|a|, |b|)).
+    const bool forward = s >= 0.0;
+    const double a = forward ? u : v, b = forward ? v : u, sigma = std::abs(s);
+    const double fa = 0.5 * std::max(a, 0.0) * std::max(a, 0.0), fb = 0.5 * std::min(b, 0.0) * std::min(b, 0.0);
+    const double m = 0.5 * sigma * (a + b);
+    const bool upwind_a = a >= 0.0 && fa >= fb, transonic = a < 0.0 && b > 0.0;
+    const double q = transonic ? 0.5 * sigma / (b - a) : 0.0;
+    const double ca = upwind_a ? 0.0 : transonic ? q * a * a : -m;
+    const double cb = upwind_a ? m : transonic ? q * b * b : 0.0;
+    return {s * std::max(fa, fb), forward ? ca : cb, forward ? cb : ca};
   } else {
     // C(s, u, v) = (φ(u) − g)/(v − u) and C(−s, v, u) = (φ(v) − g)/(v − u):
     // one division for both, the limits of (30) where v − u is round-off.

@@ -36,6 +36,17 @@ void check_eflux(G g, const Case<Flux>& c) {
     // incremental coefficient
     EXPECT_GE(incremental_coefficient(g, s, u, v, g(s, u, v)), -1e-12 * scale);
     EXPECT_GE(numerical_viscosity(g, s, u, v) - numerical_viscosity(godunov, s, u, v), -1e-9 * scale);
+    // pair_flux (the hot loop's closed forms) against the textbook quotients
+    // of (30): g to the bit, both C's to round-off of the quotient, which
+    // loses |φ|/|v − u| ulps where v − u is small.
+    const PairFlux f = pair_flux(g, s, u, v);
+    EXPECT_EQ(f.g, g(s, u, v));
+    const double du = std::abs(v - u);
+    const double tol = 1e-14 * scale * (1.0 + (du > 0.0 ? scale / du : 0.0));
+    EXPECT_NEAR(f.c_kl, incremental_coefficient(g, s, u, v, g(s, u, v)), tol) << s << " " << u << " " << v;
+    EXPECT_NEAR(f.c_lk, incremental_coefficient(g, -s, v, u, -g(s, u, v)), tol) << s << " " << u << " " << v;
+    EXPECT_GE(f.c_kl, -1e-12 * scale);
+    EXPECT_GE(f.c_lk, -1e-12 * scale);
   }
 }
 
