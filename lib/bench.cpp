@@ -148,13 +148,21 @@ std::string bench_in(const BenchConfig& c) {
   const long rss1 = resident_kib();
   const double pairs = solver.neighbour_stats().mean * static_cast<double>(solver.particles().size()) / 2.0;
 
+  // The first step's right-hand side, Σ_k |w_k (u_k⁰ − u_k¹)/τ| = Σ_k |mass
+  // rate of k| (to the round-off of the difference), to compare with the
+  // plain loop's.
+  std::vector<double> u_before(solver.particles().u);
   std::vector<double> wall, cpu;
+  double rate_checksum = 0.0;
   for (int r = 0; r < c.repeats; ++r) {
     const double c0 = process_cpu_seconds();
     const auto w0 = std::chrono::steady_clock::now();
     solver.step(std::numeric_limits<double>::infinity());
     wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
     cpu.push_back(process_cpu_seconds() - c0);
+    if (r == 0 && !c.moving)
+      for (std::size_t k = 0; k < u_before.size(); ++k)
+        rate_checksum += std::abs(solver.particles().w[k] * (u_before[k] - solver.particles().u[k]) / config.tau);
   }
   // Checksum: Σ_k |u_k| in creation order after the steps (the same for
   // stored, on the fly and any number of threads, to the last bit).
@@ -186,7 +194,8 @@ std::string bench_in(const BenchConfig& c) {
       .num("bytes_per_particle", 1024.0 * static_cast<double>(std::max(0L, rss1 - rss0)) /
                                      static_cast<double>(solver.particles().size()))
       .num("checksum", checksum);
-  if (c.plain && !c.moving) {
+  if (!c.moving) o.num("rate_checksum", rate_checksum);
+  if (c.plain) {
     std::vector<double> rate(input.size()), cm(input.size()), gamma(input.size());
     const Kernel<dim> kernel(KernelKind::wendland_c2, eps);
     std::vector<double> plain_cpu;
