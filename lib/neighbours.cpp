@@ -91,6 +91,21 @@ template <int dim>
 void CellList<dim>::find_pairs(const std::vector<Vec<dim>>& x, PairList<dim>& out) const {
   out.clear();
   bin(x);
+  // Reserve for every candidate the half stencil offers (an upper bound on
+  // the pairs): no reallocation and copy while the list grows (they took
+  // more time than the search on 1e7 pairs), and capacity never touched costs
+  // no memory.
+  {
+    std::size_t ncells = 1;
+    for (int i = 0; i < dim; ++i) ncells *= static_cast<std::size_t>(n_[i]);
+    std::size_t bound = 0;
+    for (std::size_t c = 0; c < ncells; ++c) {
+      const std::size_t nc = start_[c + 1] - start_[c];
+      bound += nc * (nc - (nc > 0)) / 2 + nc * nc * forward_.size();  // own cell; forward cells ~ as full
+    }
+    bound = std::min(bound, x.size() * (x.size() - (x.size() > 0)) / 2);
+    out.k.reserve(bound), out.l.reserve(bound), out.d.reserve(bound), out.r.reserve(bound);
+  }
   CollectPairs<dim> collect{out};
   out.slab_start.push_back(0);
   for (long j = 0; j < slabs(); ++j) {
