@@ -172,20 +172,6 @@ double abs_integral(const std::vector<double>& a, double lo, double hi) {
   return sum;
 }
 
-}  // namespace chebyshev
-
-namespace {
-
-constexpr int kDegrees[] = {8, 16, 32};
-// Quadrant levels for ∫|P| where P is neither of one sign nor monotone
-// along an axis (the level curve turns inside the cell, near an extremum).
-constexpr int kQuadrantDepth = 3;
-
-template <int dim>
-double half_width(const Box<dim>& b, int i) {
-  return 0.5 * (b.hi[i] - b.lo[i]);
-}
-
 // Whether the interpolant converged: `tail` is the largest coefficient with
 // an index ≥ n − 1 along some axis, `before` the largest with an index
 // n − 3 or n − 2; tail × tail/before estimates the first coefficient left
@@ -205,6 +191,20 @@ bool converged(const std::vector<double>& a, int n, int dim, double scale) {
   // The decay over the last two bands is the factor to the first
   // coefficient left out: the interpolation error's estimate.
   return tail <= 1e-10 * scale && tail * std::min(1.0, tail / before) <= kChebyshevTail * scale;
+}
+
+}  // namespace chebyshev
+
+namespace {
+
+constexpr int kDegrees[] = {8, 16, 32};
+// Quadrant levels for ∫|P| where P is neither of one sign nor monotone
+// along an axis (the level curve turns inside the cell, near an extremum).
+constexpr int kQuadrantDepth = 3;
+
+template <int dim>
+double half_width(const Box<dim>& b, int i) {
+  return 0.5 * (b.hi[i] - b.lo[i]);
 }
 
 }  // namespace
@@ -237,7 +237,7 @@ ChebyshevCell<dim>::ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, dou
     for (int n : kDegrees) {
       if (dim == 2 && n > 16) break;
       if (!sample(u, t, n)) return;
-      if (converged(a_, n, dim, scale_)) {
+      if (chebyshev::converged(a_, n, dim, scale_)) {
         ok_ = true;
         return;
       }

@@ -96,6 +96,9 @@ double square_integral(const std::vector<double>& a);  // ∫_{-1}^{1} P²
 std::vector<double> roots(const std::vector<double>& a, double lo, double hi);
 // ∫_{lo}^{hi} |P|, split at those roots.
 double abs_integral(const std::vector<double>& a, double lo, double hi);
+// Whether the coefficients a of a degree-n interpolant (dim = 1: a[k]; dim =
+// 2: a[k0 (n + 1) + k1]) converged to kChebyshevTail × scale.
+bool converged(const std::vector<double>& a, int n, int dim, double scale);
 }  // namespace chebyshev
 
 }  // namespace sphconv::reference

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "reference/chebyshev_cell.hpp"
 #include "reference/level_tangency.hpp"
 #include "reference/piece_integral.hpp"
+#include "reference/plane_wave_cell.hpp"
 #include "reference/roots.hpp"
 
 namespace sphconv::reference {
@@ -197,6 +199,23 @@ double checked(double value, double error, double scale,
   return value;
 }
 
+// The plane-wave path's cache of this thread for u at t (plane_wave_cell.hpp),
+// or null if u is no plane wave or dim < 2.  It holds the profile, so a new
+// field is never mistaken for the cached one.
+template <int dim>
+PlaneWaveCells<dim>* plane_wave_cells(const Field<dim>& u, double t) {
+  if constexpr (dim < 2) {
+    (void)u, (void)t;
+    return nullptr;
+  } else {
+    const PlaneWave<dim>* pw = PlaneWaveCells<dim>::of(u);
+    if (!pw) return nullptr;
+    thread_local std::unique_ptr<PlaneWaveCells<dim>> cells;
+    if (!cells || !cells->serves(*pw, t)) cells = std::make_unique<PlaneWaveCells<dim>>(*pw, t);
+    return cells.get();
+  }
+}
+
 }  // namespace
 
 template <int dim>
@@ -209,6 +228,8 @@ double cell_integral_adaptive(const Field<dim>& u, const Box<dim>& cell, double 
 
 template <int dim>
 double cell_integral(const Field<dim>& u, const Box<dim>& cell, double t) {
+  if (auto* plane = plane_wave_cells(u, t))
+    if (const auto v = plane->integral(cell)) return *v;
   const ChebyshevCell<dim> fixed(u, cell, t);
   return fixed.ok() ? fixed.integral() : cell_integral_adaptive(u, cell, t);
 }
@@ -240,6 +261,8 @@ std::vector<double> cell_deviations(const Field<dim>& u, const Box<dim>& cell, d
                                     double c, const std::vector<double>& ps) {
   for (double p : ps)
     if (!(p >= 1.0)) throw std::invalid_argument("cell_deviation: p >= 1");
+  if (auto* plane = plane_wave_cells(u, t))
+    if (auto v = plane->deviations(cell, c, ps)) return std::move(*v);
   const ChebyshevCell<dim> fixed(u, cell, t);
   std::vector<double> out;
   for (double p : ps) {
