@@ -84,6 +84,9 @@ TEST(PlaneWaveCells, LaxOleinikSine2DMatchesAdaptivePath) {
   // An oblique direction (kinks of L not symmetric).
   const auto v = sine_wave<2>({1.0, 2.0});
   compare<2>(*v, 0.3, 0.03, 40, 3, &shocked);
+  // A negative component (the cell's lowest ξ at its upper corner on axis 1).
+  const auto n = sine_wave<2>({2.0, -1.0});
+  compare<2>(*n, 0.3, 0.03, 20, 7, &shocked);
   EXPECT_GT(shocked, 0);  // the random cells did meet the shock
 }
 
