@@ -15,8 +15,9 @@
 //     part a polynomial integrated exactly by Gauss–Legendre.
 // So this is the fixed rule of chebyshev_cell.hpp, in the one variable the
 // field depends on.  A piece whose interpolant does not converge at degree
-// 64 is bisected (a few levels); if that fails, or p is neither 1 nor 2, the
-// caller takes the general path (quadrature.hpp).
+// 64 is sampled again 16 ulps inside its ends (a jump of value() an ulp off
+// its listed break), then bisected (a few levels); if that fails, or p is
+// neither 1 nor 2, the caller takes the general path (quadrature.hpp).
 //
 // Lattice cells share ξ-ranges (all cells along a diagonal for w = (1, 1)),
 // so a piece's interpolant and its values at the Gauss nodes are cached by

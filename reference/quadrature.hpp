@@ -12,9 +12,9 @@ namespace sphconv::reference {
 inline constexpr double kCellTolerance = 1e-12;
 
 // Box cells of a plane wave in 2D and 3D take the 1D rule of
-// plane_wave_cell.hpp.  Other cells take a fixed Chebyshev rule where the field has no break on it
-// and the rule converges (chebyshev_cell.hpp), the adaptive path below
-// otherwise.
+// plane_wave_cell.hpp.  Other cells take a fixed Chebyshev rule where the
+// field has no break on it and the rule converges (chebyshev_cell.hpp), the
+// adaptive path below otherwise.
 //
 // ∫_B u(x, t) dx.
 template <int dim>

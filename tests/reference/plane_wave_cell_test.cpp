@@ -41,8 +41,8 @@ double tolerance(double v, const Box<dim>& b) {
   return 1e-10 * std::abs(v) + 10 * kCellTolerance * volume(b);
 }
 
-// Cells of width h at random positions; every third one straddles the shock
-// (at w·x ≡ 1/2 + offset: for u0 = sin 2πξ the shock sits at ξ = 1/2 mod 1).
+// Cells of widths h/2..3h/2 at random positions; some straddle the shock
+// (counted in *shocked, the caller checks that some did).
 template <int dim>
 void compare(const Field<dim>& u, double t, double h, int cells, unsigned seed, double* shocked) {
   ASSERT_NE(PlaneWaveCells<dim>::of(u), nullptr);
