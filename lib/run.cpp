@@ -34,11 +34,7 @@ FluxChoice flux_choice(const Scene& s) {
   return c;
 }
 
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+double thread_cpu_seconds() { return this_thread_cpu_seconds(); }  // lib/slab_schedule.hpp
 
 namespace {
 
