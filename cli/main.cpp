@@ -138,7 +138,7 @@ int cmd_sweep(const std::string& path, const std::string& out, int jobs, int thr
   std::cout << sweep_table_markdown(study, o);
   if (!opt.out_dir.empty()) {
     write_sweep_outputs(study, o, opt.out_dir);
-    std::cout << "wrote " << opt.out_dir << "/{errors.csv,rates.csv,table.md,table.tex,provenance.json}\n";
+    std::cout << "wrote " << opt.out_dir << "/{errors.csv,rates.csv,fits.csv,table.md,table.tex,table-wide.tex,provenance.json}\n";
   }
   return report_failed();
 }
@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
 
   auto* sweep = app.add_subcommand("sweep", "run a sweep (without STUDY: the embedded default study)");
   sweep->add_option("STUDY", scene_path, "study file (TOML: a scene plus [sweep])");
-  sweep->add_option("--out", out, "output directory for errors.csv, rates.csv, table.md, table.tex");
+  sweep->add_option("--out", out, "output directory for errors.csv, rates.csv (successive rates), fits.csv (least-squares rates), table.md, table.tex (one column), table-wide.tex, provenance.json");
   sweep->add_option("--jobs", jobs, "points run in parallel")->check(CLI::Range(1, 64));
   sweep->add_option("--threads", threads, "threads of each point's pair loops (default: cores / jobs)")
       ->check(CLI::Range(1, 256));

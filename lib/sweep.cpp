@@ -22,6 +22,7 @@
 #include <omp.h>
 
 #include <boost/math/distributions/students_t.hpp>
+#include <gsl/gsl_fit.h>
 
 #include "lib/domain.hpp"
 #include "lib/solver.hpp"
@@ -245,7 +246,12 @@ int SweepOutcome::failed_points() const {
 
 std::vector<std::string> Study::rate_axes() const {
   if (along_h()) return {"h", "eps"};
-  if (regime == "eps-alone") return {"eps"};
+  return {};
+}
+
+std::string Study::swept_axis() const {
+  if (along_h()) return "h";
+  if (regime == "eps-alone") return "eps";
   if (regime == "kappa-alone") return {"kappa_ratio"};
   return {"cfl"};
 }
@@ -275,21 +281,16 @@ void fit_log_slope(const std::vector<double>& x, const std::vector<double>& e, d
   const std::size_t n = X.size();
   if (used) *used = static_cast<int>(n);
   if (n < 2) return;
-  double mx = 0, my = 0;
-  for (std::size_t i = 0; i < n; ++i) mx += X[i] / n, my += Y[i] / n;
-  double sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < n; ++i) sxx += (X[i] - mx) * (X[i] - mx), sxy += (X[i] - mx) * (Y[i] - my);
-  if (!(sxx > 0)) return;
-  slope = sxy / sxx;
+  // GSL's unweighted least squares; cov11 is the slope's variance estimated
+  // from the residuals, SSR / ((n − 2) Sxx) (NaN for n = 2: no residual).
+  double c0 = 0, c1 = 0, cov00 = 0, cov01 = 0, cov11 = 0, ssr = 0;
+  const double first = X.front();
+  if (std::all_of(X.begin(), X.end(), [&](double v) { return v == first; })) return;  // one abscissa: no slope
+  gsl_fit_linear(X.data(), 1, Y.data(), 1, n, &c0, &c1, &cov00, &cov01, &cov11, &ssr);
+  slope = c1;
   if (n < 3) return;
-  double ssr = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = Y[i] - my - slope * (X[i] - mx);
-    ssr += r * r;
-  }
-  const double se = std::sqrt(ssr / static_cast<double>(n - 2) / sxx);
   const boost::math::students_t t(static_cast<double>(n - 2));
-  ci = boost::math::quantile(boost::math::complement(t, 0.025)) * se;
+  ci = boost::math::quantile(boost::math::complement(t, 0.025)) * std::sqrt(cov11);
 }
 
 Study parse_study(toml::table table, const std::string& file) {
@@ -593,6 +594,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
         if (p.stable && p.result && p.result->errors) {
           const auto& n = *p.result->errors;
           v = r.norm == "L1" ? n.l1 : r.norm == "L2" ? n.l2 : r.norm == "L1_loc" ? n.l1_loc : p.result->l1_loc_spacetime;
+          if (at_round_off(v)) v = kNaN;
         }
         e.push_back(v);
       }

@@ -4,10 +4,12 @@
 // Regimes along h (rates against h and against ε):
 //   theory            ε = ε0 (h/h0)^α with 0 < α < 1/2, so h/ε² → 0
 //   fixed-neighbours  ε = ε0 h/h0 (ε/h constant: common SPH practice)
-// One-parameter regimes at the scene's h (rates against the swept parameter):
-//   eps-alone         ε = values[i]                      (rates against ε)
-//   kappa-alone       κ'/ε = values[i], ε from the scene (rates against κ'/ε)
-//   cfl-alone         cfl = values[i]                    (rates against the CFL number)
+// One-parameter regimes at the scene's h (no rate: the swept parameter is not
+// a refinement path, and the error need not be a power of it; cfl-alone's
+// error is U-shaped in the CFL number):
+//   eps-alone         ε = values[i]
+//   kappa-alone       κ'/ε = values[i], ε from the scene
+//   cfl-alone         cfl = values[i]
 // κ' = kappa_ratio × ε except in kappa-alone.  The time step comes from the
 // scene's CFL number unless the study gives a schedule
 //   τ = tau0 (ε/ε0)^γ        (discretization.tau, independent of the CFL bound;
@@ -16,6 +18,7 @@
 // .cfl or .tau set; its result is one row of errors.csv.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -47,9 +50,12 @@ struct Study {
   std::string title;
 
   bool along_h() const { return regime == "theory" || regime == "fixed-neighbours"; }
-  // The parameters the rates are fitted against: {"h", "eps"} along h, else
-  // the swept one ("eps", "kappa_ratio", "cfl").
+  // The parameters the rates are fitted against: {"h", "eps"} along h; none
+  // for a one-parameter sweep.
   std::vector<std::string> rate_axes() const;
+  // The swept parameter, the x axis of the tables and plots: "h" along h,
+  // else "eps", "kappa_ratio" or "cfl".
+  std::string swept_axis() const;
   std::size_t point_count() const { return along_h() ? h.size() : values.size(); }
 };
 
@@ -89,11 +95,20 @@ struct PointOutcome {
   double tau() const;
 };
 
+// An error at round-off level: below kRoundOffError in absolute value, or
+// negative (a sum of cancelling signed terms, as the defect studies' errors
+// of a kept uniform state are).  It is reported as round-off and never
+// enters a rate.  1e-13 is ~500 ulps of an O(1) error: the measured errors
+// of kept states are 1e-18…1e-16, the smallest real ones of the committed
+// studies above 1e-6.
+inline constexpr double kRoundOffError = 1e-13;
+inline bool at_round_off(double error) { return std::isfinite(error) && error < kRoundOffError; }
+
 struct Rate {
   std::string norm;               // L1, L2, L1_loc or L1_loc_spacetime
   std::string against;            // a rate axis of the study
-  std::vector<double> successive; // between points i-1 and i (NaN where undefined)
-  double slope = 0.0, ci95 = 0.0; // least squares over the stable points, ± its 95% half-width
+  std::vector<double> successive; // between points i-1 and i (NaN where undefined: unstable or round-off)
+  double slope = 0.0, ci95 = 0.0; // least squares over the stable points above round-off, ± its 95% half-width
   int fitted = 0;                 // how many points the fit used
 };
 

@@ -1,11 +1,14 @@
-// The tables of a sweep: errors.csv (one row per point), rates.csv,
-// table.md, table.tex (booktabs) and provenance.json.  Every row carries the
+// The tables of a sweep: errors.csv (one row per point), rates.csv (the rate
+// between successive points), fits.csv (the least-squares rates), table.md,
+// table.tex (booktabs, one article column), table-wide.tex (every column, for
+// a full-width or landscape table) and provenance.json.  Every row carries the
 // regime's quantities h/ε², ε/√τ and κ'/ε, so a reader sees whether they go to 0.
 #include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -38,6 +41,9 @@ std::string csv_number(double v) {
 }
 
 
+// An error value for the tables: "round-off" below kRoundOffError or negative.
+std::string fmt_error(double v, int digits = 4) { return at_round_off(v) ? "round-off" : fmt(v, digits); }
+
 const Rate* find_rate(const SweepOutcome& o, const std::string& norm, const std::string& against) {
   for (const auto& r : o.rates)
     if (r.norm == norm && r.against == against) return &r;
@@ -64,6 +70,81 @@ std::string one_line(std::string s) {
   for (char& c : s)
     if (c == ',' || c == '"' || c == '|' || c == '\n') c = ';';
   return s;
+}
+
+// booktabs.  The narrow table fits one article column: h, ε, h/ε², the
+// headline error and its rates in h and in ε (along h), or the swept
+// parameter and the error (one-parameter sweeps).  The wide one adds τ,
+// ε/√τ, κ'/ε, N, steps and CPU seconds.
+std::string sweep_table_tex(const Study& s, const SweepOutcome& o, bool wide) {
+  const std::string tex_norm = s.norm == "L1"       ? "$L^1$"
+                               : s.norm == "L2"     ? "$L^2$"
+                               : s.norm == "L1_loc" ? "$L^1_{\\mathrm{loc}}$"
+                                                    : "$L^1(K_\\delta \\times [t_0, T])$";
+  const auto axes = s.rate_axes();
+  const std::string swept = s.swept_axis();
+  struct Column {
+    std::string head;
+    std::function<std::string(const PointOutcome&, std::size_t)> cell;
+  };
+  std::vector<Column> point_columns, run_columns;
+  point_columns.push_back({"$h$", [](const PointOutcome& p, std::size_t) { return fmt(p.h, 3); }});
+  point_columns.push_back({"$\\varepsilon$", [](const PointOutcome& p, std::size_t) { return fmt(p.eps, 3); }});
+  if (swept == "kappa_ratio")
+    point_columns.push_back({"$\\kappa'/\\varepsilon$", [](const PointOutcome& p, std::size_t) { return fmt(p.kappa_prime / p.eps, 3); }});
+  if (swept == "cfl") point_columns.push_back({"CFL", [](const PointOutcome& p, std::size_t) { return fmt(p.cfl, 3); }});
+  point_columns.push_back({"$h/\\varepsilon^2$", [](const PointOutcome& p, std::size_t) { return fmt(p.h / (p.eps * p.eps), 3); }});
+  if (wide) {
+    point_columns.push_back({"$\\tau$", [](const PointOutcome& p, std::size_t) { return fmt(p.tau(), 3); }});
+    point_columns.push_back({"$\\varepsilon/\\sqrt{\\tau}$", [](const PointOutcome& p, std::size_t) { return fmt(p.eps / std::sqrt(p.tau()), 3); }});
+    if (swept != "kappa_ratio")
+      point_columns.push_back({"$\\kappa'/\\varepsilon$", [](const PointOutcome& p, std::size_t) { return fmt(p.kappa_prime / p.eps, 3); }});
+    run_columns.push_back({"$N$", [](const PointOutcome& p, std::size_t) { return std::to_string(p.result->particles); }});
+    run_columns.push_back({"steps", [](const PointOutcome& p, std::size_t) { return std::to_string(p.result->steps); }});
+    run_columns.push_back({"CPU s", [](const PointOutcome& p, std::size_t) { return fmt(p.result->cpu_seconds, 3); }});
+  }
+  run_columns.push_back({tex_norm, [&](const PointOutcome& p, std::size_t) { return fmt_error(norm_of(p, s.norm), 3); }});
+  for (const auto& a : axes) {
+    const Rate* rate = find_rate(o, s.norm, a);
+    run_columns.push_back({a == "h" ? "rate $h$" : "rate $\\varepsilon$",
+                           [rate](const PointOutcome&, std::size_t i) { return fmt(rate->successive[i], 3); }});
+  }
+  const std::size_t columns = point_columns.size() + run_columns.size();
+  std::ostringstream tex;
+  tex << "% " << regime_line(s) << "\n% " << tex_norm << " error at t_end" << (wide ? "" : "; table-wide.tex has every column")
+      << "\n\\begin{tabular}{" << std::string(columns, 'r') << "}\n\\toprule\n";
+  for (std::size_t c = 0; c < columns; ++c)
+    tex << (c ? " & " : "") << (c < point_columns.size() ? point_columns[c].head : run_columns[c - point_columns.size()].head);
+  tex << " \\\\\n\\midrule\n";
+  for (std::size_t i = 0; i < o.points.size(); ++i) {
+    const auto& p = o.points[i];
+    for (std::size_t c = 0; c < point_columns.size(); ++c) tex << (c ? " & " : "") << point_columns[c].cell(p, i);
+    if (!p.stable || !p.result) {
+      tex << " & \\multicolumn{" << run_columns.size() << "}{l}{"
+          << (p.failed ? std::string("failed") : "unstable at step " + std::to_string(p.unstable_step)) << "} \\\\\n";
+      continue;
+    }
+    for (const auto& col : run_columns) tex << " & " << col.cell(p, i);
+    tex << " \\\\\n";
+  }
+  tex << "\\midrule\n\\multicolumn{" << columns << "}{l}{";
+  if (axes.empty()) {
+    tex << "no rate: a one-parameter sweep";
+  } else {
+    tex << "least squares:";
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      const Rate* rate = find_rate(o, s.norm, axes[k]);
+      tex << (k ? "," : "") << " " << (axes[k] == "h" ? "$h$" : "$\\varepsilon$") << " " << fmt(rate->slope, 3)
+          << " $\\pm$ " << fmt(rate->ci95, 2);
+    }
+    tex << " (95\\%)";
+  }
+  tex << "} \\\\\n\\bottomrule\n\\end{tabular}\n";
+  // "–" (no value) as the TeX en-dash, so the body is ASCII.
+  std::string tex_text = tex.str();
+  const auto body = tex_text.find("\\begin");
+  for (std::size_t at; (at = tex_text.find("–", body)) != std::string::npos;) tex_text.replace(at, std::string("–").size(), "--");
+  return tex_text;
 }
 
 }  // namespace
@@ -120,16 +201,26 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
     }
     const auto& r = *p.result;
     m << r.particles << " | " << fmt(r.mean_neighbours, 3) << " | " << r.steps << " | " << fmt(r.wall_seconds, 3)
-      << " | " << fmt(r.cpu_seconds, 3) << " | " << fmt(norm_of(p, "L1")) << " | " << fmt(norm_of(p, "L2")) << " | "
-      << fmt(norm_of(p, "L1_loc")) << " |";
-    if (st) m << " " << fmt(norm_of(p, "L1_loc_spacetime")) << " |";
+      << " | " << fmt(r.cpu_seconds, 3) << " | " << fmt_error(norm_of(p, "L1")) << " | " << fmt_error(norm_of(p, "L2")) << " | "
+      << fmt_error(norm_of(p, "L1_loc")) << " |";
+    if (st) m << " " << fmt_error(norm_of(p, "L1_loc_spacetime")) << " |";
     for (const auto& a : axes) m << " " << fmt(find_rate(o, s.norm, a)->successive[i], 3) << " |";
     m << "\n";
   }
-  m << "\nleast-squares rates (± 95% CI):";
-  for (const auto& r : o.rates)
-    m << " " << r.norm << " vs " << axis_symbol(r.against) << " " << fmt(r.slope, 3) << " ± " << fmt(r.ci95, 2) << ";";
-  m << "\n";
+  if (axes.empty()) {
+    m << "\nno rate: a one-parameter sweep is not a refinement path, and its error need not be a power of the "
+         "swept parameter.\n";
+  } else {
+    m << "\nleast-squares rates (± 95% CI):";
+    for (const auto& r : o.rates)
+      m << " " << r.norm << " vs " << axis_symbol(r.against) << " " << fmt(r.slope, 3) << " ± " << fmt(r.ci95, 2) << ";";
+    m << "\n";
+  }
+  bool round_off = false;
+  for (const auto& p : o.points)
+    for (const char* n : {"L1", "L2", "L1_loc"}) round_off = round_off || at_round_off(norm_of(p, n));
+  if (round_off)
+    m << "\nround-off: an error below " << kRoundOffError << " or negative (errors.csv has the value); never fitted.\n";
   return m.str();
 }
 
@@ -174,51 +265,22 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
   }
   write_file_atomically(dir / "errors.csv", csv.str());
 
-  std::ostringstream rates;
-  rates << std::setprecision(6) << "norm,against,point,rate\n";
+  // One kind of row per file: rates.csv the rate between points i−1 and i,
+  // fits.csv the least-squares rate with its 95% half-width and point count.
+  std::ostringstream rates, fits;
+  rates << std::setprecision(6) << "norm,against,from_point,to_point,rate\n";
+  fits << "norm,against,slope,ci95,points\n";
   for (const auto& r : o.rates) {
     for (std::size_t i = 1; i < r.successive.size(); ++i)
-      rates << r.norm << "," << r.against << "," << i << "," << csv_number(r.successive[i]) << "\n";
-    rates << r.norm << "," << r.against << ",lsq," << csv_number(r.slope) << "\n";
-    rates << r.norm << "," << r.against << ",lsq_ci95," << csv_number(r.ci95) << "\n";
-    rates << r.norm << "," << r.against << ",lsq_points," << r.fitted << "\n";
+      rates << r.norm << "," << r.against << "," << i - 1 << "," << i << "," << csv_number(r.successive[i]) << "\n";
+    fits << r.norm << "," << r.against << "," << csv_number(r.slope) << "," << csv_number(r.ci95) << "," << r.fitted << "\n";
   }
   write_file_atomically(dir / "rates.csv", rates.str());
+  write_file_atomically(dir / "fits.csv", fits.str());
   write_file_atomically(dir / "table.md", sweep_table_markdown(s, o));
 
-  // booktabs: the regime's columns, the L¹ error and its rate along the first axis.
-  const auto axis = s.rate_axes().front();
-  const Rate* rate = find_rate(o, s.norm, axis);
-  const std::string tex_norm = s.norm == "L1"       ? "$L^1$"
-                               : s.norm == "L2"     ? "$L^2$"
-                               : s.norm == "L1_loc" ? "$L^1_{loc}$"
-                                                    : "$L^1(K_\\delta \\times [t_0, T])$";
-  std::ostringstream tex;
-  tex << "% " << regime_line(s) << "\n\\begin{tabular}{rrrrrrrrrr}\n\\toprule\n"
-      << "$h$ & $\\varepsilon$ & $\\tau$ & $h/\\varepsilon^2$ & $\\varepsilon/\\sqrt{\\tau}$ & $N$ & steps & CPU s & "
-      << tex_norm << " error & rate \\\\\n\\midrule\n";
-  for (std::size_t i = 0; i < o.points.size(); ++i) {
-    const auto& p = o.points[i];
-    const double tau = p.tau();
-    tex << fmt(p.h) << " & " << fmt(p.eps) << " & " << fmt(tau) << " & " << fmt(p.h / (p.eps * p.eps)) << " & "
-        << fmt(p.eps / std::sqrt(tau)) << " & ";
-    if (!p.stable || !p.result) {
-      if (p.failed) tex << "\\multicolumn{5}{l}{failed (see table.md)} \\\\\n";
-      else tex << "\\multicolumn{5}{l}{unstable at step " << p.unstable_step << "} \\\\\n";
-      continue;
-    }
-    tex << p.result->particles << " & " << p.result->steps << " & " << fmt(p.result->cpu_seconds, 3) << " & "
-        << fmt(norm_of(p, s.norm)) << " & " << fmt(rate->successive[i], 3) << " \\\\\n";
-  }
-  tex << "\\midrule\n\\multicolumn{10}{l}{least squares: " << tex_norm << " rate against "
-      << (axis == "eps" ? "$\\varepsilon$" : axis == "kappa_ratio" ? "$\\kappa'/\\varepsilon$" : axis == "h" ? "$h$" : "the CFL number") << " "
-      << fmt(rate->slope, 3) << " $\\pm$ " << fmt(rate->ci95, 2) << " (95\\%)} \\\\\n";
-  tex << "\\bottomrule\n\\end{tabular}\n";
-  // "–" (no value) as the TeX en-dash, so the body is ASCII.
-  std::string tex_text = tex.str();
-  const auto body = tex_text.find('\n');
-  for (std::size_t at; (at = tex_text.find("–", body)) != std::string::npos;) tex_text.replace(at, std::string("–").size(), "--");
-  write_file_atomically(dir / "table.tex", tex_text);
+  write_file_atomically(dir / "table.tex", sweep_table_tex(s, o, false));
+  write_file_atomically(dir / "table-wide.tex", sweep_table_tex(s, o, true));
 
   JsonObject prov;
   std::time_t now = std::time(nullptr);

@@ -1,7 +1,7 @@
 # Log–log error against h and against ε for one study, with reference slopes
-# and the least-squares rates of rates.csv in the key; for a one-parameter
-# sweep, the error against the swept parameter.  Reads DIR/errors.csv,
-# DIR/rates.csv and the title and regime lines of DIR/table.md only.
+# and the least-squares rates of fits.csv in the key; for a one-parameter
+# sweep, the error against the swept parameter (no rate).  Reads
+# DIR/errors.csv, DIR/fits.csv and the title and regime lines of DIR/table.md only.
 #   gnuplot -e "dir='studies/results/NAME'" plots/convergence.gp
 # writes DIR/convergence.png (pngcairo) and DIR/convergence.pdf (pdfcairo).
 if (!exists("dir")) dir = "."
@@ -11,7 +11,7 @@ set datafile missing ""
 title_line = system("sed -n '1s/^### //p' ".dir."/table.md")
 regime_line = system("grep -m1 -E '^(regime|one-parameter)' ".dir."/table.md | cut -c1-160")
 f = dir."/errors.csv"
-rate(norm, against) = system(sprintf("awk -F, '$1==\"%s\" && $2==\"%s\" && $3==\"lsq\"{s=$4} $1==\"%s\" && $2==\"%s\" && $3==\"lsq_ci95\"{c=$4} END{if (s==\"\") print \"–\"; else if (c==\"\") printf \"%%.3g\", s; else printf \"%%.3g ± %%.2g\", s, c}' %s/rates.csv", norm, against, norm, against, dir))
+rate(norm, against) = system(sprintf("awk -F, '$1==\"%s\" && $2==\"%s\"{s=$3; c=$4} END{if (s==\"\") print \"–\"; else if (c==\"\") printf \"%%.3g\", s; else printf \"%%.3g ± %%.2g\", s, c}' %s/fits.csv", norm, against, dir))
 one_parameter = strstrt(regime_line, "one-parameter") > 0
 axes = one_parameter ? (strstrt(regime_line, "eps-alone") ? "eps" : strstrt(regime_line, "kappa-alone") ? "kappa_over_eps" : "cfl") : "h eps"
 label(a) = a eq "h" ? "h" : a eq "eps" ? "ε (support radius)" : a eq "cfl" ? "CFL number" : "κ'/ε"

@@ -3,7 +3,7 @@
 # studies/catalogue-head.md (keys, summary and findings, written by hand from
 # the results), then from the study files' header comments and the committed
 # results in studies/results/: for each study its question, the command, a
-# compact table (from errors.csv), its least-squares rates (from rates.csv)
+# compact table (from errors.csv), its least-squares rates (from fits.csv)
 # and its convergence plot.
 #   studies/catalogue.sh > /tmp/catalogue.md
 set -euo pipefail
@@ -22,9 +22,9 @@ compact() {  # $1 = results dir, $2 = headline norm column
   ' "$1/errors.csv"
 }
 rates() {  # $1 = results dir, $2 = headline norm: its rates and those of L2
-  awk -F, -v norm="$2" '$1 != norm && $1 != "L2" { next } $3 == "lsq" { k = $1 "," $2; if (!(k in s)) order[++n] = k; s[k] = $4 } $3 == "lsq_ci95" { c[$1 "," $2] = $4 }
+  awk -F, -v norm="$2" 'NR == 1 || ($1 != norm && $1 != "L2") { next } { k = $1 "," $2; if (!(k in s)) order[++n] = k; s[k] = $3; c[k] = $4 }
     END { for (i = 1; i <= n; i++) { split(order[i], p, ","); a = p[2] == "eps" ? "ε" : p[2] == "kappa_ratio" ? "κ'"'"'/ε" : p[2]
-            if (s[order[i]] != "") printf "%s%s vs %s %.3g ± %.2g", (i > 1 ? "; " : ""), p[1], a, s[order[i]], c[order[i]] } }' "$1/rates.csv"
+            if (s[order[i]] != "") printf "%s%s vs %s %.3g ± %.2g", (i > 1 ? "; " : ""), p[1], a, s[order[i]], c[order[i]] } }' "$1/fits.csv"
 }
 cat studies/catalogue-head.md
 for f in studies/*.toml; do

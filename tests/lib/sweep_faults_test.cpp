@@ -161,6 +161,7 @@ TEST(SweepFaults, KilledSweepResumesToTheTablesOfAnUninterruptedOne) {
   EXPECT_EQ(wait_exit_code(spawn({"sweep", study.string(), "--out", whole.string()})), 0);
   EXPECT_EQ(untimed_csv(killed / "errors.csv"), untimed_csv(whole / "errors.csv"));
   EXPECT_EQ(read(killed / "rates.csv"), read(whole / "rates.csv"));
+  EXPECT_EQ(read(killed / "fits.csv"), read(whole / "fits.csv"));
   fs::remove_all(dir);
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "lib/sweep.hpp"
@@ -105,9 +106,64 @@ TEST(Sweep, OneParameterSweepsVaryOnlyTheirParameter) {
     EXPECT_EQ(zc.eps, 0.08);
     EXPECT_EQ(zc.cfl, c.values[i]);
   }
-  EXPECT_EQ(e.rate_axes(), std::vector<std::string>{"eps"});
-  EXPECT_EQ(k.rate_axes(), std::vector<std::string>{"kappa_ratio"});
-  EXPECT_EQ(c.rate_axes(), std::vector<std::string>{"cfl"});
+  // No rate is fitted along a one-parameter sweep; its x axis is the parameter.
+  for (const Study* st : {&e, &k, &c}) EXPECT_TRUE(st->rate_axes().empty());
+  EXPECT_EQ(e.swept_axis(), "eps");
+  EXPECT_EQ(k.swept_axis(), "kappa_ratio");
+  EXPECT_EQ(c.swept_axis(), "cfl");
+}
+
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+TEST(Sweep, OneParameterSweepFitsNoRate) {
+  // The CFL sweep's error is not a power of the CFL number (cfl-alone-burgers
+  // is U-shaped): before, a "rate against cfl" was fitted anyway.
+  const auto dir = fresh_dir("one_parameter");
+  SweepOptions opt;
+  opt.out_dir = dir.string();
+  const Study st = study_of("regime = \"cfl-alone\"\nvalues = [0.25, 0.5, 1]\n");
+  const SweepOutcome o = run_sweep(st, opt);
+  write_sweep_outputs(st, o, dir.string());
+  EXPECT_TRUE(o.rates.empty());
+  EXPECT_NE(read_file(dir / "table.md").find("no rate: a one-parameter sweep"), std::string::npos);
+  EXPECT_EQ(read_file(dir / "rates.csv"), "norm,against,from_point,to_point,rate\n");
+  EXPECT_EQ(read_file(dir / "fits.csv"), "norm,against,slope,ci95,points\n");
+  EXPECT_NE(read_file(dir / "table.tex").find("no rate"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Sweep, RoundOffErrorsAreReportedAsSuchAndNeverFitted) {
+  EXPECT_TRUE(at_round_off(-3.5e-17));
+  EXPECT_TRUE(at_round_off(6.4e-18));
+  EXPECT_TRUE(at_round_off(0.0));
+  EXPECT_FALSE(at_round_off(1e-12));
+  EXPECT_FALSE(at_round_off(std::numeric_limits<double>::quiet_NaN()));
+  // A constant state is kept exactly: every error is round-off (or 0), so
+  // no rate comes out of it (before, a rate was fitted through such points).
+  std::string scene = kScene;
+  scene.replace(scene.find("kind = \"sine\""), 13, "kind = \"constant\"\nvalue = 0.3");
+  const auto dir = fresh_dir("round_off");
+  SweepOptions opt;
+  opt.out_dir = dir.string();
+  const Study st = study_of("regime = \"theory\"\nh = [0.02, 0.01, 0.005]\neps0 = 0.1\nalpha = 0.4\n", scene);
+  const SweepOutcome o = run_sweep(st, opt);
+  write_sweep_outputs(st, o, dir.string());
+  ASSERT_EQ(o.points.size(), 3u);
+  for (const auto& p : o.points) ASSERT_TRUE(p.result && p.result->errors);
+  for (const auto& r : o.rates) {
+    EXPECT_EQ(r.fitted, 0) << r.norm << " vs " << r.against;
+    EXPECT_TRUE(std::isnan(r.slope));
+    for (double v : r.successive) EXPECT_TRUE(std::isnan(v));
+  }
+  const std::string table = read_file(dir / "table.md");
+  EXPECT_NE(table.find("| round-off |"), std::string::npos) << table;
+  EXPECT_NE(table.find("never fitted"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Sweep, BadSweepTablesAreRejectedWithTheKey) {

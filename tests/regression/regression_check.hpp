@@ -5,7 +5,7 @@
 // tests/baselines/tolerances.toml.
 //
 // Rates are checked by the least-squares slope and its 95% half-width (the
-// rows `lsq` and `lsq_ci95` of rates.csv), never by one pair of points.  Their
+// slope and ci95 of fits.csv), never by one pair of points.  Their
 // tolerance is not a free number: it is the largest change of the slope (and of
 // its half-width) that errors each within the error tolerance can produce
 // (rate_tolerance below), so the rate check is exactly as tight as the error
