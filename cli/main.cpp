@@ -253,6 +253,8 @@ int main(int argc, char** argv) {
   bench->add_option("--threads", bench_config.threads, "threads of the step")->check(CLI::PositiveNumber);
   bench->add_option("--repeats", bench_config.repeats, "steps timed (the median is reported)")->check(CLI::PositiveNumber);
   bench->add_flag("!--no-plain", bench_config.plain, "skip the plain loop");
+  bench->add_flag("--compare-rebuild", bench_config.compare_rebuild,
+                  "static particles: also time the steps with the geometry rebuilt every step, and the ratio");
 
   // Usage errors exit 2 with CLI11's message (its own codes, 105–109, are
   // outside the documented 0–3); --help exits 0.

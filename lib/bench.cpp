@@ -195,6 +195,25 @@ std::string bench_in(const BenchConfig& c) {
                                      static_cast<double>(solver.particles().size()))
       .num("checksum", checksum);
   if (!c.moving) o.num("rate_checksum", rate_checksum);
+  if (c.compare_rebuild) {
+    if (c.moving) throw std::invalid_argument("bench: --compare-rebuild is for static particles (moving ones rebuild anyway)");
+    // The same steps from the same state with everything rebuilt after each
+    // one: the time the static path saves, measured in this run.
+    SolverConfig<dim> forced = config;
+    forced.rebuild_every_step = true;
+    Solver<dim> rebuilt(forced, input, make_flux_kernel(choice));
+    std::vector<double> forced_cpu;
+    for (int r = 0; r < c.repeats; ++r) {
+      const double c0 = process_cpu_seconds();
+      rebuilt.step(std::numeric_limits<double>::infinity());
+      forced_cpu.push_back(process_cpu_seconds() - c0);
+    }
+    std::vector<double> forced_by_id(rebuilt.particles().size());
+    for (std::size_t k = 0; k < forced_by_id.size(); ++k) forced_by_id[rebuilt.particles().id[k]] = rebuilt.particles().u[k];
+    o.num("rebuild_every_step_cpu_seconds_per_step", median(forced_cpu))
+        .num("static_over_rebuild_time_per_step", step_cpu / median(forced_cpu))
+        .boolean("rebuild_every_step_bitwise_equal", forced_by_id == u_by_id);
+  }
   if (c.plain) {
     std::vector<double> rate(input.size()), cm(input.size()), gamma(input.size());
     const Kernel<dim> kernel(KernelKind::wendland_c2, eps);

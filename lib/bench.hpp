@@ -22,12 +22,16 @@ struct BenchConfig {
   int threads = 1;
   int repeats = 7;              // steps timed; the median is reported
   bool plain = true;            // also time the plain loop
+  // Static particles only: also time the same steps with the geometry rebuilt
+  // every step (SolverConfig::rebuild_every_step), and report the ratio.
+  bool compare_rebuild = false;
 };
 
 // One JSON object (a single line): N, mean neighbours, median seconds per
 // step (wall and CPU of all threads), unordered pairs per second, bytes per
 // particle (resident memory of the solver), a checksum of the right-hand
-// side, and the plain loop's figures and the ratio.
+// side, and the plain loop's figures and the ratio (with compare_rebuild,
+// also the forced-rebuild figures and static / forced-rebuild time per step).
 std::string run_pair_loop_benchmark(const BenchConfig& config);
 
 }  // namespace sphconv

@@ -138,6 +138,7 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   }
 
   c.pair_storage = pair_storage_of(s, estimate_work(s));
+  c.rebuild_every_step = options.rebuild_every_step;
   r.pairs = pair_storage_name(c.pair_storage);
   r.modelled.push_back(c.pair_storage == PairStorage::stored ? "pairs stored" : "pairs computed on the fly");
   std::unique_ptr<Solver<dim>> solver;

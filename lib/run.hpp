@@ -88,6 +88,9 @@ RunResult run_scene(const Scene& scene, const Progress& progress = {});
 struct RunOptions {
   std::vector<double> snapshot_times;
   int threads = 0;  // threads of the pair loops; 0: all cores
+  // SolverConfig::rebuild_every_step (a measurement of the static path; the
+  // results are bitwise the same).
+  bool rebuild_every_step = false;
 };
 RunResult run_scene(const Scene& scene, const RunOptions& options, const Progress& progress = {});
 

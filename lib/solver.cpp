@@ -286,10 +286,8 @@ StepReport Solver<dim>::step(double t_max) {
       const Vec<dim>& xk = particles_.x[k];
       throw BlowUp(steps_, particles_.id[k], std::vector<double>(xk.data(), xk.data() + dim), u[k], t_, limit);
     }
-  if (config_.advection) {
-    check_quadrature();
-    rebuild_geometry();
-  }
+  if (config_.advection) check_quadrature();
+  if (config_.advection || config_.rebuild_every_step) rebuild_geometry();
   return report;
 }
 

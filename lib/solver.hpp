@@ -54,6 +54,12 @@ struct SolverConfig {
   // domains, or data that stays away from the boundary).
   std::shared_ptr<BoundaryModel<dim>> boundary;
   PairStorage pair_storage = PairStorage::stored;
+  // A measurement, not a model: rebuild the cell list, the pairs, their
+  // coefficients and the boundary terms after every step as moving particles
+  // would, with the particles left where they are.  The results are bitwise
+  // those of the static path (tests/lib/static_path_test.cpp); the time per
+  // step is what the static path saves (`sphconv bench --compare-rebuild`).
+  bool rebuild_every_step = false;
 };
 
 struct StepReport {
