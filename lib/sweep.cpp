@@ -60,20 +60,23 @@ double sweep_number(const toml::table& t, const std::string& file, const std::st
 }
 
 std::vector<double> positive_list(const toml::table& t, const std::string& file, const std::string& key,
-                                  const std::string& expected) {
+                                  const std::string& expected, bool any_finite = false) {
   const toml::node* n = t.get(key);
   if (!n || !n->is_array() || n->as_array()->empty()) sweep_fail(file, n ? n : &t, key, expected);
   std::vector<double> v;
   for (const auto& e : *n->as_array()) {
     std::string why;
     const auto x = e.is_number() ? exact_finite_number(e, &why) : std::nullopt;
-    if (!x || !(*x > 0.0)) sweep_fail(file, n, key, expected + (why.empty() ? "" : "; " + why));
+    if (!x || !(any_finite || *x > 0.0)) sweep_fail(file, n, key, expected + (why.empty() ? "" : "; " + why));
     v.push_back(*x);
   }
   return v;
 }
 
 bool is_one_parameter(const std::string& r) { return r == "eps-alone" || r == "kappa-alone" || r == "cfl-alone"; }
+
+// A map axis: one of the derived parameters, or a dotted scene key.
+bool is_derived_axis(const std::string& a) { return a == "cfl" || a == "eps_over_h" || a == "kappa_over_eps"; }
 
 // The point's record: its resolved scene (the fingerprint a rerun compares)
 // and the numbers the tables need, written atomically when the point ends.
@@ -116,6 +119,10 @@ toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
     t.insert("w_ratio_min", r.w_ratio_min);
     t.insert("w_ratio_max", r.w_ratio_max);
     t.insert("admissible_bound", r.admissible_bound);
+    t.insert("data_lo", r.data_lo);
+    t.insert("data_hi", r.data_hi);
+    t.insert("u_min", r.u_min);
+    t.insert("u_max", r.u_max);
     if (r.errors) {
       t.insert("L1", r.errors->l1);
       t.insert("L2", r.errors->l2);
@@ -183,6 +190,10 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
     r.w_ratio_min = t["w_ratio_min"].value_or(kNaN);
     r.w_ratio_max = t["w_ratio_max"].value_or(kNaN);
     r.admissible_bound = t["admissible_bound"].value_or(kNaN);
+    r.data_lo = t["data_lo"].value_or(kNaN);
+    r.data_hi = t["data_hi"].value_or(kNaN);
+    r.u_min = t["u_min"].value_or(kNaN);
+    r.u_max = t["u_max"].value_or(kNaN);
     if (t.contains("L1")) {
       ErrorNorms e;
       e.l1 = t["L1"].value_or(kNaN);
@@ -244,6 +255,14 @@ int SweepOutcome::failed_points() const {
   return static_cast<int>(std::count_if(points.begin(), points.end(), [](const PointOutcome& p) { return p.failed; }));
 }
 
+std::string stability_class(const PointOutcome& p) {
+  if (p.failed) return "failed";
+  if (!p.stable || !p.result) return "blown-up";
+  const auto& r = *p.result;
+  const double range = std::max(1.0, r.data_hi - r.data_lo);
+  return r.max_principle_violation <= kExcessRoundOff * range ? "bounded" : "violating";
+}
+
 std::vector<std::string> Study::rate_axes() const {
   if (along_h()) return {"h", "eps"};
   return {};
@@ -251,6 +270,7 @@ std::vector<std::string> Study::rate_axes() const {
 
 std::string Study::swept_axis() const {
   if (along_h()) return "h";
+  if (is_map()) return "map";
   if (regime == "eps-alone") return "eps";
   if (regime == "kappa-alone") return {"kappa_ratio"};
   return {"cfl"};
@@ -303,16 +323,18 @@ Study parse_study(toml::table table, const std::string& file) {
   table.erase("sweep");
   static const std::set<std::string> keys{"regime", "h",     "values", "eps0",         "h0",   "alpha",
                                           "kappa_ratio", "tau0", "gamma", "quick_points", "norm", "title",
-                                          "spacetime_t0", "spacetime_snapshots"};
+                                          "spacetime_t0", "spacetime_snapshots", "x", "x_values", "y", "y_values"};
   for (const auto& [k, v] : t)
     if (!keys.count(std::string(k.str())))
       throw SceneError(file + ":" + line_of(&v) + ": [sweep] " + std::string(k.str()) +
                        ": unknown key (this section takes: regime h values eps0 h0 alpha kappa_ratio tau0 gamma "
-                       "quick_points norm title spacetime_t0 spacetime_snapshots)");
+                       "quick_points norm title spacetime_t0 spacetime_snapshots x x_values y y_values)");
   s.regime = t["regime"].value_or(std::string());
-  if (!s.along_h() && !is_one_parameter(s.regime))
+  if (!s.along_h() && !is_one_parameter(s.regime) && !s.is_map())
     sweep_fail(file, t.get("regime"), "regime",
-               "\"theory\", \"fixed-neighbours\", \"eps-alone\", \"kappa-alone\" or \"cfl-alone\"");
+               "\"theory\", \"fixed-neighbours\", \"eps-alone\", \"kappa-alone\", \"cfl-alone\" or \"map\"");
+  for (const char* k : {"x", "x_values", "y", "y_values"})
+    if (!s.is_map() && t.contains(k)) sweep_fail(file, t.get(k), k, std::string("no ") + k + " (it is for regime = \"map\")");
   // The base scene: the fixed parameters of one-parameter sweeps (checked
   // on the table as read, so that its messages cite the file's lines).
   const Scene base = parse_scene(std::move(table), file);
@@ -332,6 +354,23 @@ Study parse_study(toml::table table, const std::string& file) {
       if (t.contains("alpha")) sweep_fail(file, t.get("alpha"), "alpha", "no alpha in the fixed-neighbours regime (α = 1)");
       s.alpha = 1.0;
     }
+  } else if (s.is_map()) {
+    for (const char* k : {"h", "h0", "alpha", "values", "eps0", "spacetime_t0", "spacetime_snapshots"})
+      if (t.contains(k)) sweep_fail(file, t.get(k), k, std::string("no ") + k + " in a map (its points are x_values × y_values)");
+    const std::string axis_kinds = "\"cfl\", \"eps_over_h\", \"kappa_over_eps\" or a numeric scene key \"section.key\"";
+    for (const char* k : {"x", "y"}) {
+      const auto name = t[k].value<std::string>();
+      if (!name || name->empty() || (!is_derived_axis(*name) && name->find('.') == std::string::npos))
+        sweep_fail(file, t.get(k), k, axis_kinds);
+      (std::string(k) == "x" ? s.map_x : s.map_y) = *name;
+    }
+    if (s.map_x == s.map_y) sweep_fail(file, t.get("y"), "y", "an axis other than x");
+    // The derived axes are positive; a scene key's values are checked by the
+    // scene itself (every point is parsed below).
+    s.map_x_values = positive_list(t, file, "x_values", is_derived_axis(s.map_x) ? "a non-empty array of numbers > 0 (the x axis)" : "a non-empty array of numbers (the x axis)", !is_derived_axis(s.map_x));
+    s.map_y_values = positive_list(t, file, "y_values", is_derived_axis(s.map_y) ? "a non-empty array of numbers > 0 (the y axis)" : "a non-empty array of numbers (the y axis)", !is_derived_axis(s.map_y));
+    s.h0 = base.discretization.h;
+    s.eps0 = base.discretization.eps;
   } else {
     for (const char* k : {"h", "h0", "alpha"})
       if (t.contains(k))
@@ -345,7 +384,7 @@ Study parse_study(toml::table table, const std::string& file) {
                           "a number > 0 (the ε of the time-step schedule)");
     if (!(s.eps0 > 0.0)) sweep_fail(file, t.get("eps0"), "eps0", "a number > 0");
   }
-  if (s.regime == "kappa-alone") {
+  if (s.regime == "kappa-alone" || (s.is_map() && (s.map_x == "kappa_over_eps" || s.map_y == "kappa_over_eps"))) {
     if (t.contains("kappa_ratio")) sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "no kappa_ratio: values are κ'/ε");
   } else {
     s.kappa_ratio = sweep_number(t, file, "kappa_ratio", 0.0, "a number >= 0 (κ' = kappa_ratio ε)");
@@ -354,8 +393,9 @@ Study parse_study(toml::table table, const std::string& file) {
       sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "0 on a periodic domain (κ' is a boundary layer width)");
   }
   if (t.contains("tau0") || t.contains("gamma")) {
-    if (s.regime == "cfl-alone") sweep_fail(file, t.get("tau0") ? t.get("tau0") : t.get("gamma"), "tau0",
-                                            "no time-step schedule in a cfl-alone sweep");
+    if (s.regime == "cfl-alone" || (s.is_map() && (s.map_x == "cfl" || s.map_y == "cfl")))
+      sweep_fail(file, t.get("tau0") ? t.get("tau0") : t.get("gamma"), "tau0",
+                 "no time-step schedule in a sweep of the CFL number");
     TauSchedule sc;
     sc.tau0 = sweep_number(t, file, "tau0", std::nullopt, "a number > 0 (τ = tau0 (ε/eps0)^gamma)");
     if (!(sc.tau0 > 0.0)) sweep_fail(file, t.get("tau0"), "tau0", "a number > 0");
@@ -404,11 +444,27 @@ std::vector<SweepPoint> sweep_points(const Study& s) {
       eps = s.values[i];
     } else if (s.regime == "kappa-alone") {
       ratio = s.values[i];
-    } else {
+    } else if (s.regime == "cfl-alone") {
       cfl = s.values[i];
+    }
+    // A map: scene keys first (discretization.h among them), then ε from
+    // ε/h, then κ' from κ'/ε.
+    std::vector<std::string> keys_set;
+    std::optional<double> eps_over_h;
+    if (s.is_map()) {
+      for (const auto& [axis, value] : {std::pair{s.map_x, s.map_x_of(i)}, std::pair{s.map_y, s.map_y_of(i)}}) {
+        if (axis == "cfl") cfl = value;
+        else if (axis == "eps_over_h") eps_over_h = value;
+        else if (axis == "kappa_over_eps") ratio = value;
+        else if (axis == "discretization.h") h = value;
+        else if (axis == "discretization.eps") eps = value;
+        else keys_set.push_back(axis + "=" + exact_number(value));
+      }
+      if (eps_over_h) eps = *eps_over_h * h;
     }
     p.sets = {"discretization.h=" + exact_number(h), "discretization.eps=" + exact_number(eps),
               "discretization.kappa_prime=" + exact_number(ratio * eps)};
+    p.sets.insert(p.sets.end(), keys_set.begin(), keys_set.end());
     toml::table t = s.scene_table;
     if (auto* d = t["discretization"].as_table()) {
       d->erase("n_sph");
@@ -506,6 +562,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
         if (auto old = read_point_record(stem.string() + ".toml", pt, binary)) {
           if (!old->stale || opt.reuse_stale) {
             out.points[i] = *old;
+            if (study.is_map()) out.points[i].map_x = study.map_x_of(i), out.points[i].map_y = study.map_y_of(i);
             std::lock_guard lock(io);
             fraction[i] = 1.0, work[i] = 0.0;  // not part of this run's rate
             ++done;
@@ -527,6 +584,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
       o.kappa_prime = z.kappa_prime;
       o.cfl = z.tau > 0.0 ? kNaN : z.cfl;
       o.tau_fixed = z.tau > 0.0 ? z.tau : kNaN;
+      if (study.is_map()) o.map_x = study.map_x_of(i), o.map_y = study.map_y_of(i);
       Progress progress;
       if (opt.progress)
         progress = [&, i](double t, double t_end, long steps) {

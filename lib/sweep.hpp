@@ -10,7 +10,13 @@
 //   eps-alone         ε = values[i]
 //   kappa-alone       κ'/ε = values[i], ε from the scene
 //   cfl-alone         cfl = values[i]
-// κ' = kappa_ratio × ε except in kappa-alone.  The time step comes from the
+// A stability map over a grid of two parameters (no rate):
+//   map               x = values of x_values, y = values of y_values; an axis
+//                     is "cfl", "eps_over_h" (ε = value × h), "kappa_over_eps"
+//                     (κ' = value × ε) or any numeric scene key "section.key"
+//                     (discretization.jitter, initial.amplitude, ...); point
+//                     i is (x_values[i % nx], y_values[i / nx])
+// κ' = kappa_ratio × ε except in kappa-alone (and a map along kappa_over_eps).  The time step comes from the
 // scene's CFL number unless the study gives a schedule
 //   τ = tau0 (ε/ε0)^γ        (discretization.tau, independent of the CFL bound;
 //                             γ > 2 breaks ε/√τ → 0 on purpose)
@@ -36,9 +42,11 @@ struct TauSchedule {
 struct Study {
   std::string file;
   toml::table scene_table;  // the scene part, [sweep] removed
-  std::string regime;       // theory | fixed-neighbours | eps-alone | kappa-alone | cfl-alone
+  std::string regime;       // theory | fixed-neighbours | eps-alone | kappa-alone | cfl-alone | map
   std::vector<double> h;       // along-h regimes
   std::vector<double> values;  // one-parameter regimes: the swept parameter
+  std::string map_x, map_y;                  // map: the two axes
+  std::vector<double> map_x_values, map_y_values;
   double eps0 = 0.0, h0 = 0.0, alpha = 0.0, kappa_ratio = 0.0;
   std::optional<TauSchedule> schedule;
   int quick_points = 3;  // how many leading (coarsest) points --quick runs
@@ -56,7 +64,13 @@ struct Study {
   // The swept parameter, the x axis of the tables and plots: "h" along h,
   // else "eps", "kappa_ratio" or "cfl".
   std::string swept_axis() const;
-  std::size_t point_count() const { return along_h() ? h.size() : values.size(); }
+  bool is_map() const { return regime == "map"; }
+  std::size_t point_count() const {
+    return along_h() ? h.size() : is_map() ? map_x_values.size() * map_y_values.size() : values.size();
+  }
+  // A map's point i: its x and y values.
+  double map_x_of(std::size_t i) const { return map_x_values[i % map_x_values.size()]; }
+  double map_y_of(std::size_t i) const { return map_y_values[i / map_x_values.size()]; }
 };
 
 Study load_study(const std::string& path, const std::vector<std::string>& overrides = {});
@@ -88,6 +102,7 @@ struct PointOutcome {
   // one's) and reused only because SweepOptions::reuse_stale was given.
   bool stale = false;
   std::string binary;       // the identity of the binary that computed it (build_identity.hpp)
+  double map_x = 0.0, map_y = 0.0;  // a map's point: its axis values
   std::optional<RunResult> result;
   // The value of a rate axis ("h", "eps", "kappa_ratio", "cfl").
   double axis(const std::string& name) const;
@@ -103,6 +118,19 @@ struct PointOutcome {
 // studies above 1e-6.
 inline constexpr double kRoundOffError = 1e-13;
 inline bool at_round_off(double error) { return std::isfinite(error) && error < kRoundOffError; }
+
+// The class of a point of a stability map (or of any point):
+//   "bounded"    it ran to t_end and kept the bounds of (75 i) to round-off:
+//                the excess max(0, u − data_hi, data_lo − u) at any step is
+//                at most kExcessRoundOff × max(1, data_hi − data_lo)
+//   "violating"  it ran to t_end, bounded by the blow-up test (|u| ≤ 10 M,
+//                lib/solver.hpp), but left the bounds by more
+//   "blown-up"   unstable: |u| > 10 M or the particle quadrature was lost
+//   "failed"     an error, not an instability
+// 1e-12 is ~4,500 ulps: the excesses measured where (75 i) is proved are
+// ≤ 1e-15 on data of size 1 (tests/lib/max_principle_test.cpp).
+inline constexpr double kExcessRoundOff = 1e-12;
+std::string stability_class(const PointOutcome& point);
 
 struct Rate {
   std::string norm;               // L1, L2, L1_loc or L1_loc_spacetime

@@ -72,6 +72,16 @@ std::string one_line(std::string s) {
   return s;
 }
 
+// A map axis in TeX.
+std::string tex_axis(const std::string& a) {
+  if (a == "cfl") return "CFL";
+  if (a == "eps_over_h") return "$\\varepsilon/h$";
+  if (a == "kappa_over_eps") return "$\\kappa'/\\varepsilon$";
+  std::string key = a.substr(a.rfind('.') + 1);
+  for (std::size_t at; (at = key.find('_')) != std::string::npos;) key.replace(at, 1, " ");
+  return key;
+}
+
 // booktabs.  The narrow table fits one article column: h, ε, h/ε², the
 // headline error and its rates in h and in ε (along h), or the swept
 // parameter and the error (one-parameter sweeps).  The wide one adds τ,
@@ -93,6 +103,12 @@ std::string sweep_table_tex(const Study& s, const SweepOutcome& o, bool wide) {
   if (swept == "kappa_ratio")
     point_columns.push_back({"$\\kappa'/\\varepsilon$", [](const PointOutcome& p, std::size_t) { return fmt(p.kappa_prime / p.eps, 3); }});
   if (swept == "cfl") point_columns.push_back({"CFL", [](const PointOutcome& p, std::size_t) { return fmt(p.cfl, 3); }});
+  if (s.is_map()) {
+    point_columns.push_back({tex_axis(s.map_x), [](const PointOutcome& p, std::size_t) { return fmt(p.map_x, 3); }});
+    point_columns.push_back({tex_axis(s.map_y), [](const PointOutcome& p, std::size_t) { return fmt(p.map_y, 3); }});
+    run_columns.push_back({"class", [](const PointOutcome& p, std::size_t) { return stability_class(p); }});
+    run_columns.push_back({"excess", [](const PointOutcome& p, std::size_t) { return fmt(p.result->max_principle_violation, 2); }});
+  }
   point_columns.push_back({"$h/\\varepsilon^2$", [](const PointOutcome& p, std::size_t) { return fmt(p.h / (p.eps * p.eps), 3); }});
   if (wide) {
     point_columns.push_back({"$\\tau$", [](const PointOutcome& p, std::size_t) { return fmt(p.tau(), 3); }});
@@ -129,7 +145,7 @@ std::string sweep_table_tex(const Study& s, const SweepOutcome& o, bool wide) {
   }
   tex << "\\midrule\n\\multicolumn{" << columns << "}{l}{";
   if (axes.empty()) {
-    tex << "no rate: a one-parameter sweep";
+    tex << (s.is_map() ? "no rate: a stability map" : "no rate: a one-parameter sweep");
   } else {
     tex << "least squares:";
     for (std::size_t k = 0; k < axes.size(); ++k) {
@@ -160,6 +176,9 @@ std::string regime_line(const Study& s) {
     m << "one-parameter sweep eps-alone: ε swept at fixed h = " << s.h0;
   else if (s.regime == "kappa-alone")
     m << "one-parameter sweep kappa-alone: κ'/ε swept at fixed h = " << s.h0 << ", ε = " << s.eps0;
+  else if (s.is_map())
+    m << "stability map: " << s.map_x << " (x) × " << s.map_y << " (y) at h = " << s.h0 << ", ε = " << s.eps0
+      << " unless an axis sets them";
   else
     m << "one-parameter sweep cfl-alone: the CFL number swept at fixed h = " << s.h0 << ", ε = " << s.eps0;
   if (s.regime != "kappa-alone") m << "; κ' = " << s.kappa_ratio << " ε";
@@ -208,13 +227,37 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
     m << "\n";
   }
   if (axes.empty()) {
-    m << "\nno rate: a one-parameter sweep is not a refinement path, and its error need not be a power of the "
-         "swept parameter.\n";
+    m << "\nno rate: a " << (s.is_map() ? "stability map" : "one-parameter sweep")
+      << " is not a refinement path, and its error need not be a power of the swept parameter.\n";
   } else {
     m << "\nleast-squares rates (± 95% CI):";
     for (const auto& r : o.rates)
       m << " " << r.norm << " vs " << axis_symbol(r.against) << " " << fmt(r.slope, 3) << " ± " << fmt(r.ci95, 2) << ";";
     m << "\n";
+  }
+  if (s.is_map()) {
+    // The map itself: y down the rows, x along the columns.
+    const std::size_t nx = s.map_x_values.size();
+    m << "\nstability map (bounded: the bounds of (75 i) kept to " << kExcessRoundOff
+      << " × the data range; violating: bounded by 10 M but outside them, with the largest excess; blown up: "
+         "|u| > 10 M or the quadrature lost, with the step):\n\n| " << s.map_y << " \\ " << s.map_x << " |";
+    for (double x : s.map_x_values) m << " " << fmt(x) << " |";
+    m << "\n|---|";
+    for (std::size_t c = 0; c < nx; ++c) m << "---|";
+    m << "\n";
+    for (std::size_t row = 0; row < s.map_y_values.size(); ++row) {
+      m << "| " << fmt(s.map_y_values[row]) << " |";
+      for (std::size_t c = 0; c < nx; ++c) {
+        const std::size_t i = row * nx + c;
+        if (i >= o.points.size()) { m << " |"; continue; }
+        const auto& p = o.points[i];
+        const std::string k = stability_class(p);
+        if (k == "violating") m << " violating " << fmt(p.result->max_principle_violation, 2) << " |";
+        else if (k == "blown-up") m << " blown up (step " << p.unstable_step << ") |";
+        else m << " " << k << " |";
+      }
+      m << "\n";
+    }
   }
   bool round_off = false;
   for (const auto& p : o.points)
@@ -236,7 +279,11 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
   // A point without a run leaves the run's columns empty.
   const std::string empty_run_columns(std::count(run_columns.begin(), run_columns.end(), ',') + 1, ',');
   std::ostringstream csv;
-  csv << point_columns << "," << run_columns << ",status,unstable_step,reason\n";
+  csv << point_columns << "," << run_columns << ",status,unstable_step,reason" << (s.is_map() ? ",map_x,map_y,class" : "") << "\n";
+  // A map's axis values and the point's class (stability_class) end its rows.
+  auto map_columns = [&](const PointOutcome& p) {
+    return s.is_map() ? "," + csv_number(p.map_x) + "," + csv_number(p.map_y) + "," + stability_class(p) : std::string();
+  };
   for (std::size_t i = 0; i < o.points.size(); ++i) {
     const auto& p = o.points[i];
     const double tau = p.tau();
@@ -249,7 +296,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
         << csv_number(p.kappa_prime / p.eps) << ",";
     if (!ok) {
       csv << empty_run_columns << (p.failed ? "failed," : "unstable,") << (p.failed ? "" : std::to_string(p.unstable_step))
-          << ",\"" << one_line(p.reason) << "\"\n";
+          << ",\"" << one_line(p.reason) << "\"" << map_columns(p) << "\n";
       continue;
     }
     csv << r.particles << "," << csv_number(r.mean_neighbours) << "," << r.min_neighbours << "," << r.max_neighbours
@@ -261,7 +308,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
         << "," << csv_number(r.max_principle_violation) << "," << csv_number(r.max_principle_step_violation) << ","
         << csv_number(r.mass_final - r.mass_initial + r.boundary_outflow) << "," << csv_number(r.equilibrium_defect)
         << "," << r.boundary_terms << "," << csv_number(r.quadrature_loss) << "," << csv_number(r.w_ratio_min) << ","
-        << csv_number(r.w_ratio_max) << ",ok,,\n";
+        << csv_number(r.w_ratio_max) << ",ok,," << map_columns(p) << "\n";
   }
   write_file_atomically(dir / "errors.csv", csv.str());
 
