@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "lib/bench.hpp"
+#include "lib/build_identity.hpp"
 #include "lib/kernel.hpp"
 #include "lib/numerical_flux.hpp"
 #include "lib/run.hpp"
@@ -201,6 +202,10 @@ int cmd_exact(const std::string& path, const std::string& points, const std::vec
 int main(int argc, char** argv) {
   CLI::App app{"sphconv: convergence studies of upwind SPH for scalar conservation laws"};
   app.require_subcommand(1);
+  // The version (CMake's project version), then the identity that sweep point
+  // records and provenance.json store: commit and build at configure time and
+  // the hash of this executable's bytes (lib/build_identity.hpp).  Exits 0.
+  app.set_version_flag("--version", [] { return "sphconv " SPHCONV_VERSION "\n" + binary_identity(); });
 
   std::string scene_path, out, points_file, collect;
   std::vector<std::string> sets;

@@ -16,7 +16,8 @@ add_executable(lib_tests ${LIB_TEST_SOURCES})
 target_link_libraries(lib_tests PRIVATE sphconv_lib GTest::gtest_main)
 # SPHCONV_BINARY: the sphconv executable, for the tests that run it as a child
 # process (kill-and-resume of a sweep, exit codes).
-target_compile_definitions(lib_tests PRIVATE SPHCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPHCONV_BINARY="$<TARGET_FILE:sphconv>")
+target_compile_definitions(lib_tests PRIVATE SPHCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPHCONV_BINARY="$<TARGET_FILE:sphconv>"
+                                             SPHCONV_VERSION="${PROJECT_VERSION}")
 add_dependencies(lib_tests sphconv)
 gtest_discover_tests(lib_tests DISCOVERY_TIMEOUT 60)
 
