@@ -1,4 +1,4 @@
-// sphconv: the command line (README.md, "The command line").
+// sphconv: the command line (docs/cli.md).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -66,7 +66,7 @@ int cmd_list() {
                "  ghost      scheme (45): mirrored particles within eps of the walls (corners: images across both walls)\n"
                "boundary data ([boundary] data): problem | exact-trace | constant (value) | ends (1D: b_left, b_right)\n"
                "sweep regimes ([sweep] regime): theory (eps0, h0, alpha < 1/2), fixed-neighbours (eps0, h0),\n"
-               "  eps-alone, kappa-alone, cfl-alone (values); time-step schedule tau0, gamma (README.md)\n"
+               "  eps-alone, kappa-alone, cfl-alone (values); time-step schedule tau0, gamma (studies/README.md)\n"
                "initial data kind exact: the [exact] solution at t = 0\n";
   print_entries("initial data ([initial] kind)", reference::initial_catalogue());
   print_entries("exact solutions ([exact] kind)", reference::exact_catalogue());
@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a scene key, e.g. discretization.h=0.005");
   run->add_option("--threads", threads, "threads of the pair loops (default: all cores)")->check(CLI::Range(1, 256));
   std::string max_work, max_steps;
-  run->add_option("--max-work", max_work, "raise or lower [limits] max_work (estimated evaluations, README.md)");
+  run->add_option("--max-work", max_work, "raise or lower [limits] max_work (estimated evaluations, docs/cli.md)");
   run->add_option("--max-steps", max_steps, "raise or lower [limits] max_steps");
 
   auto* sweep = app.add_subcommand("sweep", "run a sweep (without STUDY: the embedded default study)");

@@ -2,7 +2,7 @@
 // loop of (35) with both incremental coefficients, the CFL sums, the update,
 // and for moving particles the motion, the re-sort and the neighbour search)
 // on periodic lattices, against a plain cell-list loop doing the same work,
-// one JSON object per configuration (README.md, "Performance").
+// one JSON object per configuration (docs/performance.md).
 #pragma once
 
 #include <string>

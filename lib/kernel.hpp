@@ -2,7 +2,7 @@
 // scaled forms ζ^ε(x) = ε^-d ζ(x/ε) (7): ε is the SUPPORT RADIUS.
 //
 // Each kernel is a radial profile w(q), q = |x|/ε ∈ [0, 1], times a
-// normalisation σ_d that makes ∫_{R^d} ζ = 1; README.md lists w and σ_d.
+// normalisation σ_d that makes ∫_{R^d} ζ = 1; docs/scheme.md lists w and σ_d.
 #pragma once
 
 #include <cstddef>

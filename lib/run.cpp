@@ -43,7 +43,7 @@ namespace {
 // particle turned about the centre — exact for the rigid rotations a disc
 // admits with a·n = 0; a box cell is approximated by the initial cell's box
 // translated to x_k(t) and scaled isotropically to volume w_k(t): exact for
-// translations, first order in the cell size otherwise (README.md).
+// translations, first order in the cell size otherwise (docs/scheme.md, "Initial values and error norms").
 template <int dim>
 ParticleSet<dim> cells_at_final_time(ParticleSet<dim> p, const std::vector<double>& w0,
                                      const std::vector<Vec<dim>>& x0, bool moved) {

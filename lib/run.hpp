@@ -48,7 +48,7 @@ struct RunResult {
   // The largest excess of one step over that step's own bounds
   // [min(uⁿ, bⁿ), max(uⁿ, bⁿ)], bⁿ the boundary values the step used: this is
   // the O(τ h/ε²) remainder of the convex decomposition (57)/(58) (linear in
-  // τ at fixed h, ε; README.md, "Maximum principle outside the proof").
+  // τ at fixed h, ε; docs/max-principle.md).
   double max_principle_step_violation = 0.0;
   // Σ over steps of τ Σ_k w_k coef g(s, u_k, b): the discrete boundary flux.
   // Without a source, mass_final − mass_initial + boundary_outflow is round-off.

@@ -594,7 +594,7 @@ Scene parse_scene(toml::table table, const std::string& file) {
     }
   }
   Section limits = section(table, "limits", file);
-  s.limits.max_work = limits.number("max_work", s.limits.max_work, "a number > 0 (estimated evaluations, README.md)");
+  s.limits.max_work = limits.number("max_work", s.limits.max_work, "a number > 0 (estimated evaluations, docs/cli.md)");
   if (!(s.limits.max_work > 0.0)) limits.fail("max_work", "a number > 0");
   s.limits.max_steps = limits.number("max_steps", s.limits.max_steps, "a number > 0 (time steps)");
   if (!(s.limits.max_steps > 0.0)) limits.fail("max_steps", "a number > 0");

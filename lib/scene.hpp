@@ -1,5 +1,5 @@
-// A scene: what one run models, read from a TOML file (README.md, "Scene
-// files"), with every key checked.  A bad scene is a SceneError whose message
+// A scene: what one run models, read from a TOML file (docs/scenes.md),
+// with every key checked.  A bad scene is a SceneError whose message
 // names the file, the line (for a missing key, its section), the key and what
 // was expected; nothing is run or written.
 #pragma once
@@ -21,7 +21,7 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// ε ≥ kMinEpsOverH h ([discretization] eps or n_sph; README.md).
+// ε ≥ kMinEpsOverH h ([discretization] eps or n_sph; docs/scenes.md).
 inline constexpr double kMinEpsOverH = 1.5;
 
 struct Scene {

@@ -1,5 +1,5 @@
 // Sweeps: a study file is a scene plus a [sweep] table that says which
-// discretization parameters vary from point to point (README.md, "[sweep] keys").
+// discretization parameters vary from point to point (studies/README.md, "[sweep] keys").
 //
 // Regimes along h (rates against h and against ε):
 //   theory            ε = ε0 (h/h0)^α with 0 < α < 1/2, so h/ε² → 0

@@ -1,7 +1,7 @@
 // What a run will cost, estimated from the scene alone before anything is
 // built, so that a scene that would run for hours (t_end = 1e308, τ = 5e-324,
 // a velocity of 1e200, a disc of radius 1e6, data with 1e9 jumps) is refused
-// in milliseconds with a message instead of hanging (README.md, "Limits").
+// in milliseconds with a message instead of hanging (docs/cli.md, "Limits").
 //
 // The estimate is an order of magnitude, not a prediction:
 //   N          particles: the lattice cells inside Ω (|Ω| / h^d)

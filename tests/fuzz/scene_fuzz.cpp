@@ -5,7 +5,7 @@
 // inputs.  Anything else is a finding, and the target aborts so that libFuzzer
 // keeps the input:
 //   - any other exception (bad input must be a SceneError naming file, line
-//     and key; README "Bad input"),
+//     and key; docs/scenes.md),
 //   - a sanitizer report (ASan, UBSan) anywhere on the way,
 //   - an accepted scene whose particle set is not a quadrature rule of (5):
 //     no particles, a non-finite or non-positive weight, a particle outside
