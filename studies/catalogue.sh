@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Prints the README's study catalogue (the text between the studies markers):
+# Prints the study catalogue, studies/README.md (Makefile.studies writes it):
 # studies/catalogue-head.md (keys, summary and findings, written by hand from
 # the results), then from the study files' header comments and the committed
 # results in studies/results/: for each study its question, the command, a
 # compact table (from errors.csv), its least-squares rates (from rates.csv)
 # and its convergence plot.
-#   studies/catalogue.sh > /tmp/catalogue.md
+#   studies/catalogue.sh > studies/README.md
 set -euo pipefail
 cd "$(dirname "$0")/.."
 R=studies/results
@@ -34,17 +34,20 @@ for f in studies/*.toml; do
   title=$(sed -n '1s/^### //p' "$d/table.md")
   regime=$(grep -m1 -E '^(regime|one-parameter)' "$d/table.md")
   norm=$(sed -n 's/^norm = "\(.*\)"/\1/p' "$f"); norm=${norm:-L1}
-  echo "#### $name"
+  echo "### $name"
   echo
   sed -n '/^#/!q; s/^# \{0,1\}//p' "$f" | sed -n '/^Question/,$p' | awk 'BEGIN{p=1} /^$/{p=0} p' | sed 's/^Question:/**Question:**/'
   echo
-  echo "\`make -f Makefile.studies $d/table.md\` (or \`build/cli/sphconv sweep $f --out $d\`) — $title; $regime."
-  echo "Full table: [$d/table.md]($d/table.md); plots: [convergence]($d/convergence.png), [diagnostics]($d/diagnostics.png)."
+  rel=${d#studies/}  # links relative to studies/README.md
+  plots="[convergence]($rel/convergence.png), [diagnostics]($rel/diagnostics.png)"
+  for p in profile map; do [ -f "$d/$p.png" ] && plots="$plots, [$p]($rel/$p.png)"; done
+  echo "\`make -f Makefile.studies $name\` (or \`build/cli/sphconv sweep $f --out $d\`) — $title; $regime."
+  echo "Full table: [$rel/table.md]($rel/table.md); plots: $plots."
   echo
   compact "$d" "$norm"
   echo
   echo "Least-squares rates (± 95% CI): $(rates "$d" "$norm")."
   echo
-  echo "![$name: error against h and ε]($d/convergence.png)"
+  echo "![$name: error against h and ε]($rel/convergence.png)"
   echo
 done
