@@ -1,4 +1,4 @@
-// sphconv: the command line (README.md, "The command line").
+// sphconv: the command line (docs/cli.md).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "lib/bench.hpp"
+#include "lib/build_identity.hpp"
 #include "lib/kernel.hpp"
 #include "lib/numerical_flux.hpp"
 #include "lib/run.hpp"
@@ -65,7 +66,7 @@ int cmd_list() {
                "  ghost      scheme (45): mirrored particles within eps of the walls (corners: images across both walls)\n"
                "boundary data ([boundary] data): problem | exact-trace | constant (value) | ends (1D: b_left, b_right)\n"
                "sweep regimes ([sweep] regime): theory (eps0, h0, alpha < 1/2), fixed-neighbours (eps0, h0),\n"
-               "  eps-alone, kappa-alone, cfl-alone (values); time-step schedule tau0, gamma (README.md)\n"
+               "  eps-alone, kappa-alone, cfl-alone (values); time-step schedule tau0, gamma (studies/README.md)\n"
                "initial data kind exact: the [exact] solution at t = 0\n";
   print_entries("initial data ([initial] kind)", reference::initial_catalogue());
   print_entries("exact solutions ([exact] kind)", reference::exact_catalogue());
@@ -201,6 +202,10 @@ int cmd_exact(const std::string& path, const std::string& points, const std::vec
 int main(int argc, char** argv) {
   CLI::App app{"sphconv: convergence studies of upwind SPH for scalar conservation laws"};
   app.require_subcommand(1);
+  // The version (CMake's project version), then the identity that sweep point
+  // records and provenance.json store: commit and build at configure time and
+  // the hash of this executable's bytes (lib/build_identity.hpp).  Exits 0.
+  app.set_version_flag("--version", [] { return "sphconv " SPHCONV_VERSION "\n" + binary_identity(); });
 
   std::string scene_path, out, points_file, collect;
   std::vector<std::string> sets;
@@ -213,7 +218,7 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a scene key, e.g. discretization.h=0.005");
   run->add_option("--threads", threads, "threads of the pair loops (default: all cores)")->check(CLI::Range(1, 256));
   std::string max_work, max_steps;
-  run->add_option("--max-work", max_work, "raise or lower [limits] max_work (estimated evaluations, README.md)");
+  run->add_option("--max-work", max_work, "raise or lower [limits] max_work (estimated evaluations, docs/cli.md)");
   run->add_option("--max-steps", max_steps, "raise or lower [limits] max_steps");
 
   auto* sweep = app.add_subcommand("sweep", "run a sweep (without STUDY: the embedded default study)");
