@@ -32,13 +32,23 @@ for f in studies/*.toml; do
   d=$R/$name
   [ -f "$d/errors.csv" ] || continue
   title=$(sed -n '1s/^### //p' "$d/table.md")
-  regime=$(grep -m1 -E '^(regime|one-parameter)' "$d/table.md")
+  regime=$(grep -m1 -E '^(regime|one-parameter|stability map)' "$d/table.md")
   norm=$(sed -n 's/^norm = "\(.*\)"/\1/p' "$f"); norm=${norm:-L1}
   echo "### $name"
   echo
   sed -n '/^#/!q; s/^# \{0,1\}//p' "$f" | sed -n '/^Question/,$p' | awk 'BEGIN{p=1} /^$/{p=0} p' | sed 's/^Question:/**Question:**/'
   echo
   rel=${d#studies/}  # links relative to studies/README.md
+  if [ -f "$d/stability-map.png" ] || grep -q '^stability map:' "$d/table.md"; then
+    # A stability map: its grid (from table.md) and its plot; no rate.
+    echo "\`make -f Makefile.studies $name\` (or \`build/cli/sphconv sweep $f --out $d\`) — $title; $regime."
+    echo "Full table: [$rel/table.md]($rel/table.md); plot: [stability map]($rel/stability-map.png)."
+    echo
+    sed -n '/^| [^|]* \\ [^|]* |/,/^$/p' "$d/table.md"
+    echo "![$name: stability map]($rel/stability-map.png)"
+    echo
+    continue
+  fi
   plots="[convergence]($rel/convergence.png), [diagnostics]($rel/diagnostics.png)"
   for p in profile map; do [ -f "$d/$p.png" ] && plots="$plots, [$p]($rel/$p.png)"; done
   echo "\`make -f Makefile.studies $name\` (or \`build/cli/sphconv sweep $f --out $d\`) — $title; $regime."
@@ -46,7 +56,10 @@ for f in studies/*.toml; do
   echo
   compact "$d" "$norm"
   echo
-  echo "Least-squares rates (± 95% CI): $(rates "$d" "$norm")."
+  r=$(rates "$d" "$norm")
+  if [ -n "$r" ]; then echo "Least-squares rates (± 95% CI): $r."
+  elif grep -q '^one-parameter' "$d/table.md"; then echo "No rate: a one-parameter sweep is not a refinement path."
+  else echo "No rate: fewer than two points above round-off."; fi
   echo
   echo "![$name: error against h and ε]($rel/convergence.png)"
   echo
