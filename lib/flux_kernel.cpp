@@ -215,6 +215,16 @@ class FluxKernelOf final : public FluxKernel {
     return total;
   }
 
+  void faces(std::size_t n, const double* s, const double* left, const double* right, double* g, double* c_left,
+             double* c_right) const override {
+    for (std::size_t i = 0; i < n; ++i) {
+      const PairFlux f = pair_flux(g_, s[i], left[i], right[i]);  // the pairs' own evaluation of g and both C
+      g[i] = f.g;
+      c_left[i] = f.c_kl;
+      c_right[i] = f.c_lk;
+    }
+  }
+
   double physical(double s, double u) const override { return s * g_.flux.f(u); }
   double max_abs_df(double lo, double hi) const override {
     return sphconv::max_abs_df(g_.flux, lo, hi);

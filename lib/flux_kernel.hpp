@@ -69,6 +69,14 @@ class FluxKernel {
   virtual double one_sided(const OneSidedTerms& terms, const double* w, const double* u,
                          double* mass_rate, double* c_max) const = 0;
 
+  // The face loop of the finite-volume scheme (lib/finite_volume.hpp), n
+  // faces at once: g[i] = g(s[i], left[i], right[i]), the flux from the left
+  // state into the right one along s = V·n, n pointing from left to right,
+  // and the incremental coefficients (30) of both sides, c_left[i] =
+  // C(s, left, right) and c_right[i] = C(−s, right, left).
+  virtual void faces(std::size_t n, const double* s, const double* left, const double* right, double* g,
+                     double* c_left, double* c_right) const = 0;
+
   // s f(u), the physical flux along a direction.
   virtual double physical(double s, double u) const = 0;
   // sup |f'| over [lo, hi].

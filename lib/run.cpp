@@ -12,6 +12,7 @@
 #include "lib/boundary_data.hpp"
 #include "lib/domain.hpp"
 #include "lib/atomic_file.hpp"
+#include "lib/finite_volume.hpp"
 #include "lib/json.hpp"
 #include "lib/model_fields.hpp"
 #include "lib/scene_particles.hpp"
@@ -70,6 +71,46 @@ ParticleSet<dim> cells_at_final_time(ParticleSet<dim> p, const std::vector<doubl
   }
   return p;
 }
+
+// What a run records after each step, for either scheme: the boundary
+// outflow, (75 i) against the data's bounds and against the bounds of the
+// step itself (uⁿ and the boundary values bⁿ it used), the CFL steps, and
+// the step limit.
+struct StepTracking {
+  RunResult& r;
+  const Scene& s;
+  const Progress& progress;
+  double step_lo = 0.0, step_hi = 0.0;
+  StepTracking(RunResult& result, const Scene& scene, const Progress& p, const std::vector<double>& u0)
+      : r(result), s(scene), progress(p) {
+    auto [u_lo, u_hi] = std::minmax_element(u0.begin(), u0.end());
+    step_lo = u0.size() ? *u_lo : 0.0, step_hi = u0.size() ? *u_hi : 0.0;
+  }
+  void operator()(const std::vector<double>& b, const std::vector<double>& u, const StepReport& rep, long steps,
+                  double time) {
+    r.boundary_outflow += rep.boundary_outflow;
+    for (double v : b) step_lo = std::min(step_lo, v), step_hi = std::max(step_hi, v);
+    const auto [mn, mx] = std::minmax_element(u.begin(), u.end());
+    if (mn != u.end()) {
+      r.max_principle_step_violation = std::max({r.max_principle_step_violation, *mx - step_hi, step_lo - *mn});
+      r.max_principle_violation = std::max({r.max_principle_violation, *mx - r.data_hi, r.data_lo - *mn});
+      step_lo = *mn, step_hi = *mx;
+    }
+    // The last step, cut to land on t_end, says nothing of the CFL bound.
+    if (!rep.clipped || steps == 1) {
+      r.tau_min = std::min(r.tau_min, rep.tau);
+      r.tau_max = std::max(r.tau_max, rep.tau);
+    }
+    r.cfl_max = std::max(r.cfl_max, rep.cfl_number);
+    // The estimate before the run (lib/work_estimate.hpp) can be wrong (τ
+    // shrinks as the data steepen or grow): the limit holds while running too.
+    if (static_cast<double>(steps) >= s.limits.max_steps && time < s.t_end)
+      throw std::runtime_error("the run reached [limits] max_steps = " + std::to_string(steps) + " steps at t = " +
+                               std::to_string(time) + " of t_end = " + std::to_string(s.t_end) +
+                               " (τ = " + std::to_string(rep.tau) + "); raise the limit with --max-steps S");
+    if (progress) progress(time, s.t_end, steps);
+  }
+};
 
 template <int dim>
 RunResult run_in(const Scene& s, const RunOptions& options, const Progress& progress) {
@@ -151,33 +192,9 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   r.data_lo = solver->data_lo();
   r.data_hi = solver->data_hi();
   r.tau_min = std::numeric_limits<double>::infinity();
-  auto [u_lo, u_hi] = std::minmax_element(solver->particles().u.begin(), solver->particles().u.end());
-  double step_lo = solver->particles().size() ? *u_lo : 0.0, step_hi = solver->particles().size() ? *u_hi : 0.0;
+  StepTracking track(r, s, progress, solver->particles().u);
   const auto on_step = [&](const Solver<dim>& sv, const StepReport& rep) {
-    r.boundary_outflow += rep.boundary_outflow;
-    // (75 i) at this step: against the data's bounds, and against the bounds
-    // of the step itself (uⁿ and the boundary values bⁿ it used).
-    const auto& b = sv.boundary_terms().b;
-    for (double v : b) step_lo = std::min(step_lo, v), step_hi = std::max(step_hi, v);
-    const auto [mn, mx] = std::minmax_element(sv.particles().u.begin(), sv.particles().u.end());
-    if (mn != sv.particles().u.end()) {
-      r.max_principle_step_violation = std::max({r.max_principle_step_violation, *mx - step_hi, step_lo - *mn});
-      r.max_principle_violation = std::max({r.max_principle_violation, *mx - r.data_hi, r.data_lo - *mn});
-      step_lo = *mn, step_hi = *mx;
-    }
-    // The last step, cut to land on t_end, says nothing of the CFL bound.
-    if (!rep.clipped || sv.steps() == 1) {
-      r.tau_min = std::min(r.tau_min, rep.tau);
-      r.tau_max = std::max(r.tau_max, rep.tau);
-    }
-    r.cfl_max = std::max(r.cfl_max, rep.cfl_number);
-    // The estimate before the run (lib/work_estimate.hpp) can be wrong (τ
-    // shrinks as the data steepen or grow): the limit holds while running too.
-    if (static_cast<double>(sv.steps()) >= s.limits.max_steps && sv.time() < s.t_end)
-      throw std::runtime_error("the run reached [limits] max_steps = " + std::to_string(sv.steps()) + " steps at t = " +
-                               std::to_string(sv.time()) + " of t_end = " + std::to_string(s.t_end) +
-                               " (τ = " + std::to_string(rep.tau) + "); raise the limit with --max-steps S");
-    if (progress) progress(sv.time(), s.t_end, sv.steps());
+    track(sv.boundary_terms().b, sv.particles().u, rep, sv.steps(), sv.time());
   };
   // Snapshots for the space–time L¹_loc (RunOptions): the run stops at each
   // time (the step before it is cut to land on it) and measures L¹(K_δ) there.
@@ -260,9 +277,132 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
 }
 
 
+// The finite-volume baseline (lib/finite_volume.hpp) on the lattice's cells,
+// measured as an SPH run is: particles = cell centres with w = |B_k|, u the
+// cell averages; the same initial averages, norms, bounds and timings.
+template <int dim>
+RunResult run_fv_in(const Scene& s, const RunOptions& options, const Progress& progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = thread_cpu_seconds();
+  RunResult r;
+  r.threads = 1;  // the face loops are serial
+  r.dimension = dim;
+  r.pairs = "none";
+  const auto& z = s.discretization;
+  const PeriodicBox<dim> box = scene_box<dim>(s);
+  Vec<dim> spacing;
+  ParticleSet<dim> p = make_scene_particles<dim>(s, &spacing);
+  r.spacing.assign(spacing.data(), spacing.data() + dim);
+  std::shared_ptr<const reference::Field<dim>> exact_field;
+  if (s.exact) exact_field = reference::make_exact<dim>(*s.exact, problem_of(s));
+  const double averages0 = thread_cpu_seconds();
+  if (s.initial.kind == "exact") set_cell_averages(p, *exact_field, 0.0);
+  else set_cell_averages(p, *reference::make_initial<dim>(s.initial));
+  r.initial_average_seconds = thread_cpu_seconds() - averages0;
+
+  const ModelFields<dim> fields = make_model_fields<dim>(s);
+  FiniteVolumeConfig<dim> c;
+  c.box = box;
+  c.order = s.scheme_order;
+  if (s.scheme_order == 2) c.limiter = slope_limiter_from_name(s.scheme_limiter);
+  c.cfl = z.cfl;
+  c.tau = z.tau;
+  c.velocity = fields.velocity;
+  c.source = fields.source;
+  r.modelled.push_back(s.scheme_order == 1 ? "finite volumes, order 1 (forward Euler)"
+                                           : "finite volumes, order 2 (MUSCL, " + s.scheme_limiter + " limiter, SSP-RK2)");
+  r.modelled.push_back(fields.source ? "source " + s.model.source.kind : "no source term");
+  r.modelled.push_back(fields.velocity->depends_on_x() ? "space-dependent flux velocity" : "constant flux velocity");
+  bool walls = false;
+  for (int a = 0; a < dim; ++a) walls = walls || !box.periodic[a];
+  if (walls) c.boundary = make_boundary_data<dim>(s, exact_field);
+  r.modelled.push_back(walls ? "walls: ghost cells with data " + s.boundary.data.kind : "periodic domain");
+  std::unique_ptr<FiniteVolume<dim>> fv;
+  try {
+    fv = std::make_unique<FiniteVolume<dim>>(c, std::move(p), make_flux_kernel(flux_choice(s)));
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(s.file + ": [scheme] " + e.what());
+  }
+  r.setup_seconds = thread_cpu_seconds() - cpu0;
+  r.mass_initial = fv->cells().mass();
+  r.data_lo = fv->data_lo();
+  r.data_hi = fv->data_hi();
+  r.tau_min = std::numeric_limits<double>::infinity();
+  StepTracking track(r, s, progress, fv->cells().u);
+  const auto on_step = [&](const FiniteVolume<dim>& v, const StepReport& rep) {
+    track(v.step_wall_values(), v.cells().u, rep, v.steps(), v.time());
+  };
+  for (double ts : options.snapshot_times) {
+    if (!exact_field || !(ts < s.t_end)) break;
+    const double run0 = thread_cpu_seconds();
+    fv->run(ts, on_step);
+    const double norms0 = thread_cpu_seconds();
+    r.stepping_seconds += norms0 - run0;
+    r.snapshot_t.push_back(fv->time());
+    r.snapshot_l1_loc.push_back(
+        error_norms(fv->cells(), *exact_field, fv->time(), box, s.errors.loc_distance, s.errors.p).l1_loc);
+    r.norms_seconds += thread_cpu_seconds() - norms0;
+  }
+  const double run0 = thread_cpu_seconds();
+  fv->run(s.t_end, on_step);
+  r.stepping_seconds += thread_cpu_seconds() - run0;
+  const auto& q = fv->cells();
+  r.particles = q.size();
+  r.eps = 0.0;
+  // "Neighbours": the faces of a cell (periodic images and walls included).
+  r.mean_neighbours = 2.0 * dim;
+  r.min_neighbours = r.max_neighbours = 2 * dim;
+  r.steps = fv->steps();
+  r.t_end = fv->time();
+  r.mass_final = q.mass();
+  const auto [mn, mx] = std::minmax_element(q.u.begin(), q.u.end());
+  r.u_min = *mn;
+  r.u_max = *mx;
+  r.max_principle_violation = std::max({r.max_principle_violation, r.u_max - r.data_hi, r.data_lo - r.u_min});
+  r.admissible_bound = fv->admissible_bound();
+  r.weight_sum_initial = r.weight_sum_final = q.total_weight();
+  r.boundary_terms = fv->wall_faces();
+  if (exact_field) {
+    const double norms0 = thread_cpu_seconds();
+    r.errors = error_norms(q, *exact_field, r.t_end, box, s.errors.loc_distance, s.errors.p);
+    r.lp_loc = r.errors->lp_loc;
+    if (!r.snapshot_t.empty()) {  // trapezoid rule over the snapshots and t_end, as for SPH
+      r.l1_loc_spacetime = 0.0;
+      for (std::size_t i = 0; i < r.snapshot_t.size(); ++i) {
+        const double t1 = i + 1 < r.snapshot_t.size() ? r.snapshot_t[i + 1] : r.t_end;
+        const double e1 = i + 1 < r.snapshot_t.size() ? r.snapshot_l1_loc[i + 1] : r.errors->l1_loc;
+        r.l1_loc_spacetime += 0.5 * (t1 - r.snapshot_t[i]) * (r.snapshot_l1_loc[i] + e1);
+      }
+    }
+    r.norms_seconds += thread_cpu_seconds() - norms0;
+  }
+  std::vector<std::size_t> at(q.size());
+  for (std::size_t k = 0; k < q.size(); ++k) at[q.id[k]] = k;
+  const double output0 = thread_cpu_seconds();
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const std::size_t k = at[i];
+    for (int a = 0; a < dim; ++a) r.x.push_back(q.x[k][a]);
+    r.w.push_back(q.w[k]);
+    r.u.push_back(q.u[k]);
+    r.u_exact.push_back(exact_field ? (*exact_field)(to_reference_point(q.x[k]), r.t_end)
+                                    : std::numeric_limits<double>::quiet_NaN());
+  }
+  r.cpu_seconds = thread_cpu_seconds() - cpu0;
+  if (exact_field) r.norms_seconds += thread_cpu_seconds() - output0;
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return r;
+}
+
 }  // namespace
 
 RunResult run_scene(const Scene& s, const RunOptions& options, const Progress& progress) {
+  if (s.scheme_method == "fv") {
+    switch (s.dimension) {
+      case 1: return run_fv_in<1>(s, options, progress);
+      case 2: return run_fv_in<2>(s, options, progress);
+      default: return run_fv_in<3>(s, options, progress);
+    }
+  }
   switch (s.dimension) {
     case 1: return run_in<1>(s, options, progress);
     case 2: return run_in<2>(s, options, progress);
@@ -274,6 +414,8 @@ RunResult run_scene(const Scene& s, const Progress& progress) { return run_scene
 
 std::string summary_json(const Scene& s, const RunResult& r) {
   const auto& z = s.discretization;
+  const bool fv = s.scheme_method == "fv";
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   JsonObject params;
   params.integer("dimension", s.dimension)
       .num("t_end", s.t_end)
@@ -281,26 +423,28 @@ std::string summary_json(const Scene& s, const RunResult& r) {
       .boolean("periodic", s.domain.periodic)
       .str("flux", s.model.flux.kind)
       .str("numerical_flux", z.numerical_flux)
-      .str("kernel", z.kernel)
+      .str("kernel", fv ? "" : z.kernel)
       .str("particles", z.particles)
       .num("h", z.h)
       .nums("spacing", r.spacing)
-      .num("eps", z.eps)
-      .num("kappa_prime", z.kappa_prime)
+      .num("eps", fv ? kNaN : z.eps)
+      .num("kappa_prime", fv ? kNaN : z.kappa_prime)
       .num("cfl", z.tau > 0.0 ? std::numeric_limits<double>::quiet_NaN() : z.cfl)
       .num("tau_fixed", z.tau > 0.0 ? z.tau : std::numeric_limits<double>::quiet_NaN())
       .str("initial", s.initial.kind)
       .str("exact", s.exact ? s.exact->kind : "");
+  if (fv) params.integer("order", s.scheme_order).str("limiter", s.scheme_limiter);
   JsonObject regime;
-  regime.num("h_over_eps2", z.h / (z.eps * z.eps))
-      .num("eps_over_sqrt_tau_min", z.eps / std::sqrt(r.tau_min))
-      .num("kappa_prime_over_eps", z.kappa_prime / z.eps)
-      .num("eps_over_h", z.eps / z.h);
+  regime.num("h_over_eps2", fv ? kNaN : z.h / (z.eps * z.eps))
+      .num("eps_over_sqrt_tau_min", fv ? kNaN : z.eps / std::sqrt(r.tau_min))
+      .num("kappa_prime_over_eps", fv ? kNaN : z.kappa_prime / z.eps)
+      .num("eps_over_h", fv ? kNaN : z.eps / z.h);
   std::string modelled = "[";
   for (std::size_t i = 0; i < r.modelled.size(); ++i) modelled += (i ? ", " : "") + json_string(r.modelled[i]);
   modelled += "]";
   JsonObject o;
   o.str("scene", s.file)
+      .str("scheme", scheme_label(s))
       .add("parameters", params.dump(2))
       .add("regime", regime.dump(2))
       .add("modelled", modelled)

@@ -291,6 +291,11 @@ void check_specs(const Scene& scene, Section& model, Section& initial, Section& 
 
 }  // namespace
 
+std::string scheme_label(const Scene& s) {
+  if (s.scheme_method != "fv") return s.scheme_method;
+  return s.scheme_order == 1 ? "fv1" : "fv2-" + s.scheme_limiter;
+}
+
 reference::Problem problem_of(const Scene& scene) {
   reference::Problem problem;
   problem.flux = scene.model.flux;
@@ -446,9 +451,25 @@ Scene parse_scene(toml::table table, const std::string& file) {
   s.initial.params = initial.remaining_as_params();
 
   Section scheme = section(table, "scheme", file);
-  s.scheme_method = scheme.string("method", "sph", "sph");
-  if (s.scheme_method != "sph")
-    scheme.fail("method", "sph (the finite-volume baseline is not implemented yet)", '"' + s.scheme_method + '"');
+  s.scheme_method = scheme.string("method", "sph", "sph | fv");
+  if (s.scheme_method != "sph" && s.scheme_method != "fv")
+    scheme.fail("method", "sph | fv", '"' + s.scheme_method + '"');
+  const bool fv = s.scheme_method == "fv";
+  if (scheme.has("order")) {
+    if (!fv) scheme.fail("order", "no order with method = \"sph\" (order and limiter are keys of method = \"fv\")");
+    const double order = scheme.number("order", "1 or 2");
+    if (!(order == 1.0 || order == 2.0)) scheme.fail("order", "1 or 2", std::to_string(order));
+    s.scheme_order = static_cast<int>(order);
+  }
+  if (scheme.has("limiter")) {
+    if (s.scheme_order != 2)
+      scheme.fail("limiter", "no limiter unless method = \"fv\" and order = 2 (order 1 reconstructs nothing)");
+    s.scheme_limiter = scheme.string("limiter", "minmod | mc");
+    if (s.scheme_limiter != "minmod" && s.scheme_limiter != "mc")
+      scheme.fail("limiter", "minmod | mc", '"' + s.scheme_limiter + '"');
+  } else if (s.scheme_order == 2) {
+    scheme.fail("limiter", "minmod | mc (the slope limiter of order = 2)");
+  }
 
   Section boundary = section(table, "boundary", file);
   s.boundary.method = boundary.string("method", "none", "none | forces | ghost");
@@ -484,8 +505,15 @@ Scene parse_scene(toml::table table, const std::string& file) {
   auto& z = s.discretization;
   z.h = disc.number("h", "a number > 0 (the particle spacing)");
   if (!(z.h > 0.0)) disc.fail("h", "a number > 0", std::to_string(z.h));
+  // The SPH scheme's own keys mean nothing to the finite-volume scheme: refused, not ignored.
+  if (fv)
+    for (const char* k : {"eps", "n_sph", "kappa_prime", "kernel", "pairs"})
+      if (disc.has(k))
+        disc.fail(k, std::string("no ") + k + " with [scheme] method = \"fv\" (it is a key of the SPH scheme)");
   if (disc.has("eps") && disc.has("n_sph")) disc.fail("n_sph", "either eps or n_sph, not both");
-  if (disc.has("n_sph")) {
+  if (fv) {
+    z.eps = 0.0;
+  } else if (disc.has("n_sph")) {
     z.n_sph = disc.number("n_sph", "a number > 0");
     if (!(*z.n_sph > 0.0)) disc.fail("n_sph", "a number > 0");
     // ε such that the ball of radius ε holds n_sph lattice cells: ω_d ε^d = n_sph h^d.
@@ -497,7 +525,7 @@ Scene parse_scene(toml::table table, const std::string& file) {
   // on every axis (about ω_d (ε/h)^d − 1 ≥ 2, 6, 13 of them in 1, 2, 3 D).
   // Below it a particle sees almost nothing (ε = h: a mean of 0.3 neighbours
   // on [0, 1] at h = 0.01, a CFL bound near 0, one step of τ = t_end).
-  if (!(z.eps >= kMinEpsOverH * z.h)) {
+  if (!fv && !(z.eps >= kMinEpsOverH * z.h)) {
     std::ostringstream m;
     m << "eps >= " << kMinEpsOverH << " h = " << kMinEpsOverH * z.h
       << " (the nearest lattice neighbours inside the support: a mean of about "
@@ -506,7 +534,7 @@ Scene parse_scene(toml::table table, const std::string& file) {
     got << "eps = " << z.eps << " = " << z.eps / z.h << " h";
     disc.fail(disc.has("eps") ? "eps" : "n_sph", m.str(), got.str());
   }
-  if (s.domain.periodic)
+  if (s.domain.periodic && !fv)
     for (std::size_t i = 0; i < D; ++i)
       if (!(s.domain.hi[i] - s.domain.lo[i] > 2.0 * z.eps))
         disc.fail(disc.has("eps") ? "eps" : "n_sph", "eps < half the period on every periodic axis (minimum image)",
@@ -573,6 +601,28 @@ Scene parse_scene(toml::table table, const std::string& file) {
     }
     if (z.particles != "lattice")
       disc.fail("particles", "lattice on a polygon (cells clipped to it)", '"' + z.particles + '"');
+  }
+  if (fv) {
+    // The finite-volume scheme runs on the Cartesian grid of the lattice's
+    // cells: boxes only, cells fixed, walls through ghost cells holding the
+    // [boundary] data (there is no boundary model to choose).
+    if (s.domain.shape != "interval" && s.domain.shape != "box")
+      domain.fail("shape", "interval | box with [scheme] method = \"fv\" (a Cartesian grid of cells)",
+                  '"' + s.domain.shape + '"');
+    if (z.particles != "lattice")
+      disc.fail("particles", "lattice with [scheme] method = \"fv\" (its cells are the grid)", '"' + z.particles + '"');
+    if (s.model.advection.kind != "none")
+      model.fail("advection", "none with [scheme] method = \"fv\" (the cells do not move)",
+                 '"' + s.model.advection.kind + '"');
+    if (boundary.has("method"))
+      boundary.fail("method", "no method with [scheme] method = \"fv\" (walls are ghost cells holding the data b; "
+                              "method selects the SPH boundary model)", '"' + s.boundary.method + '"');
+    if (s.domain.periodic && boundary.has("data"))
+      boundary.fail("data", "no data on a periodic domain (it has no boundary)", '"' + s.boundary.data.kind + '"');
+    const auto& kind = s.boundary.data.kind;
+    if (!s.domain.periodic && (kind == "problem" || kind == "exact-trace") && !table.get("exact"))
+      boundary.fail("data", "constant | ends, or an [exact] kind whose boundary values serve as data (the walls' ghost cells need b)",
+                    '"' + kind + '"');
   }
   if (s.domain.shape == "disc" && z.particles == "jittered")
     disc.fail("particles", "rings | lattice on a disc (lattice cells clipped to the disc)", "\"jittered\"");

@@ -48,7 +48,12 @@ struct Scene {
 
   reference::Spec initial;
 
-  std::string scheme_method = "sph";  // sph (fv: not yet)
+  // [scheme]: the SPH scheme, or the finite-volume baseline on the lattice's
+  // cells (lib/finite_volume.hpp) of order 1 (upwind, forward Euler) or 2
+  // (MUSCL with a limiter, SSP-RK2).
+  std::string scheme_method = "sph";  // sph | fv
+  int scheme_order = 1;               // fv: 1 | 2
+  std::string scheme_limiter;         // fv order 2: minmod | mc (empty otherwise)
 
   struct Boundary {
     std::string method = "none";       // none | forces | ghost
@@ -123,6 +128,10 @@ std::string line_of(const toml::node* node);
 // is the top level.
 std::string scene_key_error(const Scene& scene, const std::string& section, const std::string& key,
                             const std::string& expected);
+
+// The scheme as one word, for summary.json and the sweep tables: "sph",
+// "fv1", "fv2-minmod" or "fv2-mc".
+std::string scheme_label(const Scene& scene);
 
 // What reference/ needs to know of the scene's problem.
 reference::Problem problem_of(const Scene& scene);

@@ -129,10 +129,12 @@ WorkEstimate estimate_in(const Scene& s) {
   double box_cells = 1.0;
   for (int a = 0; a < dim; ++a) box_cells *= std::max(1.0, std::round((e.hi[a] - e.lo[a]) / h));
   w.particles = s.domain.shape == "interval" || s.domain.shape == "box" ? box_cells : std::max(1.0, e.volume / cell);
-  w.neighbours = unit_ball_volume(dim) * std::pow(z.eps / h, dim);
+  const bool fv = s.scheme_method == "fv";
+  // The finite-volume scheme: 2d faces a cell (each shared by two), one flux each.
+  w.neighbours = fv ? 2.0 * dim : unit_ball_volume(dim) * std::pow(z.eps / h, dim);
   // Ghosts add the layer of width ε along the boundary.
   const double ghosts = s.boundary.method == "ghost" ? e.boundary * z.eps / cell : 0.0;
-  w.pairs = 0.5 * (w.particles + ghosts) * w.neighbours;
+  w.pairs = fv ? 0.0 : 0.5 * (w.particles + ghosts) * w.neighbours;  // fv stores no pairs
 
   const std::unique_ptr<reference::Field<dim>> exact =
       s.exact ? reference::make_exact<dim>(*s.exact, problem_of(s)) : nullptr;
@@ -146,11 +148,14 @@ WorkEstimate estimate_in(const Scene& s) {
     sample_data<dim>(s, e, *u0, exact.get(), *fields.velocity, lo, hi, vmax);
     const double df = make_flux_kernel(flux_choice(s))->max_abs_df(lo, hi);
     w.max_speed = vmax, w.max_df = df;
-    const double rate = 2.0 * gradient_integral(kernel_from_name(z.kernel), dim) / z.eps * vmax * df;
+    // fv: the bound of lib/finite_volume.hpp with C ≈ sup|V| sup|f'| on d
+    // faces a cell (upwind), halved at order 2.
+    const double rate = fv ? (s.scheme_order == 2 ? 2.0 : 1.0) * dim * vmax * df / h
+                           : 2.0 * gradient_integral(kernel_from_name(z.kernel), dim) / z.eps * vmax * df;
     w.tau = rate > 0.0 ? z.cfl / rate : s.t_end;
   }
   w.steps = std::max(1.0, std::ceil(s.t_end / w.tau));
-  w.pair_work = (w.particles + ghosts) * w.neighbours * w.steps * (fields.advection ? 2.0 : 1.0);
+  w.pair_work = (w.particles + ghosts) * w.neighbours * w.steps * (fields.advection || s.scheme_order == 2 ? 2.0 : 1.0);
 
   // Quadrature: the initial values, and the error norms at t_end (several
   // integrals a cell).  One piece of one cell, for one field, costs about
@@ -212,7 +217,9 @@ void check_work(const Scene& s) {
         s, fixed_tau ? "discretization" : "", fixed_tau ? "tau" : "t_end",
         "at most [limits] max_steps = " + number(lim.max_steps) + " time steps; estimated " + number(w.steps) +
             " (t_end = " + number(s.t_end) + ", τ ≈ " + number(w.tau) +
-            (fixed_tau ? " fixed" : " from cfl = " + number(s.discretization.cfl) + ", ε = " + number(s.discretization.eps) +
+            (fixed_tau ? " fixed" : " from cfl = " + number(s.discretization.cfl) +
+                                        (s.scheme_method == "fv" ? ", h = " + number(s.discretization.h)
+                                                                 : ", ε = " + number(s.discretization.eps)) +
                                         ", sup|V| = " + number(w.max_speed) + ", sup|f'| = " + number(w.max_df)) +
             "; raise the limit with --max-steps S or [limits] max_steps)"));
   if (!(w.work() <= lim.max_work)) {
