@@ -85,6 +85,7 @@ toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
   t.insert("kappa_prime", o.kappa_prime);
   t.insert("cfl", o.cfl);
   t.insert("tau_fixed", o.tau_fixed);
+  t.insert("scheme", o.scheme);
   t.insert("stable", o.stable);
   t.insert("unstable_step", static_cast<int64_t>(o.unstable_step));
   t.insert("reason", o.reason);
@@ -151,6 +152,7 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
   o.kappa_prime = t["kappa_prime"].value_or(kNaN);
   o.cfl = t["cfl"].value_or(kNaN);
   o.tau_fixed = t["tau_fixed"].value_or(kNaN);
+  o.scheme = t["scheme"].value_or(std::string("sph"));  // records from before the field ran SPH
   o.stable = t["stable"].value_or(false);
   o.unstable_step = static_cast<long>(t["unstable_step"].value_or(int64_t{-1}));
   o.reason = t["reason"].value_or(std::string());
@@ -213,8 +215,9 @@ double work_estimate(const Scene& s) {
                                                    : s.domain.hi[a] - s.domain.lo[a];
     cells *= extent / z.h;
   }
-  const double neighbours = std::pow(z.eps / z.h, s.dimension);
-  const double tau = z.tau > 0.0 ? z.tau : z.cfl * z.eps;  // the CFL bound is O(ε/|f'|)
+  const bool fv = s.scheme_method == "fv";
+  const double neighbours = fv ? 2.0 * s.dimension : std::pow(z.eps / z.h, s.dimension);
+  const double tau = z.tau > 0.0 ? z.tau : z.cfl * (fv ? z.h : z.eps);  // the CFL bound is O(ε/|f'|), O(h/|f'|) for fv
   return cells * neighbours * s.t_end / tau;
 }
 
@@ -244,6 +247,7 @@ int SweepOutcome::failed_points() const {
 }
 
 std::vector<std::string> Study::rate_axes() const {
+  if (regime == "h-alone") return {"h"};
   if (along_h()) return {"h", "eps"};
   if (regime == "eps-alone") return {"eps"};
   if (regime == "kappa-alone") return {"kappa_ratio"};
@@ -311,12 +315,35 @@ Study parse_study(toml::table table, const std::string& file) {
   s.regime = t["regime"].value_or(std::string());
   if (!s.along_h() && !is_one_parameter(s.regime))
     sweep_fail(file, t.get("regime"), "regime",
-               "\"theory\", \"fixed-neighbours\", \"eps-alone\", \"kappa-alone\" or \"cfl-alone\"");
+               "\"theory\", \"fixed-neighbours\", \"h-alone\", \"eps-alone\", \"kappa-alone\" or \"cfl-alone\"");
   // The base scene: the fixed parameters of one-parameter sweeps (checked
   // on the table as read, so that its messages cite the file's lines).
   const Scene base = parse_scene(std::move(table), file);
   s.scene_table = base.resolved;
-  if (s.along_h()) {
+  s.scheme = scheme_label(base);
+  const bool fv = base.scheme_method == "fv";
+  // A finite-volume scene has no ε: only the regimes that leave ε alone.
+  if (fv && s.regime != "h-alone" && s.regime != "cfl-alone")
+    sweep_fail(file, t.get("regime"), "regime",
+               "\"h-alone\" or \"cfl-alone\" for a [scheme] method = \"fv\" scene (the others set ε), got \"" +
+                   s.regime + "\"");
+  if (s.regime == "h-alone" || fv)
+    for (const char* k : {"eps0", "h0", "alpha", "kappa_ratio", "tau0", "gamma"})
+      if (t.contains(k))
+        sweep_fail(file, t.get(k), k,
+                   std::string("no ") + k + (fv ? " for a [scheme] method = \"fv\" scene (it has no ε)"
+                                                : " in regime h-alone (ε, κ' and τ are the scene's)"));
+  if (s.regime == "h-alone") {
+    if (t.contains("values")) sweep_fail(file, t.get("values"), "values", "no values along h (they are for *-alone)");
+    s.h = positive_list(t, file, "h", "a non-empty array of spacings > 0");
+    s.h0 = s.h.front();
+    s.eps0 = base.discretization.eps;
+    s.kappa_ratio = base.discretization.eps > 0.0 ? base.discretization.kappa_prime / base.discretization.eps : 0.0;
+  } else if (fv) {  // cfl-alone
+    if (t.contains("h")) sweep_fail(file, t.get("h"), "h", "no h in a one-parameter sweep (h is the scene's discretization.h)");
+    s.values = positive_list(t, file, "values", "a non-empty array of CFL numbers > 0");
+    s.h0 = base.discretization.h;
+  } else if (s.along_h()) {
     if (t.contains("values")) sweep_fail(file, t.get("values"), "values", "no values along h (they are for *-alone)");
     s.h = positive_list(t, file, "h", "a non-empty array of spacings > 0");
     s.eps0 = sweep_number(t, file, "eps0", std::nullopt, "a number > 0 (ε at h0)");
@@ -344,7 +371,9 @@ Study parse_study(toml::table table, const std::string& file) {
                           "a number > 0 (the ε of the time-step schedule)");
     if (!(s.eps0 > 0.0)) sweep_fail(file, t.get("eps0"), "eps0", "a number > 0");
   }
-  if (s.regime == "kappa-alone") {
+  if (s.regime == "h-alone" || fv) {
+    // κ' is the scene's (checked above: no kappa_ratio, no schedule).
+  } else if (s.regime == "kappa-alone") {
     if (t.contains("kappa_ratio")) sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "no kappa_ratio: values are κ'/ε");
   } else {
     s.kappa_ratio = sweep_number(t, file, "kappa_ratio", 0.0, "a number >= 0 (κ' = kappa_ratio ε)");
@@ -352,7 +381,7 @@ Study parse_study(toml::table table, const std::string& file) {
     if (s.kappa_ratio > 0.0 && base.domain.periodic)
       sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "0 on a periodic domain (κ' is a boundary layer width)");
   }
-  if (t.contains("tau0") || t.contains("gamma")) {
+  if (!fv && s.regime != "h-alone" && (t.contains("tau0") || t.contains("gamma"))) {
     if (s.regime == "cfl-alone") sweep_fail(file, t.get("tau0") ? t.get("tau0") : t.get("gamma"), "tau0",
                                             "no time-step schedule in a cfl-alone sweep");
     TauSchedule sc;
@@ -396,21 +425,28 @@ std::vector<SweepPoint> sweep_points(const Study& s) {
     p.index = static_cast<int>(i);
     double h = base.discretization.h, eps = base.discretization.eps, ratio = s.kappa_ratio;
     std::optional<double> cfl;
-    if (s.along_h()) {
+    // h alone (regime h-alone, and every finite-volume sweep): ε and κ' are
+    // the scene's, not set by the point.
+    const bool h_only = s.regime == "h-alone" || base.scheme_method == "fv";
+    if (s.regime == "h-alone") {
+      h = s.h[i];
+    } else if (s.regime == "cfl-alone") {
+      cfl = s.values[i];
+    } else if (s.along_h()) {
       h = s.h[i];
       eps = s.eps0 * std::pow(h / s.h0, s.alpha);
     } else if (s.regime == "eps-alone") {
       eps = s.values[i];
-    } else if (s.regime == "kappa-alone") {
-      ratio = s.values[i];
     } else {
-      cfl = s.values[i];
+      ratio = s.values[i];  // kappa-alone
     }
-    p.sets = {"discretization.h=" + exact_number(h), "discretization.eps=" + exact_number(eps),
-              "discretization.kappa_prime=" + exact_number(ratio * eps)};
+    p.sets = {"discretization.h=" + exact_number(h)};
+    if (!h_only)
+      p.sets.insert(p.sets.end(), {"discretization.eps=" + exact_number(eps),
+                                   "discretization.kappa_prime=" + exact_number(ratio * eps)});
     toml::table t = s.scene_table;
     if (auto* d = t["discretization"].as_table()) {
-      d->erase("n_sph");
+      if (!h_only) d->erase("n_sph");
       if (s.schedule || cfl) d->erase("tau"), d->erase("cfl");
     }
     if (s.schedule)
@@ -526,6 +562,8 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
       o.kappa_prime = z.kappa_prime;
       o.cfl = z.tau > 0.0 ? kNaN : z.cfl;
       o.tau_fixed = z.tau > 0.0 ? z.tau : kNaN;
+      o.scheme = scheme_label(pt.scene);
+      if (pt.scene.scheme_method == "fv") o.eps = o.kappa_prime = kNaN;  // no ε: empty columns
       Progress progress;
       if (opt.progress)
         progress = [&, i](double t, double t_end, long steps) {

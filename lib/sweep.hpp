@@ -4,6 +4,9 @@
 // Regimes along h (rates against h and against ε):
 //   theory            ε = ε0 (h/h0)^α with 0 < α < 1/2, so h/ε² → 0
 //   fixed-neighbours  ε = ε0 h/h0 (ε/h constant: common SPH practice)
+//   h-alone           h alone varies; ε, κ' and the time step rule are the
+//                     scene's (rates against h).  The only along-h regime of a
+//                     finite-volume scene ([scheme] method = "fv": no ε).
 // One-parameter regimes at the scene's h (rates against the swept parameter):
 //   eps-alone         ε = values[i]                      (rates against ε)
 //   kappa-alone       κ'/ε = values[i], ε from the scene (rates against κ'/ε)
@@ -45,8 +48,9 @@ struct Study {
   int spacetime_snapshots = 0;
   std::string norm = "L1";  // the headline norm of table.md's rate columns, table.tex and the plots: L1 | L2 | L1_loc | L1_loc_spacetime
   std::string title;
+  std::string scheme = "sph";  // scheme_label of the scene (every point has the scene's scheme)
 
-  bool along_h() const { return regime == "theory" || regime == "fixed-neighbours"; }
+  bool along_h() const { return regime == "theory" || regime == "fixed-neighbours" || regime == "h-alone"; }
   // The parameters the rates are fitted against: {"h", "eps"} along h, else
   // the swept one ("eps", "kappa_ratio", "cfl").
   std::vector<std::string> rate_axes() const;
@@ -73,6 +77,7 @@ struct PointOutcome {
   double h = 0.0, eps = 0.0, kappa_prime = 0.0;
   double cfl = 0.0;        // NaN under a fixed time step
   double tau_fixed = 0.0;  // NaN under the CFL number
+  std::string scheme = "sph";  // scheme_label of the point's scene: sph | fv1 | fv2-minmod | fv2-mc
   bool stable = true;
   long unstable_step = -1;  // for an unstable point: the step where it blew up
   std::string reason;       // and why

@@ -75,13 +75,18 @@ std::string regime_line(const Study& s) {
     m << "regime theory: ε = " << s.eps0 << " (h/" << s.h0 << ")^" << s.alpha << ", h/ε² → 0";
   else if (s.regime == "fixed-neighbours")
     m << "regime fixed-neighbours: ε = " << s.eps0 << " h/" << s.h0 << " (ε/h = " << s.eps0 / s.h0 << ")";
+  else if (s.regime == "h-alone")
+    m << "regime h-alone: h swept alone, scheme " << s.scheme
+      << (s.scheme == "sph" ? ", ε = " + fmt(s.eps0, 6) + " and κ' those of the scene" : "");
   else if (s.regime == "eps-alone")
     m << "one-parameter sweep eps-alone: ε swept at fixed h = " << s.h0;
   else if (s.regime == "kappa-alone")
     m << "one-parameter sweep kappa-alone: κ'/ε swept at fixed h = " << s.h0 << ", ε = " << s.eps0;
+  else if (s.scheme != "sph")
+    m << "one-parameter sweep cfl-alone: the CFL number swept at fixed h = " << s.h0 << ", scheme " << s.scheme;
   else
     m << "one-parameter sweep cfl-alone: the CFL number swept at fixed h = " << s.h0 << ", ε = " << s.eps0;
-  if (s.regime != "kappa-alone") m << "; κ' = " << s.kappa_ratio << " ε";
+  if (s.regime != "kappa-alone" && s.regime != "h-alone" && s.scheme == "sph") m << "; κ' = " << s.kappa_ratio << " ε";
   if (s.spacetime_snapshots)
     m << "; space–time L¹_loc on K_δ × [" << s.spacetime_t0 << ", T] from " << s.spacetime_snapshots << " snapshots + t_end (trapezoid)";
   if (s.schedule)
@@ -99,16 +104,16 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
   const auto axes = s.rate_axes();
   const std::string headline = s.norm == "L1" ? "L¹" : s.norm == "L2" ? "L²" : s.norm == "L1_loc" ? "L¹_loc" : "L¹_loc(K_δ×[t0,T])";
   const bool st = s.spacetime_snapshots > 0;
-  m << "| h | ε | κ' | cfl | τ | h/ε² | ε/√τ | κ'/ε | N | neighbours | steps | wall s | CPU s | L¹ | L² | L¹_loc |";
+  m << "| scheme | h | ε | κ' | cfl | τ | h/ε² | ε/√τ | κ'/ε | N | neighbours | steps | wall s | CPU s | L¹ | L² | L¹_loc |";
   if (st) m << " L¹_loc(K_δ×[t0,T]) |";
   for (const auto& a : axes) m << " rate " << headline << "(" << axis_symbol(a) << ") |";
   m << "\n|";
-  for (std::size_t c = 0; c < 16 + axes.size() + st; ++c) m << "---|";
+  for (std::size_t c = 0; c < 17 + axes.size() + st; ++c) m << "---|";
   m << "\n";
   for (std::size_t i = 0; i < o.points.size(); ++i) {
     const auto& p = o.points[i];
     const double tau = p.tau();
-    m << "| " << fmt(p.h) << " | " << fmt(p.eps) << " | " << fmt(p.kappa_prime) << " | " << fmt(p.cfl) << " | "
+    m << "| " << p.scheme << " | " << fmt(p.h) << " | " << fmt(p.eps) << " | " << fmt(p.kappa_prime) << " | " << fmt(p.cfl) << " | "
       << fmt(tau) << " | " << fmt(p.h / (p.eps * p.eps)) << " | " << fmt(p.eps / std::sqrt(tau)) << " | "
       << fmt(p.kappa_prime / p.eps) << " | ";
     if (!p.stable || !p.result) {
@@ -136,8 +141,9 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
 void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::string& dir_name) {
   const std::filesystem::path dir(dir_name);
   std::filesystem::create_directories(dir);
-  // The point's columns (11), the run's (N … boundary_terms), the outcome's (3).
-  const std::string point_columns = "index,h,eps,kappa_prime,cfl,tau,tau_min,tau_max,h_over_eps2,eps_over_sqrt_tau,kappa_over_eps";
+  // The point's columns (12), the run's (N … boundary_terms), the outcome's (3).
+  const std::string point_columns =
+      "index,h,eps,kappa_prime,cfl,tau,tau_min,tau_max,h_over_eps2,eps_over_sqrt_tau,kappa_over_eps,scheme";
   const std::string run_columns =
       "N,mean_neighbours,min_neighbours,max_neighbours,steps,cfl_number_max,wall_seconds,cpu_seconds,"
       "L1,L2,Linf,L1_loc,L1_strip,L1_loc_spacetime,mass_defect,max_principle_violation,max_principle_step_violation,"
@@ -155,7 +161,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
     const RunResult r = ok ? *p.result : RunResult{};
     csv << (ok ? csv_number(r.tau_min) : "") << "," << (ok ? csv_number(r.tau_max) : "") << ","
         << csv_number(p.h / (p.eps * p.eps)) << "," << csv_number(p.eps / std::sqrt(tau)) << ","
-        << csv_number(p.kappa_prime / p.eps) << ",";
+        << csv_number(p.kappa_prime / p.eps) << "," << p.scheme << ",";
     if (!ok) {
       csv << empty_run_columns << (p.failed ? "failed," : "unstable,") << (p.failed ? "" : std::to_string(p.unstable_step))
           << ",\"" << one_line(p.reason) << "\"\n";

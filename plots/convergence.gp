@@ -13,7 +13,7 @@ regime_line = system("grep -m1 -E '^(regime|one-parameter)' ".dir."/table.md | c
 f = dir."/errors.csv"
 rate(norm, against) = system(sprintf("awk -F, '$1==\"%s\" && $2==\"%s\" && $3==\"lsq\"{s=$4} $1==\"%s\" && $2==\"%s\" && $3==\"lsq_ci95\"{c=$4} END{if (s==\"\") print \"–\"; else if (c==\"\") printf \"%%.3g\", s; else printf \"%%.3g ± %%.2g\", s, c}' %s/rates.csv", norm, against, norm, against, dir))
 one_parameter = strstrt(regime_line, "one-parameter") > 0
-axes = one_parameter ? (strstrt(regime_line, "eps-alone") ? "eps" : strstrt(regime_line, "kappa-alone") ? "kappa_over_eps" : "cfl") : "h eps"
+axes = one_parameter ? (strstrt(regime_line, "eps-alone") ? "eps" : strstrt(regime_line, "kappa-alone") ? "kappa_over_eps" : "cfl") : strstrt(regime_line, "h-alone") ? "h" : "h eps"
 label(a) = a eq "h" ? "h" : a eq "eps" ? "ε (support radius)" : a eq "cfl" ? "CFL number" : "κ'/ε"
 rate_axis(a) = a eq "kappa_over_eps" ? "kappa_ratio" : a
 set logscale xy
