@@ -400,6 +400,27 @@ TEST(FiniteVolume, SummaryAndSweepRecordTheScheme) {
   EXPECT_EQ(scheme_label(scene_of(kSineBurgers, {})), "fv1");
   const std::string json = summary_json(s, run_scene(s));
   EXPECT_NE(json.find("\"scheme\": \"fv2-mc\""), std::string::npos) << json;
+  // The README's example scene runs.
+  const Scene example = load_scene(std::string(SPHCONV_SOURCE_DIR) + "/examples/burgers-sine-fv.toml");
+  EXPECT_EQ(scheme_label(example), "fv1");
+  EXPECT_EQ(run_scene(example).particles, 400u);
+}
+
+TEST(FiniteVolume, ASweepOfAnFvSceneRecordsTheSchemeAndSetsOnlyH) {
+  toml::table t = toml::parse(std::string(kSineBurgers) + "\n[sweep]\nregime = \"h-alone\"\nh = [0.04, 0.02]\n");
+  const Study study = parse_study(std::move(t), "<fv study>");
+  const auto points = sweep_points(study);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[1].sets, std::vector<std::string>{"discretization.h=0.02"});
+  const SweepOutcome out = run_sweep(study, SweepOptions{});
+  ASSERT_EQ(out.points.size(), 2u);
+  for (const auto& p : out.points) {
+    EXPECT_EQ(p.scheme, "fv1");
+    EXPECT_TRUE(p.stable && p.result);
+  }
+  EXPECT_NE(sweep_table_markdown(study, out).find("| fv1 | 0.02 |"), std::string::npos);
+  toml::table theory = toml::parse(std::string(kSineBurgers) + "\n[sweep]\nregime = \"theory\"\nh = [0.04]\neps0 = 0.1\nalpha = 0.4\n");
+  EXPECT_THROW(parse_study(std::move(theory), "<fv study>"), SceneError);
 }
 
 }  // namespace
