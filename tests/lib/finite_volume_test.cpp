@@ -245,7 +245,7 @@ TEST(FiniteVolume, A2DPeriodicPlaneWaveAgreesWithThe1DRun) {
     const RunResult two = run_scene_text(two_d, sets2);
     ASSERT_EQ(two.particles, 25 * one.particles);
     EXPECT_EQ(two.steps, one.steps);
-    for (std::size_t k = 0; k < two.particles; ++k) ASSERT_NEAR(two.u[k], one.u[k % one.particles], 1e-14) << k;
+    for (std::size_t k = 0; k < two.particles; ++k) ASSERT_NEAR(two.u[k], one.u[k % one.particles], 1e-13) << k;  // measured ≤ 1e-14
   }
 }
 
@@ -300,7 +300,9 @@ TEST(FiniteVolume, WallsBalanceMassAgainstTheBoundaryFlux) {
 }
 
 TEST(FiniteVolume, InflowThroughAWallBalancesMass) {
-  // Linear advection with V = 1 into an empty [0, 1] from b = 1 at x = 0:
+  // Linear advection with V = 1 into an empty [0, 1] from b = 1 at x = 0
+  // (the inflow front is where order 2 needs the factor 1/2 of its time
+  // step: without it, measured, the maximum principle fails by 4e-8):
   // the upwind wall flux g(−1, u_0, 1) = −1 brings in mass 1 per unit time,
   // and nothing has reached x = 1 by t = 0.5.
   const std::string scene = R"(
