@@ -89,6 +89,7 @@ toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
   t.insert("kappa_prime", o.kappa_prime);
   t.insert("cfl", o.cfl);
   t.insert("tau_fixed", o.tau_fixed);
+  t.insert("scheme", o.scheme);
   t.insert("stable", o.stable);
   t.insert("unstable_step", static_cast<int64_t>(o.unstable_step));
   t.insert("reason", o.reason);
@@ -159,6 +160,7 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
   o.kappa_prime = t["kappa_prime"].value_or(kNaN);
   o.cfl = t["cfl"].value_or(kNaN);
   o.tau_fixed = t["tau_fixed"].value_or(kNaN);
+  o.scheme = t["scheme"].value_or(std::string("sph"));  // records from before the field ran SPH
   o.stable = t["stable"].value_or(false);
   o.unstable_step = static_cast<long>(t["unstable_step"].value_or(int64_t{-1}));
   o.reason = t["reason"].value_or(std::string());
@@ -225,8 +227,9 @@ double work_estimate(const Scene& s) {
                                                    : s.domain.hi[a] - s.domain.lo[a];
     cells *= extent / z.h;
   }
-  const double neighbours = std::pow(z.eps / z.h, s.dimension);
-  const double tau = z.tau > 0.0 ? z.tau : z.cfl * z.eps;  // the CFL bound is O(ε/|f'|)
+  const bool fv = s.scheme_method == "fv";
+  const double neighbours = fv ? 2.0 * s.dimension : std::pow(z.eps / z.h, s.dimension);
+  const double tau = z.tau > 0.0 ? z.tau : z.cfl * (fv ? z.h : z.eps);  // the CFL bound is O(ε/|f'|), O(h/|f'|) for fv
   return cells * neighbours * s.t_end / tau;
 }
 
@@ -264,6 +267,7 @@ std::string stability_class(const PointOutcome& p) {
 }
 
 std::vector<std::string> Study::rate_axes() const {
+  if (regime == "h-alone") return {"h"};
   if (along_h()) return {"h", "eps"};
   return {};
 }
@@ -332,14 +336,37 @@ Study parse_study(toml::table table, const std::string& file) {
   s.regime = t["regime"].value_or(std::string());
   if (!s.along_h() && !is_one_parameter(s.regime) && !s.is_map())
     sweep_fail(file, t.get("regime"), "regime",
-               "\"theory\", \"fixed-neighbours\", \"eps-alone\", \"kappa-alone\", \"cfl-alone\" or \"map\"");
+               "\"theory\", \"fixed-neighbours\", \"h-alone\", \"eps-alone\", \"kappa-alone\", \"cfl-alone\" or \"map\"");
   for (const char* k : {"x", "x_values", "y", "y_values"})
     if (!s.is_map() && t.contains(k)) sweep_fail(file, t.get(k), k, std::string("no ") + k + " (it is for regime = \"map\")");
   // The base scene: the fixed parameters of one-parameter sweeps (checked
   // on the table as read, so that its messages cite the file's lines).
   const Scene base = parse_scene(std::move(table), file);
   s.scene_table = base.resolved;
-  if (s.along_h()) {
+  s.scheme = scheme_label(base);
+  const bool fv = base.scheme_method == "fv";
+  // A finite-volume scene has no ε: only the regimes that leave ε alone.
+  if (fv && s.regime != "h-alone" && s.regime != "cfl-alone" && !s.is_map())
+    sweep_fail(file, t.get("regime"), "regime",
+               "\"h-alone\", \"cfl-alone\" or \"map\" for a [scheme] method = \"fv\" scene (the others set ε), got \"" +
+                   s.regime + "\"");
+  if (s.regime == "h-alone" || fv)
+    for (const char* k : {"eps0", "h0", "alpha", "kappa_ratio", "tau0", "gamma"})
+      if (t.contains(k))
+        sweep_fail(file, t.get(k), k,
+                   std::string("no ") + k + (fv ? " for a [scheme] method = \"fv\" scene (it has no ε)"
+                                                : " in regime h-alone (ε, κ' and τ are the scene's)"));
+  if (s.regime == "h-alone") {
+    if (t.contains("values")) sweep_fail(file, t.get("values"), "values", "no values along h (they are for *-alone)");
+    s.h = positive_list(t, file, "h", "a non-empty array of spacings > 0");
+    s.h0 = s.h.front();
+    s.eps0 = base.discretization.eps;
+    s.kappa_ratio = base.discretization.eps > 0.0 ? base.discretization.kappa_prime / base.discretization.eps : 0.0;
+  } else if (fv && !s.is_map()) {  // cfl-alone
+    if (t.contains("h")) sweep_fail(file, t.get("h"), "h", "no h in a one-parameter sweep (h is the scene's discretization.h)");
+    s.values = positive_list(t, file, "values", "a non-empty array of CFL numbers > 0");
+    s.h0 = base.discretization.h;
+  } else if (s.along_h()) {
     if (t.contains("values")) sweep_fail(file, t.get("values"), "values", "no values along h (they are for *-alone)");
     s.h = positive_list(t, file, "h", "a non-empty array of spacings > 0");
     s.eps0 = sweep_number(t, file, "eps0", std::nullopt, "a number > 0 (ε at h0)");
@@ -365,6 +392,12 @@ Study parse_study(toml::table table, const std::string& file) {
       (std::string(k) == "x" ? s.map_x : s.map_y) = *name;
     }
     if (s.map_x == s.map_y) sweep_fail(file, t.get("y"), "y", "an axis other than x");
+    if (fv)
+      for (const char* k : {"x", "y"}) {
+        const std::string& a = std::string(k) == "x" ? s.map_x : s.map_y;
+        if (a == "eps_over_h" || a == "kappa_over_eps")
+          sweep_fail(file, t.get(k), k, "an axis that does not set ε or κ' (a [scheme] method = \"fv\" scene has none)");
+      }
     // The derived axes are positive; a scene key's values are checked by the
     // scene itself (every point is parsed below).
     s.map_x_values = positive_list(t, file, "x_values", is_derived_axis(s.map_x) ? "a non-empty array of numbers > 0 (the x axis)" : "a non-empty array of numbers (the x axis)", !is_derived_axis(s.map_x));
@@ -384,7 +417,9 @@ Study parse_study(toml::table table, const std::string& file) {
                           "a number > 0 (the ε of the time-step schedule)");
     if (!(s.eps0 > 0.0)) sweep_fail(file, t.get("eps0"), "eps0", "a number > 0");
   }
-  if (s.regime == "kappa-alone" || (s.is_map() && (s.map_x == "kappa_over_eps" || s.map_y == "kappa_over_eps"))) {
+  if (s.regime == "h-alone" || fv) {
+    // κ' is the scene's (checked above: no kappa_ratio, no schedule).
+  } else if (s.regime == "kappa-alone" || (s.is_map() && (s.map_x == "kappa_over_eps" || s.map_y == "kappa_over_eps"))) {
     if (t.contains("kappa_ratio")) sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "no kappa_ratio: values are κ'/ε");
   } else {
     s.kappa_ratio = sweep_number(t, file, "kappa_ratio", 0.0, "a number >= 0 (κ' = kappa_ratio ε)");
@@ -392,7 +427,7 @@ Study parse_study(toml::table table, const std::string& file) {
     if (s.kappa_ratio > 0.0 && base.domain.periodic)
       sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "0 on a periodic domain (κ' is a boundary layer width)");
   }
-  if (t.contains("tau0") || t.contains("gamma")) {
+  if (!fv && s.regime != "h-alone" && (t.contains("tau0") || t.contains("gamma"))) {
     if (s.regime == "cfl-alone" || (s.is_map() && (s.map_x == "cfl" || s.map_y == "cfl")))
       sweep_fail(file, t.get("tau0") ? t.get("tau0") : t.get("gamma"), "tau0",
                  "no time-step schedule in a sweep of the CFL number");
@@ -437,7 +472,14 @@ std::vector<SweepPoint> sweep_points(const Study& s) {
     p.index = static_cast<int>(i);
     double h = base.discretization.h, eps = base.discretization.eps, ratio = s.kappa_ratio;
     std::optional<double> cfl;
-    if (s.along_h()) {
+    // h alone (regime h-alone, and every finite-volume sweep): ε and κ' are
+    // the scene's, not set by the point.
+    const bool h_only = s.regime == "h-alone" || base.scheme_method == "fv";
+    if (s.regime == "h-alone") {
+      h = s.h[i];
+    } else if (s.regime == "cfl-alone") {
+      cfl = s.values[i];
+    } else if (s.along_h()) {
       h = s.h[i];
       eps = s.eps0 * std::pow(h / s.h0, s.alpha);
     } else if (s.regime == "eps-alone") {
@@ -462,12 +504,14 @@ std::vector<SweepPoint> sweep_points(const Study& s) {
       }
       if (eps_over_h) eps = *eps_over_h * h;
     }
-    p.sets = {"discretization.h=" + exact_number(h), "discretization.eps=" + exact_number(eps),
-              "discretization.kappa_prime=" + exact_number(ratio * eps)};
+    p.sets = {"discretization.h=" + exact_number(h)};
+    if (!h_only)
+      p.sets.insert(p.sets.end(), {"discretization.eps=" + exact_number(eps),
+                                   "discretization.kappa_prime=" + exact_number(ratio * eps)});
     p.sets.insert(p.sets.end(), keys_set.begin(), keys_set.end());
     toml::table t = s.scene_table;
     if (auto* d = t["discretization"].as_table()) {
-      d->erase("n_sph");
+      if (!h_only) d->erase("n_sph");
       if (s.schedule || cfl) d->erase("tau"), d->erase("cfl");
     }
     if (s.schedule)
@@ -585,6 +629,8 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
       o.cfl = z.tau > 0.0 ? kNaN : z.cfl;
       o.tau_fixed = z.tau > 0.0 ? z.tau : kNaN;
       if (study.is_map()) o.map_x = study.map_x_of(i), o.map_y = study.map_y_of(i);
+      o.scheme = scheme_label(pt.scene);
+      if (pt.scene.scheme_method == "fv") o.eps = o.kappa_prime = kNaN;  // no ε: empty columns
       Progress progress;
       if (opt.progress)
         progress = [&, i](double t, double t_end, long steps) {

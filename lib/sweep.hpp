@@ -4,6 +4,9 @@
 // Regimes along h (rates against h and against ε):
 //   theory            ε = ε0 (h/h0)^α with 0 < α < 1/2, so h/ε² → 0
 //   fixed-neighbours  ε = ε0 h/h0 (ε/h constant: common SPH practice)
+//   h-alone           h alone varies; ε, κ' and the time step rule are the
+//                     scene's (rates against h only).  The only along-h regime
+//                     of a finite-volume scene ([scheme] method = "fv": no ε).
 // One-parameter regimes at the scene's h (no rate: the swept parameter is not
 // a refinement path, and the error need not be a power of it; cfl-alone's
 // error is U-shaped in the CFL number):
@@ -56,10 +59,11 @@ struct Study {
   int spacetime_snapshots = 0;
   std::string norm = "L1";  // the headline norm of table.md's rate columns, table.tex and the plots: L1 | L2 | L1_loc | L1_loc_spacetime
   std::string title;
+  std::string scheme = "sph";  // scheme_label of the scene (every point has the scene's scheme)
 
-  bool along_h() const { return regime == "theory" || regime == "fixed-neighbours"; }
-  // The parameters the rates are fitted against: {"h", "eps"} along h; none
-  // for a one-parameter sweep.
+  bool along_h() const { return regime == "theory" || regime == "fixed-neighbours" || regime == "h-alone"; }
+  // The parameters the rates are fitted against: {"h", "eps"} along h ({"h"}
+  // in h-alone, where ε does not vary); none for a one-parameter sweep or a map.
   std::vector<std::string> rate_axes() const;
   // The swept parameter, the x axis of the tables and plots: "h" along h,
   // else "eps", "kappa_ratio" or "cfl".
@@ -93,6 +97,7 @@ struct PointOutcome {
   double h = 0.0, eps = 0.0, kappa_prime = 0.0;
   double cfl = 0.0;        // NaN under a fixed time step
   double tau_fixed = 0.0;  // NaN under the CFL number
+  std::string scheme = "sph";  // scheme_label of the point's scene: sph | fv1 | fv2-minmod | fv2-mc
   bool stable = true;
   long unstable_step = -1;  // for an unstable point: the step where it blew up
   std::string reason;       // and why
