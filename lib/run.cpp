@@ -112,6 +112,43 @@ struct StepTracking {
   }
 };
 
+// The final measurements of a run, SPH or finite volume: the error norms at
+// t_end of the cells make_cells() gives (timed as norms), the space–time
+// L¹_loc by the trapezoid rule over the snapshots and t_end, and the final
+// state q in creation order with u_exact at its points.  Returns the thread
+// CPU time at which the output loop began: that loop is dominated by
+// u_exact, a norm's cost, which the caller adds to norms_seconds once it has
+// read cpu_seconds.
+template <int dim, class MakeCells>
+double record_final_state(RunResult& r, const ParticleSet<dim>& q, const reference::Field<dim>* exact,
+                          const PeriodicBox<dim>& box, const Scene& s, const MakeCells& make_cells) {
+  if (exact) {
+    const double norms0 = thread_cpu_seconds();
+    r.errors = error_norms(make_cells(), *exact, r.t_end, box, s.errors.loc_distance, s.errors.p);
+    r.lp_loc = r.errors->lp_loc;
+    if (!r.snapshot_t.empty()) {  // trapezoid rule over the snapshots and t_end
+      r.l1_loc_spacetime = 0.0;
+      for (std::size_t i = 0; i < r.snapshot_t.size(); ++i) {
+        const double t1 = i + 1 < r.snapshot_t.size() ? r.snapshot_t[i + 1] : r.t_end;
+        const double e1 = i + 1 < r.snapshot_t.size() ? r.snapshot_l1_loc[i + 1] : r.errors->l1_loc;
+        r.l1_loc_spacetime += 0.5 * (t1 - r.snapshot_t[i]) * (r.snapshot_l1_loc[i] + e1);
+      }
+    }
+    r.norms_seconds += thread_cpu_seconds() - norms0;
+  }
+  std::vector<std::size_t> at(q.size());
+  for (std::size_t k = 0; k < q.size(); ++k) at[q.id[k]] = k;
+  const double output0 = thread_cpu_seconds();
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const std::size_t k = at[i];
+    for (int a = 0; a < dim; ++a) r.x.push_back(q.x[k][a]);
+    r.w.push_back(q.w[k]);
+    r.u.push_back(q.u[k]);
+    r.u_exact.push_back(exact ? (*exact)(to_reference_point(q.x[k]), r.t_end) : std::numeric_limits<double>::quiet_NaN());
+  }
+  return output0;
+}
+
 template <int dim>
 RunResult run_in(const Scene& s, const RunOptions& options, const Progress& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -240,33 +277,9 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   }
 
   const std::shared_ptr<const reference::Field<dim>>& exact = exact_field;
-  if (exact) {
-    const double norms0 = thread_cpu_seconds();
-    const auto cells = cells_at_final_time(q, w0, x0, static_cast<bool>(fields.advection));
-    r.errors = error_norms(cells, *exact, r.t_end, box, s.errors.loc_distance, s.errors.p);
-    r.lp_loc = r.errors->lp_loc;
-    if (!r.snapshot_t.empty()) {  // trapezoid rule over the snapshots and t_end
-      r.l1_loc_spacetime = 0.0;
-      for (std::size_t i = 0; i < r.snapshot_t.size(); ++i) {
-        const double t1 = i + 1 < r.snapshot_t.size() ? r.snapshot_t[i + 1] : r.t_end;
-        const double e1 = i + 1 < r.snapshot_t.size() ? r.snapshot_l1_loc[i + 1] : r.errors->l1_loc;
-        r.l1_loc_spacetime += 0.5 * (t1 - r.snapshot_t[i]) * (r.snapshot_l1_loc[i] + e1);
-      }
-    }
-    r.norms_seconds += thread_cpu_seconds() - norms0;
-  }
-  // Output in creation order.
-  std::vector<std::size_t> at(q.size());
-  for (std::size_t k = 0; k < q.size(); ++k) at[q.id[k]] = k;
-  const double output0 = thread_cpu_seconds();
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    const std::size_t k = at[i];
-    for (int a = 0; a < dim; ++a) r.x.push_back(q.x[k][a]);
-    r.w.push_back(q.w[k]);
-    r.u.push_back(q.u[k]);
-    r.u_exact.push_back(exact ? (*exact)(to_reference_point(q.x[k]), r.t_end)
-                              : std::numeric_limits<double>::quiet_NaN());
-  }
+  const double output0 = record_final_state(r, q, exact.get(), box, s, [&] {
+    return cells_at_final_time(q, w0, x0, static_cast<bool>(fields.advection));
+  });
   // All threads: this one's, and what the pair loops' other threads spent.
   const double workers = worker_cpu_seconds() - worker0;
   r.stepping_seconds += workers;
@@ -363,31 +376,7 @@ RunResult run_fv_in(const Scene& s, const RunOptions& options, const Progress& p
   r.admissible_bound = fv->admissible_bound();
   r.weight_sum_initial = r.weight_sum_final = q.total_weight();
   r.boundary_terms = fv->wall_faces();
-  if (exact_field) {
-    const double norms0 = thread_cpu_seconds();
-    r.errors = error_norms(q, *exact_field, r.t_end, box, s.errors.loc_distance, s.errors.p);
-    r.lp_loc = r.errors->lp_loc;
-    if (!r.snapshot_t.empty()) {  // trapezoid rule over the snapshots and t_end, as for SPH
-      r.l1_loc_spacetime = 0.0;
-      for (std::size_t i = 0; i < r.snapshot_t.size(); ++i) {
-        const double t1 = i + 1 < r.snapshot_t.size() ? r.snapshot_t[i + 1] : r.t_end;
-        const double e1 = i + 1 < r.snapshot_t.size() ? r.snapshot_l1_loc[i + 1] : r.errors->l1_loc;
-        r.l1_loc_spacetime += 0.5 * (t1 - r.snapshot_t[i]) * (r.snapshot_l1_loc[i] + e1);
-      }
-    }
-    r.norms_seconds += thread_cpu_seconds() - norms0;
-  }
-  std::vector<std::size_t> at(q.size());
-  for (std::size_t k = 0; k < q.size(); ++k) at[q.id[k]] = k;
-  const double output0 = thread_cpu_seconds();
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    const std::size_t k = at[i];
-    for (int a = 0; a < dim; ++a) r.x.push_back(q.x[k][a]);
-    r.w.push_back(q.w[k]);
-    r.u.push_back(q.u[k]);
-    r.u_exact.push_back(exact_field ? (*exact_field)(to_reference_point(q.x[k]), r.t_end)
-                                    : std::numeric_limits<double>::quiet_NaN());
-  }
+  const double output0 = record_final_state(r, q, exact_field.get(), box, s, [&]() -> const ParticleSet<dim>& { return q; });
   r.cpu_seconds = thread_cpu_seconds() - cpu0;
   if (exact_field) r.norms_seconds += thread_cpu_seconds() - output0;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
