@@ -8,7 +8,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "lib/atomic_file.hpp"
 #include "lib/bench.hpp"
+#include "lib/work_precision.hpp"
 #include "lib/build_identity.hpp"
 #include "lib/kernel.hpp"
 #include "lib/numerical_flux.hpp"
@@ -197,6 +199,34 @@ int cmd_exact(const std::string& path, const std::string& points, const std::vec
   return 0;
 }
 
+// Each curve is named by its directory without the prefix all the
+// directories share (up to a '-'): wp-sine-smooth-sph-base → sph-base.
+int cmd_work_precision(const std::vector<std::string>& dirs, const std::string& out, const std::string& norm,
+                       const std::string& title, const std::vector<double>& targets) {
+  std::vector<std::string> names;
+  for (const auto& d : dirs) names.push_back(std::filesystem::path(d).lexically_normal().filename().string());
+  std::size_t common = names.front().size();
+  for (const auto& n : names) {
+    std::size_t i = 0;
+    while (i < common && i < n.size() && n[i] == names.front()[i]) ++i;
+    common = i;
+  }
+  if (names.size() > 1) {
+    const auto dash = names.front().rfind('-', common > 0 ? common - 1 : 0);
+    common = dash == std::string::npos ? 0 : dash + 1;
+  } else {
+    common = 0;
+  }
+  std::vector<WorkPrecisionCurve> curves;
+  for (std::size_t i = 0; i < dirs.size(); ++i) curves.push_back(read_work_precision_curve(dirs[i], names[i].substr(common), norm));
+  mark_pareto_front(curves);
+  const std::string table = work_precision_table(title, norm, curves, targets), csv = work_precision_csv(curves);
+  write_file_atomically(out + ".md", table);
+  write_file_atomically(out + ".csv", csv);
+  std::cout << table << "wrote " << out << ".md and " << out << ".csv\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -261,6 +291,19 @@ int main(int argc, char** argv) {
   bench->add_flag("--compare-rebuild", bench_config.compare_rebuild,
                   "static particles: also time the steps with the geometry rebuilt every step, and the ratio");
 
+  std::vector<std::string> wp_dirs;
+  std::string wp_out, wp_norm = "L1", wp_title;
+  std::vector<double> wp_targets{1e-1, 3e-2, 1e-2, 3e-3};
+  auto* wp = app.add_subcommand("work-precision",
+                                "error against solver CPU seconds over several studies of one problem: writes OUT.md "
+                                "(the cheapest setting per target error, the finite-volume seconds for the same error) "
+                                "and OUT.csv (every point, with its place on the Pareto front)");
+  wp->add_option("DIR", wp_dirs, "results directories of the studies (their errors.csv)")->required();
+  wp->add_option("--out", wp_out, "output prefix: OUT.md and OUT.csv")->required();
+  wp->add_option("--norm", wp_norm, "L1 | L2 | L1_loc")->check(CLI::IsMember({"L1", "L2", "L1_loc"}));
+  wp->add_option("--title", wp_title, "the table's title");
+  wp->add_option("--targets", wp_targets, "target errors")->delimiter(',');
+
   // Usage errors exit 2 with CLI11's message (its own codes, 105–109, are
   // outside the documented 0–3); --help exits 0.
   try {
@@ -275,6 +318,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return cmd_run(scene_path, out, sets, threads);
     if (sweep->parsed()) return cmd_sweep(scene_path, out, jobs, threads, sets, print_commands, collect, point, quick, reuse_stale);
     if (exact->parsed()) return cmd_exact(scene_path, points_file, sets);
+    if (wp->parsed()) return cmd_work_precision(wp_dirs, wp_out, wp_norm, wp_title, wp_targets);
     if (bench->parsed()) {
       for (int d : bench_dims) {
         BenchConfig c = bench_config;

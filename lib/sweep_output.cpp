@@ -280,6 +280,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
       "index,h,eps,kappa_prime,cfl,tau,tau_min,tau_max,h_over_eps2,eps_over_sqrt_tau,kappa_over_eps,scheme";
   const std::string run_columns =
       "N,mean_neighbours,min_neighbours,max_neighbours,steps,cfl_number_max,wall_seconds,cpu_seconds,"
+      "setup_seconds,stepping_seconds,norms_seconds,"
       "L1,L2,Linf,L1_loc,L1_strip,L1_loc_spacetime,mass_defect,max_principle_violation,max_principle_step_violation,"
       "mass_balance_defect,equilibrium_defect,boundary_terms,quadrature_loss,w_ratio_min,w_ratio_max";
   // A point without a run leaves the run's columns empty.
@@ -307,7 +308,8 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
     }
     csv << r.particles << "," << csv_number(r.mean_neighbours) << "," << r.min_neighbours << "," << r.max_neighbours
         << "," << r.steps << "," << csv_number(r.cfl_max) << "," << csv_number(r.wall_seconds) << ","
-        << csv_number(r.cpu_seconds) << "," << csv_number(norm_of(p, "L1")) << "," << csv_number(norm_of(p, "L2"))
+        << csv_number(r.cpu_seconds) << "," << csv_number(r.setup_seconds) << "," << csv_number(r.stepping_seconds) << ","
+        << csv_number(r.norms_seconds) << "," << csv_number(norm_of(p, "L1")) << "," << csv_number(norm_of(p, "L2"))
         << "," << csv_number(norm_of(p, "Linf")) << "," << csv_number(norm_of(p, "L1_loc")) << ","
         << csv_number(norm_of(p, "L1") - norm_of(p, "L1_loc")) << "," << csv_number(norm_of(p, "L1_loc_spacetime")) << ","
         << csv_number(r.mass_final - r.mass_initial)
