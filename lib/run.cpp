@@ -152,7 +152,7 @@ double record_final_state(RunResult& r, const ParticleSet<dim>& q, const referen
 template <int dim>
 RunResult run_in(const Scene& s, const RunOptions& options, const Progress& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const int threads = options.threads > 0 ? options.threads : omp_get_num_procs();
+  const int threads = options.threads > 0 ? options.threads : default_threads(s, omp_get_num_procs());
   omp_set_num_threads(threads);
   const double cpu0 = thread_cpu_seconds();
   const double worker0 = worker_cpu_seconds();

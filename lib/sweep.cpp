@@ -25,6 +25,7 @@
 #include <gsl/gsl_fit.h>
 
 #include "lib/domain.hpp"
+#include "lib/work_estimate.hpp"
 #include "lib/solver.hpp"
 
 namespace sphconv {
@@ -640,7 +641,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
         };
       try {
         RunOptions run_options = pt.run_options;
-        run_options.threads = threads;
+        run_options.threads = opt.threads > 0 ? opt.threads : default_threads(pt.scene, threads);
         o.result = run_scene(pt.scene, run_options, progress);
         if (!stem.empty() && opt.keep_particles) write_file_atomically(stem.string() + ".particles.csv", particles_csv(*o.result));
         o.result->x.clear(), o.result->w.clear(), o.result->u.clear(), o.result->u_exact.clear();

@@ -235,4 +235,9 @@ void check_work(const Scene& s) {
   }
 }
 
+int default_threads(const Scene& scene, int available) {
+  if (available <= 1) return 1;
+  return estimate_work(scene).pairs < kPairsForThreads ? 1 : available;
+}
+
 }  // namespace sphconv

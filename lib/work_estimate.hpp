@@ -43,6 +43,15 @@ WorkEstimate estimate_work(const Scene& scene);
 // max_pair_memory, lib/pair_storage.hpp), from the estimate.
 PairStorage pair_storage_of(const Scene& scene, const WorkEstimate& estimate);
 
+// The threads of a run's pair loops when the user gave none: `available`,
+// unless the scene has fewer than kPairsForThreads pairs, then one.  A
+// small run's step is tens of microseconds, less than the fork and join of
+// a parallel region; on a busy machine the waiting thread spins at the
+// barrier and a 4 s sweep of 1D points took 4 minutes.  The results are
+// the same bits for any number of threads (tests/lib/pair_storage_test.cpp).
+inline constexpr double kPairsForThreads = 5e4;
+int default_threads(const Scene& scene, int available);
+
 // Throws SceneError, naming the key that drives it and how to raise the
 // limit, if the estimate exceeds scene.limits.
 void check_work(const Scene& scene);

@@ -64,3 +64,23 @@ for f in studies/*.toml; do
   echo "![$name: error against h and ε]($rel/convergence.png)"
   echo
 done
+# The work–precision problems: each one's table (written by `sphconv
+# work-precision` from its member studies) and plot.
+wp=$(ls $R/wp-*.md 2>/dev/null || true)
+if [ -n "$wp" ]; then
+  echo "## Work–precision"
+  echo
+  echo "One table and plot per problem, from the studies \`wp-PROBLEM-SETTING\` above (docs/work-precision.md)."
+  echo
+  for t in $wp; do
+    p=$(basename "$t" .md)
+    echo "### $p"
+    echo
+    sed -n '1s/^### /**/p' "$t" | sed 's/$/**/'
+    echo
+    sed -n '2,$p' "$t"
+    echo
+    echo "![$p: error against solver CPU seconds](results/$p.png)"
+    echo
+  done
+fi
