@@ -80,7 +80,7 @@ std::string untimed_csv(const fs::path& f) {
     while (std::getline(ls, cell, ',')) cells.push_back(cell);
     if (row == 0)
       for (int i = 0; i < static_cast<int>(cells.size()); ++i)
-        if (cells[i] == "wall_seconds" || cells[i] == "cpu_seconds") drop.push_back(i);
+        if (cells[i].size() > 8 && cells[i].compare(cells[i].size() - 8, 8, "_seconds") == 0) drop.push_back(i);  // every timing
     for (int i = 0; i < static_cast<int>(cells.size()); ++i)
       if (std::find(drop.begin(), drop.end(), i) == drop.end()) out += cells[i] + ",";
     out += "\n";
