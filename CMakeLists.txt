@@ -81,6 +81,16 @@ if(SPHCONV_SANITIZER_FLAGS)
   string(APPEND SPHCONV_BUILD_INFO " ${_flags}")
 endif()
 
+# What lib/provenance.cpp records at run time besides the commit (which it
+# reads then from git in this source tree): the build type, the flags of the
+# compiler command (CMAKE_CXX_FLAGS, the build type's flags, the sanitizer
+# flags) and the options every target adds.
+string(STRIP "${_type_flags} ${SPHCONV_SANITIZER_FLAGS}" SPHCONV_CXX_FLAGS)
+list(JOIN SPHCONV_CXX_FLAGS " " SPHCONV_CXX_FLAGS)
+get_directory_property(_options COMPILE_OPTIONS)
+list(JOIN _options " " SPHCONV_COMPILE_OPTIONS)
+set(SPHCONV_COMPILER "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} (${CMAKE_CXX_COMPILER})")
+
 execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE SPHCONV_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT SPHCONV_GIT_COMMIT)

@@ -12,6 +12,7 @@
 #include "lib/build_identity.hpp"
 #include "lib/kernel.hpp"
 #include "lib/numerical_flux.hpp"
+#include "lib/provenance.hpp"
 #include "lib/run.hpp"
 #include "lib/scalar_flux.hpp"
 #include "lib/scene.hpp"
@@ -73,6 +74,10 @@ int cmd_list() {
   return 0;
 }
 
+// The command line as typed (with --set and --quick), for summary.json and
+// provenance.json (lib/provenance.hpp).
+std::string command_line;
+
 int cmd_run(const std::string& path, const std::string& out, const std::vector<std::string>& sets, int threads) {
   const Scene scene = load_scene(path, sets);
   const bool tty = stderr_is_terminal();
@@ -87,7 +92,7 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
   const RunResult r = run_scene(scene, options, progress);
   if (tty) std::cerr << "\r" << std::string(50, ' ') << "\r";
   const std::string dir = out.empty() ? "out/" + std::filesystem::path(path).stem().string() : out;
-  write_run_outputs(scene, r, dir);
+  write_run_outputs(scene, r, dir, command_line);
   std::cout << "N = " << r.particles << ", mean neighbours " << r.mean_neighbours << ", steps " << r.steps
             << ", " << r.threads << " thread(s), pairs " << r.pairs << ", wall " << r.wall_seconds << " s";
   if (r.errors) std::cout << ", L1 error " << r.errors->l1 << ", L2 error " << r.errors->l2;
@@ -119,6 +124,7 @@ int cmd_sweep(const std::string& path, const std::string& out, int jobs, int thr
   opt.collect_only = !collect.empty();
   opt.only_point = point;
   opt.reuse_stale = reuse_stale;
+  opt.command_line = command_line;
   if (quick) opt.first_points = study.quick_points;
   if (point >= 0 && static_cast<std::size_t>(point) >= study.point_count())
     throw SceneError(path + ": --point " + std::to_string(point) + ": the study has " +
@@ -263,6 +269,7 @@ int main(int argc, char** argv) {
 
   // Usage errors exit 2 with CLI11's message (its own codes, 105–109, are
   // outside the documented 0–3); --help exits 0.
+  command_line = shell_command_line(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,11 +10,13 @@
 #include <numbers>
 
 #include "lib/boundary_data.hpp"
+#include "lib/build_identity.hpp"
 #include "lib/domain.hpp"
 #include "lib/atomic_file.hpp"
 #include "lib/finite_volume.hpp"
 #include "lib/json.hpp"
 #include "lib/model_fields.hpp"
+#include "lib/provenance.hpp"
 #include "lib/scene_particles.hpp"
 #include "lib/solver.hpp"
 #include "lib/vtk.hpp"
@@ -402,7 +404,7 @@ RunResult run_scene(const Scene& s, const RunOptions& options, const Progress& p
 
 RunResult run_scene(const Scene& s, const Progress& progress) { return run_scene(s, RunOptions{}, progress); }
 
-std::string summary_json(const Scene& s, const RunResult& r) {
+std::string summary_json(const Scene& s, const RunResult& r, const std::string& command_line) {
   const auto& z = s.discretization;
   const bool fv = s.scheme_method == "fv";
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -490,6 +492,10 @@ std::string summary_json(const Scene& s, const RunResult& r) {
     e.add("Lp_loc", lp.dump(4));
     o.add("errors", e.dump(2));
   }
+  JsonObject prov;
+  add_provenance(prov, command_line);
+  prov.str("binary", binary_identity());
+  o.add("provenance", prov.dump(2));
   return o.dump() + "\n";
 }
 
@@ -508,14 +514,14 @@ std::string particles_csv(const RunResult& r) {
   return csv.str();
 }
 
-void write_run_outputs(const Scene& s, const RunResult& r, const std::string& dir) {
+void write_run_outputs(const Scene& s, const RunResult& r, const std::string& dir, const std::string& command_line) {
   const std::filesystem::path d(dir);
   const bool existed = std::filesystem::exists(d);
   std::filesystem::create_directories(d);
   try {
     write_files_atomically({{d / "particles.csv", particles_csv(r)},
                             {d / "particles.vtk", vtk_particles(r, "sphconv " + s.file + ", t = " + std::to_string(r.t_end))},
-                            {d / "summary.json", summary_json(s, r)}});
+                            {d / "summary.json", summary_json(s, r, command_line)}});
   } catch (...) {
     std::error_code ec;
     if (!existed) std::filesystem::remove(d, ec);  // only if still empty

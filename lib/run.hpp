@@ -98,9 +98,12 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, const Progres
 // temporaries and renamed only when all three were written, so that a failed
 // or interrupted write leaves none of them (and no temporary) behind; DIR is
 // removed again if this call created it.
-void write_run_outputs(const Scene& scene, const RunResult& result, const std::string& dir);
+// command_line: the command that made the run (lib/provenance.hpp; empty for
+// a library call), recorded with the run-time provenance in summary.json.
+void write_run_outputs(const Scene& scene, const RunResult& result, const std::string& dir,
+                       const std::string& command_line = "");
 
-std::string summary_json(const Scene& scene, const RunResult& result);
+std::string summary_json(const Scene& scene, const RunResult& result, const std::string& command_line = "");
 
 // x[,y[,z]],w,u,u_exact of the final particles (particles.csv, and the
 // per-point files of sweeps that keep particles for plots).

@@ -572,6 +572,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
   const std::string binary = opt.binary.empty() ? binary_identity() : opt.binary;
   out.binary = binary;
   out.reuse_stale = opt.reuse_stale;
+  out.command_line = opt.command_line;
   auto print_progress = [&](std::size_t i, long steps, bool force) {  // io held
     const auto now = std::chrono::steady_clock::now();
     if (!force && now - last_print < std::chrono::milliseconds(250)) return;
@@ -606,6 +607,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
         if (auto old = read_point_record(stem.string() + ".toml", pt, binary)) {
           if (!old->stale || opt.reuse_stale) {
             out.points[i] = *old;
+            out.points[i].fingerprint = pt.fingerprint;
             if (study.is_map()) out.points[i].map_x = study.map_x_of(i), out.points[i].map_y = study.map_y_of(i);
             std::lock_guard lock(io);
             fraction[i] = 1.0, work[i] = 0.0;  // not part of this run's rate
@@ -622,6 +624,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
       }
       PointOutcome o;
       o.binary = binary;
+      o.fingerprint = pt.fingerprint;
       const auto& z = pt.scene.discretization;
       o.h = z.h;
       o.eps = z.eps;

@@ -108,6 +108,7 @@ struct PointOutcome {
   bool stale = false;
   std::string binary;       // the identity of the binary that computed it (build_identity.hpp)
   double map_x = 0.0, map_y = 0.0;  // a map's point: its axis values
+  std::string fingerprint;  // SweepPoint::fingerprint: the point's resolved scene (provenance.json lists it)
   std::optional<RunResult> result;
   // The value of a rate axis ("h", "eps", "kappa_ratio", "cfl").
   double axis(const std::string& name) const;
@@ -151,6 +152,7 @@ struct SweepOutcome {
   int jobs = 1;
   std::string binary;  // the identity this sweep ran under (and compared records with)
   bool reuse_stale = false;
+  std::string command_line;  // SweepOptions::command_line
   // Points that failed (an error, not an instability): the CLI exits 1 if any.
   int failed_points() const;
 };
@@ -168,6 +170,7 @@ struct SweepOptions {
   // (build_identity.hpp), unless reuse_stale: then it is reused and marked stale.
   bool reuse_stale = false;
   std::string binary;         // the identity to run under; empty: binary_identity() (tests set it)
+  std::string command_line;   // the command that ran the sweep (provenance.json; lib/provenance.hpp)
 };
 
 // DIR/points/point-I.toml: the record's TOML, then a last line

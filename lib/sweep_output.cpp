@@ -17,6 +17,7 @@
 #include "lib/atomic_file.hpp"
 #include "lib/build_identity.hpp"
 #include "lib/json.hpp"
+#include "lib/provenance.hpp"
 #include "lib/sweep.hpp"
 
 
@@ -336,9 +337,6 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
   write_file_atomically(dir / "table-wide.tex", sweep_table_tex(s, o, true));
 
   JsonObject prov;
-  std::time_t now = std::time(nullptr);
-  char date[64];
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   std::ostringstream scene;
   scene << s.scene_table;
   // Points reused from another binary's records (--reuse-stale): listed with
@@ -352,18 +350,28 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
       stale += std::string(stale_count++ ? ", " : "") + e.dump(4);
     }
   stale += "]";
-  prov.str("study", s.file)
-      .str("git_commit", git_commit() + " (at configure time)")
-      .str("build", build_info())
+  // Every point's resolved scene (its record's fingerprint), in point order.
+  std::string points = "[";
+  for (std::size_t i = 0; i < o.points.size(); ++i) {
+    JsonObject e;
+    e.integer("point", static_cast<long long>(i)).str("resolved_scene", o.points[i].fingerprint);
+    points += std::string(i ? ", " : "") + e.dump(4);
+  }
+  points += "]";
+  prov.str("study", s.file);
+  // The run-time provenance (lib/provenance.hpp): the commit and dirty flag
+  // of the source tree when the tables were written, the build, the machine
+  // and this command; then the identity the points were compared with.
+  add_provenance(prov, o.command_line);
+  prov.str("build", build_info())
       .str("binary", o.binary)
       .boolean("reuse_stale", o.reuse_stale)
       .integer("stale_points_reused", stale_count)
       .add("stale_points", stale)
       .integer("jobs", o.jobs)
-      .integer("hardware_threads", static_cast<long long>(std::thread::hardware_concurrency()))
-      .str("date", date)
       .str("regime", regime_line(s))
-      .str("scene", scene.str());
+      .str("scene", scene.str())
+      .add("points", points);
   write_file_atomically(dir / "provenance.json", prov.dump() + "\n");
 }
 
