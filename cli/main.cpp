@@ -96,7 +96,7 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
   std::cout << "N = " << r.particles << ", mean neighbours " << r.mean_neighbours << ", steps " << r.steps
             << ", " << r.threads << " thread(s), pairs " << r.pairs << ", wall " << r.wall_seconds << " s";
   if (r.errors) std::cout << ", L1 error " << r.errors->l1 << ", L2 error " << r.errors->l2;
-  std::cout << "\nwrote " << dir << "/summary.json, " << dir << "/particles.csv and " << dir << "/particles.vtk\n";
+  std::cout << "\nwrote " << dir << "/summary.json, " << dir << "/particles.csv and " << dir << "/particles.vtu\n";
   return 0;
 }
 
@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
   int jobs = 1, point = -1, threads = 0;
   bool print_commands = false, quick = false, reuse_stale = false;
 
-  auto* run = app.add_subcommand("run", "run one scene; writes DIR/summary.json and DIR/particles.csv");
+  auto* run = app.add_subcommand("run", "run one scene; writes DIR/summary.json (results and provenance), DIR/particles.csv and DIR/particles.vtu (VTK XML, for ParaView)");
   run->add_option("SCENE", scene_path, "scene file (TOML)")->required();
   run->add_option("--out", out, "output directory (default out/<scene name>)");
   run->add_option("--set", sets, "override a scene key, e.g. discretization.h=0.005");
@@ -229,7 +229,7 @@ int main(int argc, char** argv) {
 
   auto* sweep = app.add_subcommand("sweep", "run a sweep (without STUDY: the embedded default study)");
   sweep->add_option("STUDY", scene_path, "study file (TOML: a scene plus [sweep])");
-  sweep->add_option("--out", out, "output directory for errors.csv, rates.csv (successive rates), fits.csv (least-squares rates), table.md, table.tex (one column), table-wide.tex, provenance.json");
+  sweep->add_option("--out", out, "output directory for errors.csv, rates.csv (successive rates), fits.csv (least-squares rates), table.md, table.tex (one column), table-wide.tex, provenance.json, and points/point-I.toml (each point's sealed record) and points/point-I.particles.csv (its final particles)");
   sweep->add_option("--jobs", jobs, "points run in parallel")->check(CLI::Range(1, 64));
   sweep->add_option("--threads", threads, "threads of each point's pair loops (default: cores / jobs)")
       ->check(CLI::Range(1, 256));

@@ -520,7 +520,7 @@ void write_run_outputs(const Scene& s, const RunResult& r, const std::string& di
   std::filesystem::create_directories(d);
   try {
     write_files_atomically({{d / "particles.csv", particles_csv(r)},
-                            {d / "particles.vtk", vtk_particles(r, "sphconv " + s.file + ", t = " + std::to_string(r.t_end))},
+                            {d / "particles.vtu", vtu_particles(r, "sphconv " + s.file + ", t = " + std::to_string(r.t_end))},
                             {d / "summary.json", summary_json(s, r, command_line)}});
   } catch (...) {
     std::error_code ec;

@@ -94,7 +94,7 @@ struct RunOptions {
 };
 RunResult run_scene(const Scene& scene, const RunOptions& options, const Progress& progress = {});
 
-// DIR/summary.json, DIR/particles.csv and DIR/particles.vtk, all written to
+// DIR/summary.json, DIR/particles.csv and DIR/particles.vtu, all written to
 // temporaries and renamed only when all three were written, so that a failed
 // or interrupted write leaves none of them (and no temporary) behind; DIR is
 // removed again if this call created it.

@@ -55,3 +55,9 @@ add_test(NAME malformed.outputs_and_usage
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/malformed/outputs_and_usage.sh $<TARGET_FILE:sphconv>
                  ${CMAKE_CURRENT_SOURCE_DIR}/malformed/good/quick.toml)
 set_tests_properties(malformed.outputs_and_usage PROPERTIES LABELS malformed TIMEOUT 60)
+
+# particles.vtu read back by VTK's XML reader (python3-vtk9) and compared
+# with particles.csv; skipped (77) only where no python3 imports vtk.
+add_test(NAME vtu.read_back COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/vtu/run.sh $<TARGET_FILE:sphconv>
+                                     ${CMAKE_CURRENT_SOURCE_DIR}/vtu/tiny-2d.toml)
+set_tests_properties(vtu.read_back PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)

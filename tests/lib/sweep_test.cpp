@@ -324,23 +324,30 @@ TEST(Sweep, UnstablePointIsRecordedWithItsStepNotAsAnError) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Vtk, LegacyPolydataHasOneVertexAndFourArraysPerParticle) {
+// The text of the writer; tests/vtu reads a run's file back with VTK itself.
+TEST(Vtk, UnstructuredGridHasOneVertexPerParticleAndUActive) {
   RunResult r;
   r.dimension = 2;
   r.x = {0.1, 0.2, 0.3, 0.4};
   r.w = {0.5, 0.5};
   r.u = {1.0, 2.0};
   r.u_exact = {1.5, 2.0};
-  const std::string text = vtk_particles(r, "test");
-  std::istringstream in(text);
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, "# vtk DataFile Version 3.0");
-  EXPECT_NE(text.find("DATASET POLYDATA\nPOINTS 2 double\n0.1 0.2 0\n0.3 0.4 0\n"), std::string::npos);
-  EXPECT_NE(text.find("VERTICES 2 4\n1 0\n1 1\n"), std::string::npos);
-  EXPECT_NE(text.find("POINT_DATA 2\n"), std::string::npos);
-  EXPECT_NE(text.find("SCALARS error double 1\nLOOKUP_TABLE default\n-0.5\n0\n"), std::string::npos);
-  for (const char* a : {"SCALARS w ", "SCALARS u ", "SCALARS u_exact "}) EXPECT_NE(text.find(a), std::string::npos) << a;
+  const std::string text = vtu_particles(r, "a -- title");
+  EXPECT_EQ(text.rfind("<?xml version=\"1.0\"?>\n<!-- a - - title -->\n", 0), 0u) << text;
+  EXPECT_NE(text.find("<Piece NumberOfPoints=\"2\" NumberOfCells=\"2\">"), std::string::npos);
+  EXPECT_NE(text.find("<PointData Scalars=\"u\">\n<DataArray type=\"Float64\" Name=\"u\""), std::string::npos) << text;
+  EXPECT_NE(text.find("NumberOfComponents=\"3\" format=\"ascii\">\n0.10000000000000001 0.20000000000000001 0 "
+                      "0.29999999999999999 0.40000000000000002 0\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("Name=\"connectivity\" format=\"ascii\">\n0 1\n"), std::string::npos);
+  EXPECT_NE(text.find("Name=\"offsets\" format=\"ascii\">\n1 2\n"), std::string::npos);
+  EXPECT_NE(text.find("Name=\"types\" format=\"ascii\">\n1 1\n"), std::string::npos);
+  EXPECT_NE(text.find("Name=\"error\" format=\"ascii\">\n-0.5 0\n"), std::string::npos);
+  for (const char* a : {"\"w\"", "\"u_exact\""}) EXPECT_NE(text.find(std::string("Name=") + a), std::string::npos) << a;
+  // Without an exact solution (NaN u_exact) neither u_exact nor error.
+  r.u_exact = {std::nan(""), std::nan("")};
+  const std::string bare = vtu_particles(r, "t");
+  EXPECT_EQ(bare.find("u_exact"), std::string::npos);
+  EXPECT_EQ(bare.find("error"), std::string::npos);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #!/bin/sh
 # What the corpus files cannot say: a run whose outputs cannot all be written
 # leaves none of them (DIR/summary.json a directory: before, particles.csv,
-# particles.vtk and a .tmp stayed), and the command line's usage errors exit 2
+# particles.vtu (then .vtk) and a .tmp stayed), and the command line's usage errors exit 2
 # while --help exits 0 (before: CLI11's 105/106/109).
 # Usage: outputs_and_usage.sh SPHCONV SCENE   (SCENE: any valid, quick scene)
 set -u
@@ -21,7 +21,7 @@ check "run with summary.json a directory: DIR afterwards" "summary.json" "$(ls -
 
 "$sphconv" run "$scene" --out "$work/good" >/dev/null 2>&1
 check "a good run: exit" 0 $?
-check "a good run: DIR" "particles.csv particles.vtk summary.json" "$(ls -A "$work/good" | sort | tr '\n' ' ' | sed 's/ $//')"
+check "a good run: DIR" "particles.csv particles.vtu summary.json" "$(ls -A "$work/good" | sort | tr '\n' ' ' | sed 's/ $//')"
 
 "$sphconv" >/dev/null 2>&1
 check "no subcommand" 2 $?
