@@ -108,12 +108,14 @@ int cmd_sweep(const std::string& path, const std::string& out, int jobs, int thr
     const std::string dir = out.empty() ? "out/" + std::filesystem::path(path).stem().string() : out;
     std::size_t n = study.point_count();
     if (quick) n = std::min<std::size_t>(n, static_cast<std::size_t>(study.quick_points));
+    // Each argument quoted for a shell (a path with a space, a --set value
+    // with a quote), so that GNU parallel or a shell runs the lines as printed.
     std::string common;
-    for (const auto& s : sets) common += " --set '" + s + "'";
+    for (const auto& s : sets) common += " --set " + shell_quote(s);
     if (quick) common += " --quick";
     for (std::size_t i = 0; i < n; ++i)
-      std::cout << "sphconv sweep " << path << common << " --point " << i << " --out " << dir << "\n";
-    std::cout << "# then: sphconv sweep " << path << common << " --collect " << dir << "\n";
+      std::cout << "sphconv sweep " << shell_quote(path) << common << " --point " << i << " --out " << shell_quote(dir) << "\n";
+    std::cout << "# then: sphconv sweep " << shell_quote(path) << common << " --collect " << shell_quote(dir) << "\n";
     return 0;
   }
   SweepOptions opt;

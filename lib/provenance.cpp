@@ -40,15 +40,6 @@ bool shell_safe(char c) {
          std::string_view("_-./=:,+@%").find(c) != std::string_view::npos;
 }
 
-std::string shell_quote(const std::string& a) {
-  bool safe = !a.empty();
-  for (char c : a) safe = safe && shell_safe(c);
-  if (safe) return a;
-  std::string q = "'";
-  for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 struct Command {
   std::string output;  // stdout and stderr
   int status = -1;     // the exit code; -1 if it could not be run
@@ -105,6 +96,15 @@ JsonObject dependency_versions() {
 }
 
 }  // namespace
+
+std::string shell_quote(const std::string& a) {
+  bool safe = !a.empty();
+  for (char c : a) safe = safe && shell_safe(c);
+  if (safe) return a;
+  std::string q = "'";
+  for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
 
 std::string source_dir() { return SPHCONV_SOURCE_DIR; }
 

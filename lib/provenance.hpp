@@ -32,6 +32,9 @@ SourceTree source_tree(const std::string& dir);
 // The source directory this build was configured from.
 std::string source_dir();
 
+// a, single-quoted if a shell would split or expand it (as ' → '\'').
+std::string shell_quote(const std::string& a);
+
 // argv as one shell command line: arguments with characters a shell treats
 // specially are single-quoted, so the line can be pasted back.
 std::string shell_command_line(int argc, const char* const* argv);

@@ -61,3 +61,11 @@ set_tests_properties(malformed.outputs_and_usage PROPERTIES LABELS malformed TIM
 add_test(NAME vtu.read_back COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/vtu/run.sh $<TARGET_FILE:sphconv>
                                      ${CMAKE_CURRENT_SOURCE_DIR}/vtu/tiny-2d.toml)
 set_tests_properties(vtu.read_back PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+# A sweep's points as separate commands (GNU parallel; the Slurm script's
+# batch tasks, run here without Slurm) give the in-process sweep's tables.
+foreach(mode parallel slurm)
+  add_test(NAME distributed.${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/distributed/run.sh ${mode}
+                                            $<TARGET_FILE:sphconv> ${CMAKE_CURRENT_SOURCE_DIR}/distributed/study.toml)
+  set_tests_properties(distributed.${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endforeach()
