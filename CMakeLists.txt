@@ -20,6 +20,7 @@ find_package(GSL REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)      # summary.json, provenance.json, bench (lib/json.hpp)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 # Threads inside a run (the pair loops, lib/slab_schedule.hpp): libgomp with

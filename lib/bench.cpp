@@ -171,30 +171,32 @@ std::string bench_in(const BenchConfig& c) {
   double checksum = 0.0;
   for (double v : u_by_id) checksum += std::abs(v - 0.5);
 
-  JsonObject o;
+  Json o;
   const double step_wall = median(wall), step_cpu = median(cpu);
-  o.str("benchmark", "step")
-      .integer("dimension", dim)
-      .str("flux", c.flux)
-      .str("numerical_flux", c.numerical_flux)
-      .str("data", c.data)
-      .str("particles_move", c.moving ? "moving" : "static")
-      .str("order", c.shuffled ? "shuffled" : "lattice")
-      .str("pairs", c.pairs)
-      .integer("threads", c.threads)
-      .integer("N", static_cast<long long>(solver.particles().size()))
-      .num("eps_over_h", c.eps_over_h)
-      .num("mean_neighbours", solver.neighbour_stats().mean)
-      .num("pairs", pairs)
-      .integer("repeats", c.repeats)
-      .num("seconds_per_step", step_wall)
-      .num("cpu_seconds_per_step", step_cpu)
-      .num("pairs_per_second", pairs / step_wall)
-      .num("pairs_per_cpu_second", pairs / step_cpu)
-      .num("bytes_per_particle", 1024.0 * static_cast<double>(std::max(0L, rss1 - rss0)) /
-                                     static_cast<double>(solver.particles().size()))
-      .num("checksum", checksum);
-  if (!c.moving) o.num("rate_checksum", rate_checksum);
+  o["benchmark"] = "step";
+  o["dimension"] = dim;
+  o["flux"] = c.flux;
+  o["numerical_flux"] = c.numerical_flux;
+  o["data"] = c.data;
+  o["particles_move"] = c.moving ? "moving" : "static";
+  o["order"] = c.shuffled ? "shuffled" : "lattice";
+  o["pairs"] = c.pairs;
+  o["threads"] = c.threads;
+  o["N"] = solver.particles().size();
+  o["eps_over_h"] = c.eps_over_h;
+  o["mean_neighbours"] = solver.neighbour_stats().mean;
+  // Was a second "pairs" (the count) in the same object, which a JSON reader
+  // takes in place of the storage above.
+  o["pair_count"] = pairs;
+  o["repeats"] = c.repeats;
+  o["seconds_per_step"] = step_wall;
+  o["cpu_seconds_per_step"] = step_cpu;
+  o["pairs_per_second"] = pairs / step_wall;
+  o["pairs_per_cpu_second"] = pairs / step_cpu;
+  o["bytes_per_particle"] =
+      1024.0 * static_cast<double>(std::max(0L, rss1 - rss0)) / static_cast<double>(solver.particles().size());
+  o["checksum"] = checksum;
+  if (!c.moving) o["rate_checksum"] = rate_checksum;
   if (c.compare_rebuild) {
     if (c.moving) throw std::invalid_argument("bench: --compare-rebuild is for static particles (moving ones rebuild anyway)");
     // The same steps from the same state with everything rebuilt after each
@@ -210,9 +212,9 @@ std::string bench_in(const BenchConfig& c) {
     }
     std::vector<double> forced_by_id(rebuilt.particles().size());
     for (std::size_t k = 0; k < forced_by_id.size(); ++k) forced_by_id[rebuilt.particles().id[k]] = rebuilt.particles().u[k];
-    o.num("rebuild_every_step_cpu_seconds_per_step", median(forced_cpu))
-        .num("static_over_rebuild_time_per_step", step_cpu / median(forced_cpu))
-        .boolean("rebuild_every_step_bitwise_equal", forced_by_id == u_by_id);
+    o["rebuild_every_step_cpu_seconds_per_step"] = median(forced_cpu);
+    o["static_over_rebuild_time_per_step"] = step_cpu / median(forced_cpu);
+    o["rebuild_every_step_bitwise_equal"] = forced_by_id == u_by_id;
   }
   if (c.plain) {
     std::vector<double> rate(input.size()), cm(input.size()), gamma(input.size());
@@ -228,15 +230,12 @@ std::string bench_in(const BenchConfig& c) {
     });
     for (double v : rate) plain_sum += std::abs(v);
     const double plain = median(plain_cpu);
-    o.num("plain_loop_cpu_seconds", plain)
-        .num("plain_loop_pairs_per_cpu_second", pairs / plain)
-        .num("plain_loop_rate_checksum", plain_sum)
-        .num("ratio_to_plain_loop", plain / step_cpu);
+    o["plain_loop_cpu_seconds"] = plain;
+    o["plain_loop_pairs_per_cpu_second"] = pairs / plain;
+    o["plain_loop_rate_checksum"] = plain_sum;
+    o["ratio_to_plain_loop"] = plain / step_cpu;
   }
-  std::string line = o.dump();
-  for (char& ch : line)
-    if (ch == '\n') ch = ' ';
-  return line;
+  return json_text(o, -1);  // one line
 }
 
 }  // namespace

@@ -1,71 +1,23 @@
-// A minimal JSON writer for run summaries and provenance records.  Written by
-// hand because no JSON library is among the project's dependencies and the
-// output needs only objects, arrays, strings and numbers.
+// The JSON of summary.json, provenance.json and `sphconv bench`:
+// nlohmann::ordered_json (members stay in the order they are set) and one
+// way to write it.  Numbers: nlohmann writes a double as the shortest
+// decimal that reads back to the same double (Grisu2, at most 17
+// significant digits), so every value round-trips (tests/lib/json_test.cpp);
+// NaN and ±inf, which JSON lacks, are written as null.  Strings are written
+// as UTF-8; an invalid byte (a file name, say) becomes U+FFFD instead of
+// failing the write.
 #pragma once
 
-#include <cmath>
-#include <cstdio>
-#include <sstream>
+#include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
 
 namespace sphconv {
 
-inline std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
+using Json = nlohmann::ordered_json;
+
+// indent < 0: one line without spaces; else members one per line, indented.
+inline std::string json_text(const Json& j, int indent = 2) {
+  return j.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
-
-// Round-trip precision; non-finite numbers (not JSON) become null.
-inline std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-// An object written member by member, in order.
-class JsonObject {
- public:
-  JsonObject& add(const std::string& key, const std::string& raw_json) {
-    members_.push_back(json_string(key) + ": " + raw_json);
-    return *this;
-  }
-  JsonObject& str(const std::string& key, const std::string& v) { return add(key, json_string(v)); }
-  JsonObject& num(const std::string& key, double v) { return add(key, json_number(v)); }
-  JsonObject& integer(const std::string& key, long long v) { return add(key, std::to_string(v)); }
-  JsonObject& boolean(const std::string& key, bool v) { return add(key, v ? "true" : "false"); }
-  JsonObject& nums(const std::string& key, const std::vector<double>& v) {
-    std::string a = "[";
-    for (std::size_t i = 0; i < v.size(); ++i) a += (i ? ", " : "") + json_number(v[i]);
-    return add(key, a + "]");
-  }
-  std::string dump(int indent = 0) const {
-    const std::string pad(indent + 2, ' ');
-    std::string s = "{\n";
-    for (std::size_t i = 0; i < members_.size(); ++i)
-      s += pad + members_[i] + (i + 1 < members_.size() ? ",\n" : "\n");
-    return s + std::string(indent, ' ') + "}";
-  }
-
- private:
-  std::vector<std::string> members_;
-};
 
 }  // namespace sphconv

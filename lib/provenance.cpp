@@ -82,16 +82,18 @@ std::string cpu_model() {
 #define SPHCONV_STR2(x) #x
 #define SPHCONV_STR(x) SPHCONV_STR2(x)
 
-JsonObject dependency_versions() {
-  JsonObject d;
-  d.str("Eigen", SPHCONV_STR(EIGEN_WORLD_VERSION) "." SPHCONV_STR(EIGEN_MAJOR_VERSION) "." SPHCONV_STR(EIGEN_MINOR_VERSION))
-      .str("Boost", std::to_string(BOOST_VERSION / 100000) + "." + std::to_string(BOOST_VERSION / 100 % 1000) + "." +
-                        std::to_string(BOOST_VERSION % 100))
-      .str("GSL", GSL_VERSION)
-      .str("toml++", SPHCONV_STR(TOML_LIB_MAJOR) "." SPHCONV_STR(TOML_LIB_MINOR) "." SPHCONV_STR(TOML_LIB_PATCH))
-      .str("CLI11", CLI11_VERSION)
-      // _OPENMP: the date (yyyymm) of the OpenMP specification the compiler implements.
-      .str("OpenMP", "_OPENMP " SPHCONV_STR(_OPENMP));
+Json dependency_versions() {
+  Json d;
+  d["Eigen"] = SPHCONV_STR(EIGEN_WORLD_VERSION) "." SPHCONV_STR(EIGEN_MAJOR_VERSION) "." SPHCONV_STR(EIGEN_MINOR_VERSION);
+  d["Boost"] = std::to_string(BOOST_VERSION / 100000) + "." + std::to_string(BOOST_VERSION / 100 % 1000) + "." +
+               std::to_string(BOOST_VERSION % 100);
+  d["GSL"] = GSL_VERSION;
+  d["toml++"] = SPHCONV_STR(TOML_LIB_MAJOR) "." SPHCONV_STR(TOML_LIB_MINOR) "." SPHCONV_STR(TOML_LIB_PATCH);
+  d["CLI11"] = CLI11_VERSION;
+  // _OPENMP: the date (yyyymm) of the OpenMP specification the compiler implements.
+  d["OpenMP"] = "_OPENMP " SPHCONV_STR(_OPENMP);
+  d["nlohmann_json"] = SPHCONV_STR(NLOHMANN_JSON_VERSION_MAJOR) "." SPHCONV_STR(NLOHMANN_JSON_VERSION_MINOR) "." SPHCONV_STR(
+      NLOHMANN_JSON_VERSION_PATCH);
   return d;
 }
 
@@ -140,26 +142,26 @@ std::string shell_command_line(int argc, const char* const* argv) {
   return line;
 }
 
-void add_provenance(JsonObject& o, const std::string& command_line) {
+void add_provenance(Json& o, const std::string& command_line) {
   const std::time_t now = std::time(nullptr);
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   const SourceTree tree = source_tree(source_dir());
-  o.str("command_line", command_line)
-      .str("date", date)
-      .str("source_dir", source_dir())
-      .str("git_commit", tree.commit);
-  if (tree.dirty) o.boolean("git_dirty", *tree.dirty);
-  else o.str("git_dirty", "unknown");
-  o.str("git_note", tree.note)
-      .str("build_type", SPHCONV_BUILD_TYPE)
-      .str("cxx_flags", SPHCONV_CXX_FLAGS)
-      .str("compile_options", SPHCONV_COMPILE_OPTIONS)
-      .str("compiler", SPHCONV_COMPILER)
-      .add("dependencies", dependency_versions().dump(2))
-      .str("host", host_name())
-      .str("cpu_model", cpu_model())
-      .integer("hardware_threads", static_cast<long long>(std::thread::hardware_concurrency()));
+  o["command_line"] = command_line;
+  o["date"] = date;
+  o["source_dir"] = source_dir();
+  o["git_commit"] = tree.commit;
+  if (tree.dirty) o["git_dirty"] = *tree.dirty;
+  else o["git_dirty"] = "unknown";
+  o["git_note"] = tree.note;
+  o["build_type"] = SPHCONV_BUILD_TYPE;
+  o["cxx_flags"] = SPHCONV_CXX_FLAGS;
+  o["compile_options"] = SPHCONV_COMPILE_OPTIONS;
+  o["compiler"] = SPHCONV_COMPILER;
+  o["dependencies"] = dependency_versions();
+  o["host"] = host_name();
+  o["cpu_model"] = cpu_model();
+  o["hardware_threads"] = std::thread::hardware_concurrency();
 }
 
 }  // namespace sphconv

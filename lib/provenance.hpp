@@ -44,6 +44,6 @@ std::string shell_command_line(int argc, const char* const* argv);
 // git_note, build_type, cxx_flags, compile_options, compiler,
 // dependencies {Eigen, Boost, GSL, toml++, CLI11, OpenMP, nlohmann_json},
 // host, cpu_model, hardware_threads.
-void add_provenance(JsonObject& o, const std::string& command_line);
+void add_provenance(Json& o, const std::string& command_line);
 
 }  // namespace sphconv

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <sstream>
 
 #include "lib/boundary_data.hpp"
 #include "lib/build_identity.hpp"
@@ -408,95 +410,95 @@ std::string summary_json(const Scene& s, const RunResult& r, const std::string& 
   const auto& z = s.discretization;
   const bool fv = s.scheme_method == "fv";
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  JsonObject params;
-  params.integer("dimension", s.dimension)
-      .num("t_end", s.t_end)
-      .str("domain", s.domain.shape)
-      .boolean("periodic", s.domain.periodic)
-      .str("flux", s.model.flux.kind)
-      .str("numerical_flux", z.numerical_flux)
-      .str("kernel", fv ? "" : z.kernel)
-      .str("particles", z.particles)
-      .num("h", z.h)
-      .nums("spacing", r.spacing)
-      .num("eps", fv ? kNaN : z.eps)
-      .num("kappa_prime", fv ? kNaN : z.kappa_prime)
-      .num("cfl", z.tau > 0.0 ? std::numeric_limits<double>::quiet_NaN() : z.cfl)
-      .num("tau_fixed", z.tau > 0.0 ? z.tau : std::numeric_limits<double>::quiet_NaN())
-      .str("initial", s.initial.kind)
-      .str("exact", s.exact ? s.exact->kind : "");
-  if (fv) params.integer("order", s.scheme_order).str("limiter", s.scheme_limiter);
-  JsonObject regime;
-  regime.num("h_over_eps2", fv ? kNaN : z.h / (z.eps * z.eps))
-      .num("eps_over_sqrt_tau_min", fv ? kNaN : z.eps / std::sqrt(r.tau_min))
-      .num("kappa_prime_over_eps", fv ? kNaN : z.kappa_prime / z.eps)
-      .num("eps_over_h", fv ? kNaN : z.eps / z.h);
-  std::string modelled = "[";
-  for (std::size_t i = 0; i < r.modelled.size(); ++i) modelled += (i ? ", " : "") + json_string(r.modelled[i]);
-  modelled += "]";
-  JsonObject o;
-  o.str("scene", s.file)
-      .str("scheme", scheme_label(s))
-      .add("parameters", params.dump(2))
-      .add("regime", regime.dump(2))
-      .add("modelled", modelled)
-      .integer("N", static_cast<long long>(r.particles))
-      .num("mean_neighbours", r.mean_neighbours)
-      .integer("min_neighbours", r.min_neighbours)
-      .integer("max_neighbours", r.max_neighbours)
-      .integer("steps", r.steps)
-      .num("t_final", r.t_end)
-      .num("tau_min", r.tau_min)
-      .num("tau_max", r.tau_max)
-      .num("cfl_number_max", r.cfl_max)
-      .num("wall_seconds", r.wall_seconds)
-      .integer("threads", r.threads)
-      .str("pairs", r.pairs)
-      .num("cpu_seconds", r.cpu_seconds)
-      .num("setup_seconds", r.setup_seconds)
-      .num("initial_average_seconds", r.initial_average_seconds)
-      .num("stepping_seconds", r.stepping_seconds)
-      .num("norms_seconds", r.norms_seconds)
-      .num("mass_initial", r.mass_initial)
-      .num("mass_final", r.mass_final)
-      .num("mass_defect", r.mass_final - r.mass_initial)
-      .num("boundary_outflow", r.boundary_outflow)
-      .num("mass_balance_defect", r.mass_final - r.mass_initial + r.boundary_outflow)
-      .str("boundary", s.boundary.method)
-      .str("boundary_corners", s.domain.shape == "polygon" && s.boundary.method == "ghost" ? s.boundary.corners : "")
-      .integer("boundary_terms", static_cast<long long>(r.boundary_terms))
-      .num("equilibrium_defect", r.equilibrium_defect)
-      .num("data_min", r.data_lo)
-      .num("data_max", r.data_hi)
-      .num("u_min", r.u_min)
-      .num("u_max", r.u_max)
-      .num("max_principle_violation", r.max_principle_violation)
-      .num("max_principle_step_violation", r.max_principle_step_violation)
-      .num("admissible_bound", r.admissible_bound)
-      .num("weight_sum_initial", r.weight_sum_initial)
-      .num("weight_sum_final", r.weight_sum_final)
-      .num("quadrature_loss", r.quadrature_loss)
-      .num("w_ratio_min", r.w_ratio_min)
-      .num("w_ratio_max", r.w_ratio_max);
+  Json params;
+  params["dimension"] = s.dimension;
+  params["t_end"] = s.t_end;
+  params["domain"] = s.domain.shape;
+  params["periodic"] = s.domain.periodic;
+  params["flux"] = s.model.flux.kind;
+  params["numerical_flux"] = z.numerical_flux;
+  params["kernel"] = fv ? "" : z.kernel;
+  params["particles"] = z.particles;
+  params["h"] = z.h;
+  params["spacing"] = r.spacing;
+  params["eps"] = fv ? kNaN : z.eps;
+  params["kappa_prime"] = fv ? kNaN : z.kappa_prime;
+  params["cfl"] = z.tau > 0.0 ? kNaN : z.cfl;
+  params["tau_fixed"] = z.tau > 0.0 ? z.tau : kNaN;
+  params["initial"] = s.initial.kind;
+  params["exact"] = s.exact ? s.exact->kind : "";
+  if (fv) params["order"] = s.scheme_order, params["limiter"] = s.scheme_limiter;
+  Json regime;
+  regime["h_over_eps2"] = fv ? kNaN : z.h / (z.eps * z.eps);
+  regime["eps_over_sqrt_tau_min"] = fv ? kNaN : z.eps / std::sqrt(r.tau_min);
+  regime["kappa_prime_over_eps"] = fv ? kNaN : z.kappa_prime / z.eps;
+  regime["eps_over_h"] = fv ? kNaN : z.eps / z.h;
+  Json o;
+  o["scene"] = s.file;
+  o["scheme"] = scheme_label(s);
+  o["parameters"] = params;
+  o["regime"] = regime;
+  o["modelled"] = r.modelled;
+  o["N"] = r.particles;
+  o["mean_neighbours"] = r.mean_neighbours;
+  o["min_neighbours"] = r.min_neighbours;
+  o["max_neighbours"] = r.max_neighbours;
+  o["steps"] = r.steps;
+  o["t_final"] = r.t_end;
+  o["tau_min"] = r.tau_min;
+  o["tau_max"] = r.tau_max;
+  o["cfl_number_max"] = r.cfl_max;
+  o["wall_seconds"] = r.wall_seconds;
+  o["threads"] = r.threads;
+  o["pairs"] = r.pairs;
+  o["cpu_seconds"] = r.cpu_seconds;
+  o["setup_seconds"] = r.setup_seconds;
+  o["initial_average_seconds"] = r.initial_average_seconds;
+  o["stepping_seconds"] = r.stepping_seconds;
+  o["norms_seconds"] = r.norms_seconds;
+  o["mass_initial"] = r.mass_initial;
+  o["mass_final"] = r.mass_final;
+  o["mass_defect"] = r.mass_final - r.mass_initial;
+  o["boundary_outflow"] = r.boundary_outflow;
+  o["mass_balance_defect"] = r.mass_final - r.mass_initial + r.boundary_outflow;
+  o["boundary"] = s.boundary.method;
+  o["boundary_corners"] = s.domain.shape == "polygon" && s.boundary.method == "ghost" ? s.boundary.corners : "";
+  o["boundary_terms"] = r.boundary_terms;
+  o["equilibrium_defect"] = r.equilibrium_defect;
+  o["data_min"] = r.data_lo;
+  o["data_max"] = r.data_hi;
+  o["u_min"] = r.u_min;
+  o["u_max"] = r.u_max;
+  o["max_principle_violation"] = r.max_principle_violation;
+  o["max_principle_step_violation"] = r.max_principle_step_violation;
+  o["admissible_bound"] = r.admissible_bound;
+  o["weight_sum_initial"] = r.weight_sum_initial;
+  o["weight_sum_final"] = r.weight_sum_final;
+  o["quadrature_loss"] = r.quadrature_loss;
+  o["w_ratio_min"] = r.w_ratio_min;
+  o["w_ratio_max"] = r.w_ratio_max;
   if (r.errors) {
-    JsonObject e;
-    e.num("L1", r.errors->l1).num("L2", r.errors->l2).num("Linf_at_particles", r.errors->linf)
-        .num("loc_distance", r.errors->loc_distance).num("L1_loc", r.errors->l1_loc)
-        .num("L1_boundary_strip", r.errors->l1 - r.errors->l1_loc);
-    JsonObject lp;
+    Json e;
+    e["L1"] = r.errors->l1;
+    e["L2"] = r.errors->l2;
+    e["Linf_at_particles"] = r.errors->linf;
+    e["loc_distance"] = r.errors->loc_distance;
+    e["L1_loc"] = r.errors->l1_loc;
+    e["L1_boundary_strip"] = r.errors->l1 - r.errors->l1_loc;
+    Json lp = Json::object();
     for (std::size_t i = 0; i < s.errors.p.size(); ++i) {
       char key[32];
       std::snprintf(key, sizeof key, "%g", s.errors.p[i]);
-      lp.num(key, r.lp_loc[i]);
+      lp[key] = r.lp_loc[i];
     }
-    e.add("Lp_loc", lp.dump(4));
-    o.add("errors", e.dump(2));
+    e["Lp_loc"] = lp;
+    o["errors"] = e;
   }
-  JsonObject prov;
+  Json prov;
   add_provenance(prov, command_line);
-  prov.str("binary", binary_identity());
-  o.add("provenance", prov.dump(2));
-  return o.dump() + "\n";
+  prov["binary"] = binary_identity();
+  o["provenance"] = prov;
+  return json_text(o) + "\n";
 }
 
 std::string particles_csv(const RunResult& r) {

@@ -5,14 +5,12 @@
 // regime's quantities h/ε², ε/√τ and κ'/ε, so a reader sees whether they go to 0.
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iomanip>
 #include <limits>
 #include <sstream>
-#include <thread>
 
 #include "lib/atomic_file.hpp"
 #include "lib/build_identity.hpp"
@@ -336,43 +334,33 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
   write_file_atomically(dir / "table.tex", sweep_table_tex(s, o, false));
   write_file_atomically(dir / "table-wide.tex", sweep_table_tex(s, o, true));
 
-  JsonObject prov;
+  Json prov;
   std::ostringstream scene;
   scene << s.scene_table;
   // Points reused from another binary's records (--reuse-stale): listed with
   // the identity that computed them, so the numbers are not credited to this build.
-  std::string stale = "[";
-  int stale_count = 0;
+  Json stale = Json::array();
   for (std::size_t i = 0; i < o.points.size(); ++i)
-    if (o.points[i].stale) {
-      JsonObject e;
-      e.integer("point", static_cast<long long>(i)).str("binary", o.points[i].binary);
-      stale += std::string(stale_count++ ? ", " : "") + e.dump(4);
-    }
-  stale += "]";
+    if (o.points[i].stale) stale.push_back(Json{{"point", i}, {"binary", o.points[i].binary}});
   // Every point's resolved scene (its record's fingerprint), in point order.
-  std::string points = "[";
-  for (std::size_t i = 0; i < o.points.size(); ++i) {
-    JsonObject e;
-    e.integer("point", static_cast<long long>(i)).str("resolved_scene", o.points[i].fingerprint);
-    points += std::string(i ? ", " : "") + e.dump(4);
-  }
-  points += "]";
-  prov.str("study", s.file);
+  Json points = Json::array();
+  for (std::size_t i = 0; i < o.points.size(); ++i)
+    points.push_back(Json{{"point", i}, {"resolved_scene", o.points[i].fingerprint}});
+  prov["study"] = s.file;
   // The run-time provenance (lib/provenance.hpp): the commit and dirty flag
   // of the source tree when the tables were written, the build, the machine
   // and this command; then the identity the points were compared with.
   add_provenance(prov, o.command_line);
-  prov.str("build", build_info())
-      .str("binary", o.binary)
-      .boolean("reuse_stale", o.reuse_stale)
-      .integer("stale_points_reused", stale_count)
-      .add("stale_points", stale)
-      .integer("jobs", o.jobs)
-      .str("regime", regime_line(s))
-      .str("scene", scene.str())
-      .add("points", points);
-  write_file_atomically(dir / "provenance.json", prov.dump() + "\n");
+  prov["build"] = build_info();
+  prov["binary"] = o.binary;
+  prov["reuse_stale"] = o.reuse_stale;
+  prov["stale_points_reused"] = stale.size();
+  prov["stale_points"] = stale;
+  prov["jobs"] = o.jobs;
+  prov["regime"] = regime_line(s);
+  prov["scene"] = scene.str();
+  prov["points"] = points;
+  write_file_atomically(dir / "provenance.json", json_text(prov) + "\n");
 }
 
 }  // namespace sphconv
