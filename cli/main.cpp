@@ -14,6 +14,7 @@
 #include "lib/build_identity.hpp"
 #include "lib/kernel.hpp"
 #include "lib/numerical_flux.hpp"
+#include "lib/provenance.hpp"
 #include "lib/run.hpp"
 #include "lib/scalar_flux.hpp"
 #include "lib/scene.hpp"
@@ -75,6 +76,10 @@ int cmd_list() {
   return 0;
 }
 
+// The command line as typed (with --set and --quick), for summary.json and
+// provenance.json (lib/provenance.hpp).
+std::string command_line;
+
 int cmd_run(const std::string& path, const std::string& out, const std::vector<std::string>& sets, int threads) {
   const Scene scene = load_scene(path, sets);
   const bool tty = stderr_is_terminal();
@@ -89,11 +94,11 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
   const RunResult r = run_scene(scene, options, progress);
   if (tty) std::cerr << "\r" << std::string(50, ' ') << "\r";
   const std::string dir = out.empty() ? "out/" + std::filesystem::path(path).stem().string() : out;
-  write_run_outputs(scene, r, dir);
+  write_run_outputs(scene, r, dir, command_line);
   std::cout << "N = " << r.particles << ", mean neighbours " << r.mean_neighbours << ", steps " << r.steps
             << ", " << r.threads << " thread(s), pairs " << r.pairs << ", wall " << r.wall_seconds << " s";
   if (r.errors) std::cout << ", L1 error " << r.errors->l1 << ", L2 error " << r.errors->l2;
-  std::cout << "\nwrote " << dir << "/summary.json, " << dir << "/particles.csv and " << dir << "/particles.vtk\n";
+  std::cout << "\nwrote " << dir << "/summary.json, " << dir << "/particles.csv and " << dir << "/particles.vtu\n";
   return 0;
 }
 
@@ -105,12 +110,14 @@ int cmd_sweep(const std::string& path, const std::string& out, int jobs, int thr
     const std::string dir = out.empty() ? "out/" + std::filesystem::path(path).stem().string() : out;
     std::size_t n = study.point_count();
     if (quick) n = std::min<std::size_t>(n, static_cast<std::size_t>(study.quick_points));
+    // Each argument quoted for a shell (a path with a space, a --set value
+    // with a quote), so that GNU parallel or a shell runs the lines as printed.
     std::string common;
-    for (const auto& s : sets) common += " --set '" + s + "'";
+    for (const auto& s : sets) common += " --set " + shell_quote(s);
     if (quick) common += " --quick";
     for (std::size_t i = 0; i < n; ++i)
-      std::cout << "sphconv sweep " << path << common << " --point " << i << " --out " << dir << "\n";
-    std::cout << "# then: sphconv sweep " << path << common << " --collect " << dir << "\n";
+      std::cout << "sphconv sweep " << shell_quote(path) << common << " --point " << i << " --out " << shell_quote(dir) << "\n";
+    std::cout << "# then: sphconv sweep " << shell_quote(path) << common << " --collect " << shell_quote(dir) << "\n";
     return 0;
   }
   SweepOptions opt;
@@ -121,6 +128,7 @@ int cmd_sweep(const std::string& path, const std::string& out, int jobs, int thr
   opt.collect_only = !collect.empty();
   opt.only_point = point;
   opt.reuse_stale = reuse_stale;
+  opt.command_line = command_line;
   if (quick) opt.first_points = study.quick_points;
   if (point >= 0 && static_cast<std::size_t>(point) >= study.point_count())
     throw SceneError(path + ": --point " + std::to_string(point) + ": the study has " +
@@ -242,7 +250,7 @@ int main(int argc, char** argv) {
   int jobs = 1, point = -1, threads = 0;
   bool print_commands = false, quick = false, reuse_stale = false;
 
-  auto* run = app.add_subcommand("run", "run one scene; writes DIR/summary.json and DIR/particles.csv");
+  auto* run = app.add_subcommand("run", "run one scene; writes DIR/summary.json (results and provenance), DIR/particles.csv and DIR/particles.vtu (VTK XML, for ParaView)");
   run->add_option("SCENE", scene_path, "scene file (TOML)")->required();
   run->add_option("--out", out, "output directory (default out/<scene name>)");
   run->add_option("--set", sets, "override a scene key, e.g. discretization.h=0.005");
@@ -253,7 +261,7 @@ int main(int argc, char** argv) {
 
   auto* sweep = app.add_subcommand("sweep", "run a sweep (without STUDY: the embedded default study)");
   sweep->add_option("STUDY", scene_path, "study file (TOML: a scene plus [sweep])");
-  sweep->add_option("--out", out, "output directory for errors.csv, rates.csv (successive rates), fits.csv (least-squares rates), table.md, table.tex (one column), table-wide.tex, provenance.json");
+  sweep->add_option("--out", out, "output directory for errors.csv, rates.csv (successive rates), fits.csv (least-squares rates), table.md, table.tex (one column), table-wide.tex, provenance.json, and points/point-I.toml (each point's sealed record) and points/point-I.particles.csv (its final particles)");
   sweep->add_option("--jobs", jobs, "points run in parallel")->check(CLI::Range(1, 64));
   sweep->add_option("--threads", threads, "threads of each point's pair loops (default: cores / jobs)")
       ->check(CLI::Range(1, 256));
@@ -306,6 +314,7 @@ int main(int argc, char** argv) {
 
   // Usage errors exit 2 with CLI11's message (its own codes, 105–109, are
   // outside the documented 0–3); --help exits 0.
+  command_line = shell_command_line(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
