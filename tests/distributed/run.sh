@@ -1,7 +1,7 @@
 #!/bin/bash
 # A sweep whose points run as separate commands gives the tables of an
-# in-process sweep: errors.csv without its timing columns (wall_seconds,
-# cpu_seconds), fits.csv and rates.csv must be equal byte for byte.
+# in-process sweep: errors.csv without its timing columns (every *_seconds
+# column), fits.csv and rates.csv must be equal byte for byte.
 #   run.sh parallel SPHCONV STUDY   the commands of --print-commands through
 #                                   GNU parallel (2 at a time), then --collect
 #   run.sh slurm SPHCONV STUDY      scripts/slurm-sweep: `bash -n`, its
@@ -53,9 +53,9 @@ case $mode in
   *) echo "usage: $0 parallel|slurm SPHCONV STUDY"; exit 2 ;;
 esac
 
-# errors.csv without the columns named wall_seconds and cpu_seconds.
+# errors.csv without the columns whose names end in _seconds.
 untimed() {
-  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) drop[i] = ($i == "wall_seconds" || $i == "cpu_seconds") }
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) drop[i] = ($i ~ /_seconds$/) }
            { line = ""; for (i = 1; i <= NF; ++i) if (!drop[i]) line = line (line == "" ? "" : ",") $i; print line }' "$1"
 }
 for f in errors.csv fits.csv rates.csv; do
