@@ -10,6 +10,7 @@
 
 #include "lib/atomic_file.hpp"
 #include "lib/bench.hpp"
+#include "lib/critical_cfl.hpp"
 #include "lib/work_precision.hpp"
 #include "lib/build_identity.hpp"
 #include "lib/kernel.hpp"
@@ -235,6 +236,58 @@ int cmd_work_precision(const std::vector<std::string>& dirs, const std::string& 
   return 0;
 }
 
+// The critical CFL numbers of a scene for each value of one key (or the
+// scene alone): PREFIX.md and PREFIX.csv, written when every bisection ended.
+int cmd_critical_cfl(const std::string& path, const std::vector<std::string>& sets, const std::string& vary,
+                     double lo, double hi, int digits, int threads, const std::string& out) {
+  std::string key;
+  std::vector<std::string> values{""};
+  if (!vary.empty()) {
+    const auto eq = vary.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == vary.size())
+      throw SceneError("--vary: expected KEY=v1,v2,... (a scene key and its values), got '" + vary + "'");
+    key = vary.substr(0, eq);
+    values.clear();
+    std::stringstream list(vary.substr(eq + 1));
+    for (std::string v; std::getline(list, v, ',');) values.push_back(v);
+  }
+  auto digits_of = [digits](std::optional<double> v) {
+    if (!v) return std::string("–");
+    std::ostringstream s;
+    s << std::setprecision(digits + 1) << *v;
+    return s.str();
+  };
+  std::ostringstream md, csv;
+  md << "### critical CFL of " << path << "\n\nbisection of cfl in [" << lo << ", " << hi << "] to " << digits
+     << " digits: bounded = the maximum principle (75 i) kept to round-off; stable = no blow-up (|u| ≤ 10 M); "
+        "pass / fail are the bracket\n\n| " << (key.empty() ? "scene" : key)
+     << " | bounded up to | violates at | stable up to | blows up at | runs |\n|---|---|---|---|---|---|\n";
+  csv << (key.empty() ? "scene" : key) << ",bounded_pass,bounded_fail,stable_pass,stable_fail,runs\n";
+  for (const auto& v : values) {
+    std::vector<std::string> s = sets;
+    if (!key.empty()) s.push_back(key + "=" + v);
+    const Scene scene = load_scene(path, s);
+    const CriticalCflResult r = find_critical_cfl(scene, lo, hi, digits, threads);
+    const std::string name = key.empty() ? std::filesystem::path(path).stem().string() : v;
+    md << "| " << name << " | " << digits_of(r.bounded.pass) << " | " << digits_of(r.bounded.fail)
+       << (r.bounded.fail ? " (" + r.bounded.fail_reason + ")" : "") << " | " << digits_of(r.stable.pass) << " | "
+       << digits_of(r.stable.fail) << (r.stable.fail ? " (" + r.stable.fail_reason + ")" : "") << " | "
+       << r.bounded.runs + r.stable.runs << " |\n";
+    auto c = [](std::optional<double> x) {
+      if (!x) return std::string();
+      std::ostringstream t;
+      t << std::setprecision(17) << *x;
+      return t.str();
+    };
+    csv << name << "," << c(r.bounded.pass) << "," << c(r.bounded.fail) << "," << c(r.stable.pass) << ","
+        << c(r.stable.fail) << "," << r.bounded.runs + r.stable.runs << "\n";
+  }
+  write_file_atomically(out + ".md", md.str());
+  write_file_atomically(out + ".csv", csv.str());
+  std::cout << md.str() << "wrote " << out << ".md and " << out << ".csv\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -312,6 +365,21 @@ int main(int argc, char** argv) {
   wp->add_option("--title", wp_title, "the table's title");
   wp->add_option("--targets", wp_targets, "target errors")->delimiter(',');
 
+  std::string cc_vary, cc_out;
+  double cc_lo = 0.1, cc_hi = 8.0;
+  int cc_digits = 2, cc_threads = 1;
+  auto* cc = app.add_subcommand("critical-cfl",
+                                "the largest CFL numbers at which a scene stays bounded and does not blow up, by "
+                                "bisection to --digits digits; writes OUT.md and OUT.csv");
+  cc->add_option("SCENE", scene_path, "scene file")->required();
+  cc->add_option("--set", sets, "override a scene key");
+  cc->add_option("--vary", cc_vary, "KEY=v1,v2,...: one bisection per value of a scene key");
+  cc->add_option("--lo", cc_lo, "the bracket's low end (must pass)")->check(CLI::PositiveNumber);
+  cc->add_option("--hi", cc_hi, "the bracket's high end")->check(CLI::PositiveNumber);
+  cc->add_option("--digits", cc_digits, "significant digits of the bracket")->check(CLI::Range(1, 6));
+  cc->add_option("--threads", cc_threads, "threads of each run")->check(CLI::PositiveNumber);
+  cc->add_option("--out", cc_out, "output prefix: OUT.md and OUT.csv")->required();
+
   // Usage errors exit 2 with CLI11's message (its own codes, 105–109, are
   // outside the documented 0–3); --help exits 0.
   command_line = shell_command_line(argc, argv);
@@ -327,6 +395,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return cmd_run(scene_path, out, sets, threads);
     if (sweep->parsed()) return cmd_sweep(scene_path, out, jobs, threads, sets, print_commands, collect, point, quick, reuse_stale);
     if (exact->parsed()) return cmd_exact(scene_path, points_file, sets);
+    if (cc->parsed()) return cmd_critical_cfl(scene_path, sets, cc_vary, cc_lo, cc_hi, cc_digits, cc_threads, cc_out);
     if (wp->parsed()) return cmd_work_precision(wp_dirs, wp_out, wp_norm, wp_title, wp_targets);
     if (bench->parsed()) {
       for (int d : bench_dims) {
