@@ -39,4 +39,5 @@ do for [la_k = la_k0:la_k1] { do for [la_m = 1:9] {
   }
 } }
 eval sprintf("set %stics (%s)", la_axis, la_tics)
-eval sprintf("set format %s \"%s\"", la_axis, la_decades ? "10^{%L}" : "%g")
+# Decades as 0.001 … 1000 where that is short, as powers of ten beyond.
+eval sprintf("set format %s \"%s\"", la_axis, la_decades && (la_lo < 1e-3 || la_hi > 1e4) ? "10^{%L}" : "%g")
