@@ -71,8 +71,8 @@ do for [term in "png pdf"] {
       plot f using (column(a)):(pos("L1")) with linespoints lt 1 lw 2 ps 1.1 title entry("L¹", "L1", a), \
            f using (column(a)):(pos("L2")) with linespoints lt 3 ps 1.0 title entry("L²", "L2", a), \
            f using (column(a)):(pos("L1_loc")) with linespoints lt 2 pt 6 ps 1.8 dt 2 title (loc_is_l1 ? "L¹_{loc} = L¹ (no boundary)" : entry("L¹_{loc}", "L1_loc", a)), \
-           (one_parameter ? 1/0 : e0*(x/x0)**1.0) with @slope_style dt 3 title (one_parameter ? "" : "slope 1"), \
-           (one_parameter ? 1/0 : e0*(x/x0)**0.5) with @slope_style dt 4 title (one_parameter ? "" : "slope 1/2")
+           (one_parameter ? 1/0 : e0*(x/x0)**1.0) with lines ls 20 dt 3 title (one_parameter ? "" : "slope 1"), \
+           (one_parameter ? 1/0 : e0*(x/x0)**0.5) with lines ls 20 dt 4 title (one_parameter ? "" : "slope 1/2")
       unset label 1; unset label 2
     }
   }

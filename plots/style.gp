@@ -18,6 +18,6 @@ set linetype cycle 10
 # (blue–white–red) for data that change sign, symmetric about 0 by cbrange.
 palette_sequential = "defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')"
 palette_diverging = "defined (-1 '#2166ac', -0.5 '#92c5de', 0 '#f7f7f7', 0.5 '#f4a582', 1 '#b2182b')"
-# Reference slopes: grey, thin, dashed, in the key by name.
-slope_style = "lines lw 1.2 lc rgb '#555555'"
+# Reference slopes (line style 20): grey, thin; each script picks a dash.
+set style line 20 lc rgb '#555555' lw 1.2
 set grid lc rgb "#d0d0d0" dt 3
