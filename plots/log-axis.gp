@@ -25,7 +25,7 @@ do for [la_s = 1:6] {
     la_v = real(la_w) * 10.0**la_k
     if (la_v >= la_lo && la_v <= la_hi) { la_n = la_n + 1 }
   } }
-  if (la_n >= 3 && (la_s > 1 || la_k1 - la_k0 >= 3)) { la_choice = la_set; break }
+  if (la_n >= 3 && (la_s > 1 || log10(la_hi / la_lo) >= 2.5)) { la_choice = la_set; break }
 }
 la_decades = la_choice eq "1"
 la_tics = ""

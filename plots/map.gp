@@ -1,29 +1,48 @@
 # 2D maps at t_end of u and of the error u_k − u(x_k) at the particles of the
-# finest finished point of one study.  Reads DIR/errors.csv, DIR/points/point-I.particles.csv
-# and DIR/table.md only.
-#   gnuplot -e "dir='studies/results/NAME'" plots/map.gp   → DIR/map.png
+# finest finished point of one study.  u gets a sequential palette (viridis)
+# over [min u, max u] when it keeps one sign (an undershoot under 1 % of
+# max |u| does not count), a diverging one symmetric about 0 when it changes sign; the signed error always the diverging one, symmetric
+# about 0.  Reads DIR/errors.csv, DIR/points/point-I.particles.csv and
+# DIR/table.md only.
+#   gnuplot -e "dir='studies/results/NAME'" plots/map.gp
+# writes DIR/map.png (pngcairo) and DIR/map.pdf (pdfcairo).
 if (!exists("dir")) dir = "."
+if (!exists("out")) out = dir."/map"
+plots_dir = system("dirname ".ARG0)
+load plots_dir."/style.gp"
 set datafile separator ","
 title_line = system("sed -n '1s/^### //p' ".dir."/table.md")
 # The finished points of errors.csv (status ok), coarsest first.
 files = system("awk -F, 'NR > 1 && $0 ~ /,ok,/ {printf \"point-%s.particles.csv \", $1}' ".dir."/errors.csv")
 last = dir."/points/".word(files, words(files))
 N = system("wc -l < ".last) - 1
-set terminal pngcairo size 1300,560 font "sans,10"
-set output dir."/map.png"
-set multiplot layout 1,2 title title_line.sprintf("\n{/*0.8 finest point, N = %d}", N)
+stats last using "u" nooutput
+u_lo = STATS_min; u_hi = STATS_max
+u_m = abs(u_lo) > abs(u_hi) ? abs(u_lo) : abs(u_hi)
+u_signed = u_lo < -0.01 * u_m && u_hi > 0.01 * u_m
+stats last using (column("u") - column("u_exact")) nooutput
+e_m = abs(STATS_min) > abs(STATS_max) ? abs(STATS_min) : abs(STATS_max)
+if (!(e_m > 0)) { e_m = 1e-16 }   # an error exactly 0: any symmetric range
+if (!(u_hi > u_lo)) { u_lo = u_lo - 0.5; u_hi = u_hi + 0.5 }   # a constant u
 set view map
 set size ratio -1
 set xlabel "x"; set ylabel "y"
 unset key
+unset grid
 ps = N > 20000 ? 0.25 : 0.5
-set title "u"
-set palette defined (-1 "#3b4cc0", 0 "#f7f7f7", 1 "#b40426")
-splot last using "x":"y":(0):"u" with points pt 5 ps ps palette
-set title "error u_k − u(x_k)"
-stats last using (column("u") - column("u_exact")) nooutput
-m = abs(STATS_min) > abs(STATS_max) ? abs(STATS_min) : abs(STATS_max)
-set cbrange [-m:m]
-splot last using "x":"y":(0):(column("u") - column("u_exact")) with points pt 5 ps ps palette
-unset multiplot
-set output
+do for [term in "png pdf"] {
+  if (term eq "png") { set terminal pngcairo size 1300,580 font "sans,10"; set output out.".png" }
+  else { set terminal pdfcairo size 13in,5.8in font "sans,10"; set output out.".pdf" }
+  set multiplot layout 1,2 title title_line.sprintf("\n{/*0.8 finest point, N = %d}", N)
+  set title "u at t_{end}"
+  set cblabel "u"
+  if (u_signed) { eval "set palette ".palette_diverging; set cbrange [-u_m:u_m] } else { eval "set palette ".palette_sequential; set cbrange [u_lo:u_hi] }
+  splot last using "x":"y":(0):"u" with points pt 5 ps ps palette
+  set title "error u_k − u(x_k) at t_{end}"
+  set cblabel "u_k − u(x_k)"
+  eval "set palette ".palette_diverging
+  set cbrange [-e_m:e_m]
+  splot last using "x":"y":(0):(column("u") - column("u_exact")) with points pt 5 ps ps palette
+  unset multiplot
+  set output
+}

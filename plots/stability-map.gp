@@ -8,6 +8,8 @@
 # writes DIR/stability-map.png (pngcairo) and DIR/stability-map.pdf (pdfcairo).
 if (!exists("dir")) dir = "."
 if (!exists("out")) out = dir."/stability-map"
+plots_dir = system("dirname ".ARG0)
+load plots_dir."/style.gp"
 set datafile separator ","
 set datafile missing ""
 f = dir."/errors.csv"
@@ -21,16 +23,15 @@ stats f using (column("map_x")):(column("map_y")) nooutput
 # Logarithmic axes where the values span a decade or more and are positive.
 log_x = STATS_min_x > 0 && STATS_max_x / STATS_min_x >= 10
 log_y = STATS_min_y > 0 && STATS_max_y / STATS_min_y >= 10
-if (log_x) { set logscale x; set xrange [STATS_min_x / 1.5:STATS_max_x * 1.5] } else { dx = (STATS_max_x - STATS_min_x) * 0.08 + 1e-9; set xrange [STATS_min_x - dx:STATS_max_x + dx] }
-if (log_y) { set logscale y; set yrange [STATS_min_y / 1.5:STATS_max_y * 1.5] } else { dy = (STATS_max_y - STATS_min_y) * 0.08 + 1e-9; set yrange [STATS_min_y - dy:STATS_max_y + dy] }
+x_lo = STATS_min_x; x_hi = STATS_max_x; y_lo = STATS_min_y; y_hi = STATS_max_y
+# Ticks at decades or 1–2–5 on logarithmic axes (log-axis.gp).
+if (log_x) { call plots_dir."/log-axis.gp" "x" x_lo x_hi } else { dx = (STATS_max_x - STATS_min_x) * 0.08 + 1e-9; set xrange [STATS_min_x - dx:STATS_max_x + dx] }
+if (log_y) { call plots_dir."/log-axis.gp" "y" y_lo y_hi } else { dy = (STATS_max_y - STATS_min_y) * 0.08 + 1e-9; set yrange [STATS_min_y - dy:STATS_max_y + dy] }
 set xtics nomirror; set ytics nomirror
-# Ticks at 1–2–5 on logarithmic axes.
-if (log_x) { set xtics (0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 1000) }
-if (log_y) { set ytics (0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 1000) }
 set grid
 set xlabel label(x_axis); set ylabel label(y_axis)
 # Sequential, colour-blind-safe (viridis) for the excess, which is ≥ 0.
-set palette defined (0 "#440154", 1 "#3b528b", 2 "#21918c", 3 "#5ec962", 4 "#fde725")
+eval "set palette ".palette_sequential
 set cblabel "log_{10} of the largest excess over the data's bounds"
 set key at screen 0.45, screen 0.035 center horizontal maxrows 1 samplen 1 width 1 font ",9"
 set bmargin 6
