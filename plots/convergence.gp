@@ -39,14 +39,13 @@ do for [term in "png pdf"] {
     x0 = real(system(sprintf("awk -F, 'NR==1{for(i=1;i<=NF;i++)c[$i]=i} NR>1 && $c[\"L1\"]!=\"\"{v=$c[\"%s\"]} END{print v}' %s", a, f)))
     e0 = 0.6 * real(system(sprintf("awk -F, 'NR==1{for(i=1;i<=NF;i++)c[$i]=i} NR>1 && $c[\"L1\"]!=\"\"{v=$c[\"L1\"]} END{print v}' %s", f)))
     set xlabel label(a)
-    set autoscale xy   # stats sees every point, not the previous panel's range
-    stats f using (column(a)):(pos("L1")) nooutput
-    x_lo = STATS_min_x; x_hi = STATS_max_x
+    call plots_dir."/extent.gp" f 'column(a)'
+    x_lo = extent_lo; x_hi = extent_hi
     # The y range over every positive L¹, L², L¹_loc (0 on log axes is left out).
     y_lo = 1e300; y_hi = 0
     do for [c in "L1 L2 L1_loc"] {
-      stats f using (pos(c)) nooutput
-      if (STATS_records > 0) { y_lo = STATS_min < y_lo ? STATS_min : y_lo; y_hi = STATS_max > y_hi ? STATS_max : y_hi }
+      call plots_dir."/extent.gp" f sprintf('column("%s")', c)
+      y_lo = extent_lo < y_lo ? extent_lo : y_lo; y_hi = extent_hi > y_hi ? extent_hi : y_hi
     }
     call plots_dir."/log-axis.gp" "x" x_lo x_hi
     # Every error exactly 0 (a uniform state at rest to round-off): nothing

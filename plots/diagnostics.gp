@@ -26,16 +26,18 @@ do for [term in "png pdf"] {
   set xlabel xl
   do for [panel = 1:3] {
     cols = panel == 1 ? "mean_neighbours min_neighbours max_neighbours" : panel == 2 ? "h_over_eps2 eps_over_sqrt_tau cfl_number_max" : "steps"
-    set autoscale xy; unset logscale; unset y2tics; unset y2label
-    stats f using (pos(a)) nooutput
-    x_lo = STATS_min; x_hi = STATS_max
+    unset logscale; unset y2tics; unset y2label
+    call plots_dir."/extent.gp" f 'column(a)'
+    x_lo = extent_lo; x_hi = extent_hi
     lo = 1e300; hi = 0
     do for [c in cols] {
-      stats f using (pos(c)) nooutput
-      if (STATS_records > 0) { lo = STATS_min < lo ? STATS_min : lo; hi = STATS_max > hi ? STATS_max : hi }
+      call plots_dir."/extent.gp" f sprintf('column("%s")', c)
+      lo = extent_lo < lo ? extent_lo : lo; hi = extent_hi > hi ? extent_hi : hi
     }
-    stats f using (pos("tau_min")):(pos("tau_max")) nooutput
-    t_lo = STATS_min_x; t_hi = STATS_max_y
+    call plots_dir."/extent.gp" f 'column("tau_min")'
+    t_lo = extent_lo
+    call plots_dir."/extent.gp" f 'column("tau_max")'
+    t_hi = extent_hi
     call plots_dir."/log-axis.gp" "x" x_lo x_hi
     call plots_dir."/log-axis.gp" "y" lo hi
     if (panel == 1) {

@@ -9,8 +9,10 @@ ex_expr = ARG2
 extent_lo = 1e300; extent_hi = 0
 set autoscale xy
 do for [ex_f in ex_files] {
+  undefine STATS_records
   stats ex_f using (ex_v = @ex_expr, ex_v > 0 && ex_v < 1e300 ? ex_v : 1/0) nooutput
-  if (STATS_records > 0) {
+  # No valid value: stats warns and leaves STATS_records undefined.
+  if (exists("STATS_records") && STATS_records > 0) {
     extent_lo = STATS_min < extent_lo ? STATS_min : extent_lo
     extent_hi = STATS_max > extent_hi ? STATS_max : extent_hi
   }

@@ -23,7 +23,10 @@ u_signed = u_lo < -0.01 * u_m && u_hi > 0.01 * u_m
 stats last using (column("u") - column("u_exact")) nooutput
 e_m = abs(STATS_min) > abs(STATS_max) ? abs(STATS_min) : abs(STATS_max)
 if (!(e_m > 0)) { e_m = 1e-16 }   # an error exactly 0: any symmetric range
-if (!(u_hi > u_lo)) { u_lo = u_lo - 0.5; u_hi = u_hi + 0.5 }   # a constant u
+# u constant (to round-off: a spread under 1e-12 max |u|): a range of ±0.5
+# about it, as no colour scale resolves 1e-16.
+u_constant = !(u_hi - u_lo > 1e-12 * u_m)
+if (u_constant) { u_lo = u_lo - 0.5; u_hi = u_hi + 0.5; u_signed = 0 }
 set view map
 set size ratio -1
 set xlabel "x"; set ylabel "y"
@@ -34,7 +37,7 @@ do for [term in "png pdf"] {
   if (term eq "png") { set terminal pngcairo size 1300,580 font "sans,10"; set output out.".png" }
   else { set terminal pdfcairo size 13in,5.8in font "sans,10"; set output out.".pdf" }
   set multiplot layout 1,2 title title_line.sprintf("\n{/*0.8 finest point, N = %d}", N)
-  set title "u at t_{end}"
+  set title "u at t_{end}".(u_constant ? " (constant to round-off)" : "")
   set cblabel "u"
   if (u_signed) { eval "set palette ".palette_diverging; set cbrange [-u_m:u_m] } else { eval "set palette ".palette_sequential; set cbrange [u_lo:u_hi] }
   splot last using "x":"y":(0):"u" with points pt 5 ps ps palette
