@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,7 @@
 
 #include "lib/domain.hpp"
 #include "lib/solver.hpp"
+#include "lib/sweep_progress.hpp"
 
 namespace sphconv {
 
@@ -212,26 +214,6 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
 }
 
 
-
-// A relative amount of work for the progress line's time estimate:
-// particles × neighbours × steps, up to factors common to the whole sweep.
-double work_estimate(const Scene& s) {
-  const auto& z = s.discretization;
-  double cells = 1.0;
-  // A disc's extent is its diameter, a polygon's its bounding box (neither has lo/hi).
-  const std::optional<PolygonDomain<2>> polygon =
-      s.domain.shape == "polygon" ? std::optional<PolygonDomain<2>>(s.domain.vertices) : std::nullopt;
-  for (int a = 0; a < s.dimension; ++a) {
-    const double extent = s.domain.shape == "disc" ? 2.0 * s.domain.radius
-                          : polygon                ? polygon->bounding_box().hi[a] - polygon->bounding_box().lo[a]
-                                                   : s.domain.hi[a] - s.domain.lo[a];
-    cells *= extent / z.h;
-  }
-  const bool fv = s.scheme_method == "fv";
-  const double neighbours = fv ? 2.0 * s.dimension : std::pow(z.eps / z.h, s.dimension);
-  const double tau = z.tau > 0.0 ? z.tau : z.cfl * (fv ? z.h : z.eps);  // the CFL bound is O(ε/|f'|), O(h/|f'|) for fv
-  return cells * neighbours * s.t_end / tau;
-}
 
 constexpr std::string_view kSeal = "record_checksum = \"fnv1a64:";
 
@@ -559,40 +541,56 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
         }
       }
   }
-  // Progress: work done (finished points, and the finished fraction of
-  // running ones) against work left, both by work_estimate.
-  std::vector<double> work(points.size()), fraction(points.size(), 0.0);
-  for (std::size_t i = 0; i < points.size(); ++i) work[i] = work_estimate(points[i].scene);
+  // Progress: the time left by lib/sweep_progress.hpp, from the work each
+  // point is estimated to cost and the rate measured in this run.
+  std::vector<PointWork> work(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) work[i] = point_work(points[i].scene);
+  const int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(points.size())));
+  SweepProgress tracker(work, jobs);
   const auto start = std::chrono::steady_clock::now();
-  auto last_print = start;
-  std::atomic<std::size_t> next{0}, done{0};
+  const auto seconds = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  double last_print = -1.0;
+  std::size_t last_width = 0;
+  std::atomic<std::size_t> next{0};
   std::mutex io;
   std::vector<int> missing;
   int stale = 0;
   const std::string binary = opt.binary.empty() ? binary_identity() : opt.binary;
   out.binary = binary;
   out.reuse_stale = opt.reuse_stale;
+  // "[3 of 7 done] point 5 of 7: step 400 (42 %), ~12 s left" ("> 12 s"
+  // while the estimate is a lower bound); "error norms" once the point has
+  // reached t_end.  Points are numbered 0 … n−1, as
+  // their records DIR/points/point-I.
+  std::size_t shown_point = 0;
+  long shown_steps = 0;
   auto print_progress = [&](std::size_t i, long steps, bool force) {  // io held
-    const auto now = std::chrono::steady_clock::now();
-    if (!force && now - last_print < std::chrono::milliseconds(250)) return;
+    const double now = seconds();
+    shown_point = i, shown_steps = steps;
+    if (!force && now - last_print < 0.25) return;
     last_print = now;
-    double work_done = 0.0, work_left = 0.0;
-    for (std::size_t k = 0; k < points.size(); ++k)
-      work_done += fraction[k] * work[k], work_left += (1.0 - fraction[k]) * work[k];
-    const double elapsed = std::chrono::duration<double>(now - start).count();
     std::ostringstream line;
-    line << "\r[" << done.load() << "/" << points.size() << " points] point " << i << " step " << steps;
-    if (work_done > 0.0 && elapsed > 1.0)
-      line << ", ~" << std::fixed << std::setprecision(0) << elapsed * work_left / work_done << " s left";
-    std::cerr << line.str() << "    " << std::flush;
+    line << "[" << tracker.finished() << " of " << points.size() << " done] point " << i << " of " << points.size()
+         << ": step " << steps;
+    const double f = tracker.fraction(i);
+    if (f >= 1.0)
+      line << ", error norms";
+    else
+      line << " (" << static_cast<int>(100.0 * f) << " %)";
+    if (const auto left = tracker.time_left(now); left && now > 1.0)
+      line << (left->lower_bound ? ", > " : ", ~") << std::fixed << std::setprecision(left->seconds < 10.0 ? 1 : 0)
+           << left->seconds << " s left";
+    const std::string text = line.str();
+    // Spaces over what a longer previous line left behind.
+    std::cerr << "\r" << text << std::string(last_width > text.size() ? last_width - text.size() : 0, ' ') << std::flush;
+    last_width = text.size();
   };
   // Largest points first: the last point to start is then a small one, so
   // --jobs J keeps J cores busy to the end (in study order the largest point
   // came last and ran alone).
   std::vector<std::size_t> order(points.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return work[a] > work[b]; });
-  const int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(points.size())));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return work[a].pair_work > work[b].pair_work; });
   // --jobs and --threads share the cores: each point's pair loops get
   // cores / jobs threads unless --threads says otherwise.
   const int threads = opt.threads > 0 ? opt.threads : std::max(1, omp_get_num_procs() / jobs);
@@ -601,15 +599,18 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
       const std::size_t i = order[n];
       const auto& pt = points[i];
       const auto stem = dir.empty() ? std::filesystem::path() : dir / "points" / ("point-" + std::to_string(i));
-      if (opt.only_point >= 0 && static_cast<int>(i) != opt.only_point) continue;
+      if (opt.only_point >= 0 && static_cast<int>(i) != opt.only_point) {
+        std::lock_guard lock(io);
+        tracker.skip(i);  // not run here
+        continue;
+      }
       if (!dir.empty())
         if (auto old = read_point_record(stem.string() + ".toml", pt, binary)) {
           if (!old->stale || opt.reuse_stale) {
             out.points[i] = *old;
             if (study.is_map()) out.points[i].map_x = study.map_x_of(i), out.points[i].map_y = study.map_y_of(i);
             std::lock_guard lock(io);
-            fraction[i] = 1.0, work[i] = 0.0;  // not part of this run's rate
-            ++done;
+            tracker.skip(i);  // not part of this run's rate
             continue;
           }
           std::lock_guard lock(io);
@@ -617,6 +618,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
         }
       if (opt.collect_only) {
         std::lock_guard lock(io);
+        tracker.skip(i);
         missing.push_back(static_cast<int>(i));
         continue;
       }
@@ -632,12 +634,15 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
       o.scheme = scheme_label(pt.scene);
       if (pt.scene.scheme_method == "fv") o.eps = o.kappa_prime = kNaN;  // no ε: empty columns
       Progress progress;
-      if (opt.progress)
+      if (opt.progress) {
+        std::lock_guard lock(io);
+        tracker.start(i, seconds());
         progress = [&, i](double t, double t_end, long steps) {
           std::lock_guard lock(io);
-          fraction[i] = std::min(1.0, t / t_end);
+          tracker.step(i, t_end > 0.0 ? t / t_end : 1.0, seconds());
           print_progress(i, steps, false);
         };
+      }
       try {
         RunOptions run_options = pt.run_options;
         run_options.threads = threads;
@@ -661,18 +666,39 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
         text << point_record(pt, o) << "\n";
         write_file_atomically(stem.string() + ".toml", sealed_record(text.str()));
       }
+      const bool completed = o.stable && !o.failed;
       out.points[i] = std::move(o);
-      fraction[i] = 1.0;
-      ++done;
-      if (opt.progress) print_progress(i, out.points[i].result ? out.points[i].result->steps : 0, true);
+      if (opt.progress) {
+        tracker.finish(i, seconds(), completed);
+        print_progress(i, out.points[i].result ? out.points[i].result->steps : 0, true);
+      }
     }
   };
   out.jobs = jobs;
+  // The line is redrawn every half second between a point's steps, so that
+  // its time left counts down through long setups and error norms too.
+  std::condition_variable tick;
+  bool stop_ticking = false;
+  std::thread ticker;
+  if (opt.progress)
+    ticker = std::thread([&] {
+      std::unique_lock lock(io);
+      while (!tick.wait_for(lock, std::chrono::milliseconds(500), [&] { return stop_ticking; }))
+        if (last_print >= 0.0) print_progress(shown_point, shown_steps, true);
+    });
   std::vector<std::thread> pool;
   for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
-  if (opt.progress) std::cerr << "\r" << std::string(72, ' ') << "\r" << std::flush;
+  if (ticker.joinable()) {
+    {
+      std::lock_guard lock(io);
+      stop_ticking = true;
+    }
+    tick.notify_all();
+    ticker.join();
+  }
+  if (opt.progress) std::cerr << "\r" << std::string(last_width, ' ') << "\r" << std::flush;
   if (!missing.empty()) {
     std::sort(missing.begin(), missing.end());
     std::string m = "no finished record for point(s)";

@@ -377,7 +377,8 @@ namespace sphconv {
 namespace {
 
 // The progress line goes to stderr only when asked for (the CLI asks only
-// when stderr is a terminal), and says how many points are done.
+// when stderr is a terminal), and says how many points are done and which
+// point runs.
 TEST(Sweep, ProgressLineOnlyWhenAskedFor) {
   const Study s = study_of("regime = \"fixed-neighbours\"\nh = [0.02, 0.01]\neps0 = 0.06\n");
   testing::internal::CaptureStderr();
@@ -387,7 +388,9 @@ TEST(Sweep, ProgressLineOnlyWhenAskedFor) {
   opt.progress = true;
   testing::internal::CaptureStderr();
   run_sweep(s, opt);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("[2/2 points]"), std::string::npos);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("[2 of 2 done] point "), std::string::npos) << err;
+  EXPECT_NE(err.find(" of 2: step "), std::string::npos) << err;
 }
 
 }  // namespace
