@@ -564,16 +564,20 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
   // their records DIR/points/point-I.
   std::size_t shown_point = 0;
   long shown_steps = 0;
-  auto print_progress = [&](std::size_t i, long steps, bool force) {  // io held
+  std::string shown_status;
+  // status: what the point is doing instead of its t/t_end (a blow-up).
+  auto print_progress = [&](std::size_t i, long steps, bool force, const std::string& status = "") {  // io held
     const double now = seconds();
-    shown_point = i, shown_steps = steps;
+    shown_point = i, shown_steps = steps, shown_status = status;
     if (!force && now - last_print < 0.25) return;
     last_print = now;
     std::ostringstream line;
     line << "[" << tracker.finished() << " of " << points.size() << " done] point " << i << " of " << points.size()
          << ": step " << steps;
     const double f = tracker.fraction(i);
-    if (f >= 1.0)
+    if (!status.empty())
+      line << ", " << status;
+    else if (f >= 1.0)
       line << ", error norms";
     else
       line << " (" << static_cast<int>(100.0 * f) << " %)";
@@ -670,7 +674,9 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
       out.points[i] = std::move(o);
       if (opt.progress) {
         tracker.finish(i, seconds(), completed);
-        print_progress(i, out.points[i].result ? out.points[i].result->steps : 0, true);
+        const auto& p = out.points[i];
+        print_progress(i, p.result ? p.result->steps : std::max(0L, p.unstable_step), true,
+                       p.failed ? "failed" : !p.stable ? "blew up" : "");
       }
     }
   };
@@ -684,7 +690,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
     ticker = std::thread([&] {
       std::unique_lock lock(io);
       while (!tick.wait_for(lock, std::chrono::milliseconds(500), [&] { return stop_ticking; }))
-        if (last_print >= 0.0) print_progress(shown_point, shown_steps, true);
+        if (last_print >= 0.0) print_progress(shown_point, shown_steps, true, shown_status);
     });
   std::vector<std::thread> pool;
   for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
