@@ -20,10 +20,10 @@ find_package(GSL REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)      # summary.json, provenance.json, bench (lib/json.hpp)
+find_package(nlohmann_json 3 REQUIRED)      # summary.json, provenance.json, bench (lib/harness/json.hpp)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
-# Threads inside a run (the pair loops, lib/slab_schedule.hpp): libgomp with
+# Threads inside a run (the pair loops, lib/method/slab_schedule.hpp): libgomp with
 # g++, libomp with clang (scripts/install-deps).
 find_package(OpenMP REQUIRED)
 
@@ -82,7 +82,7 @@ if(SPHCONV_SANITIZER_FLAGS)
   string(APPEND SPHCONV_BUILD_INFO " ${_flags}")
 endif()
 
-# What lib/provenance.cpp records at run time besides the commit (which it
+# What lib/harness/provenance.cpp records at run time besides the commit (which it
 # reads then from git in this source tree): the build type, the flags of the
 # compiler command (CMAKE_CXX_FLAGS, the build type's flags, the sanitizer
 # flags) and the options every target adds.

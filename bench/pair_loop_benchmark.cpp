@@ -6,10 +6,10 @@
 
 #include <random>
 
-#include "lib/flux_kernel.hpp"
-#include "lib/numerical_flux.hpp"
-#include "lib/pair_geometry.hpp"
-#include "lib/particles.hpp"
+#include "lib/method/flux_kernel.hpp"
+#include "lib/method/numerical_flux.hpp"
+#include "lib/method/pair_geometry.hpp"
+#include "lib/method/particles.hpp"
 
 namespace {
 

@@ -8,19 +8,19 @@
 #include <iostream>
 #include <sstream>
 
-#include "lib/atomic_file.hpp"
-#include "lib/bench.hpp"
-#include "lib/critical_cfl.hpp"
-#include "lib/work_precision.hpp"
-#include "lib/build_identity.hpp"
-#include "lib/kernel.hpp"
-#include "lib/numerical_flux.hpp"
-#include "lib/provenance.hpp"
-#include "lib/run.hpp"
-#include "lib/scalar_flux.hpp"
-#include "lib/scene.hpp"
-#include "lib/solver.hpp"
-#include "lib/sweep.hpp"
+#include "lib/harness/atomic_file.hpp"
+#include "lib/harness/bench.hpp"
+#include "lib/harness/critical_cfl.hpp"
+#include "lib/harness/work_precision.hpp"
+#include "lib/harness/build_identity.hpp"
+#include "lib/method/kernel.hpp"
+#include "lib/method/numerical_flux.hpp"
+#include "lib/harness/provenance.hpp"
+#include "lib/harness/run.hpp"
+#include "lib/method/scalar_flux.hpp"
+#include "lib/harness/scene.hpp"
+#include "lib/method/solver.hpp"
+#include "lib/harness/sweep.hpp"
 #include "reference/catalogue.hpp"
 
 namespace {
@@ -78,7 +78,7 @@ int cmd_list() {
 }
 
 // The command line as typed (with --set and --quick), for summary.json and
-// provenance.json (lib/provenance.hpp).
+// provenance.json (lib/harness/provenance.hpp).
 std::string command_line;
 
 int cmd_run(const std::string& path, const std::string& out, const std::vector<std::string>& sets, int threads) {
@@ -295,7 +295,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   // The version (CMake's project version), then the identity that sweep point
   // records and provenance.json store: commit and build at configure time and
-  // the hash of this executable's bytes (lib/build_identity.hpp).  Exits 0.
+  // the hash of this executable's bytes (lib/harness/build_identity.hpp).  Exits 0.
   app.set_version_flag("--version", [] { return "sphconv " SPHCONV_VERSION "\n" + binary_identity(); });
 
   std::string scene_path, out, points_file, collect;

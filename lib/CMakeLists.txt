@@ -1,22 +1,47 @@
-# lib/: the SPH library.  It uses reference/ only for its quadrature engine
-# (cell averages of the initial data (36 i) and the error norms of (23)).
-file(GLOB SPHCONV_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(sphconv_lib STATIC ${SPHCONV_LIB_SOURCES})
-target_include_directories(sphconv_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sphconv_lib PUBLIC sphconv_reference Eigen3::Eigen Boost::boost GSL::gsl PkgConfig::TOMLPP OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
-target_link_libraries(sphconv_lib PRIVATE CLI11::CLI11)  # its version macro only (lib/provenance.cpp)
-# The run-time provenance (lib/provenance.hpp): where the source tree is, and
-# the build's type, flags and compiler.  On this one file only, so that a
-# changed flag string does not recompile the library.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/provenance.cpp PROPERTIES COMPILE_DEFINITIONS
-  "SPHCONV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";SPHCONV_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";SPHCONV_CXX_FLAGS=\"${SPHCONV_CXX_FLAGS}\";SPHCONV_COMPILE_OPTIONS=\"${SPHCONV_COMPILE_OPTIONS}\";SPHCONV_COMPILER=\"${SPHCONV_COMPILER}\"")
-target_compile_definitions(sphconv_lib PRIVATE SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}" SPHCONV_GIT_COMMIT="${SPHCONV_GIT_COMMIT}")
+# lib/: two layers that never mix.
+#   method/   the numerical method: kernels, particle sets, neighbours, fluxes
+#             and E-fluxes, the pair loops, the stepper (SPH and the
+#             finite-volume baseline), domains, boundary models.  It knows no
+#             scene and links no TOML or JSON library (tests/layers checks).
+#   harness/  what a study needs around it: scenes, runs, sweeps, error norms
+#             (through reference/'s quadrature), outputs and provenance.
+file(GLOB SPHCONV_METHOD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/method/*.cpp)
+file(GLOB SPHCONV_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/*.cpp)
 
-# The same library with the test-only defects of lib/fault_injection.hpp
-# compiled in; only tests/regression's fault-injection test links it.
-add_library(sphconv_lib_faults STATIC EXCLUDE_FROM_ALL ${SPHCONV_LIB_SOURCES})
-target_include_directories(sphconv_lib_faults PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sphconv_lib_faults PUBLIC sphconv_reference Eigen3::Eigen Boost::boost GSL::gsl PkgConfig::TOMLPP OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
-target_link_libraries(sphconv_lib_faults PRIVATE CLI11::CLI11)
-target_compile_definitions(sphconv_lib_faults PUBLIC SPHCONV_FAULT_INJECTION
-                           PRIVATE SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}" SPHCONV_GIT_COMMIT="${SPHCONV_GIT_COMMIT}")
+# The run-time provenance (lib/harness/provenance.hpp): where the source tree
+# is, and the build's type, flags and compiler.  On this one file only, so
+# that a changed flag string does not recompile the library.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/harness/provenance.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SPHCONV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";SPHCONV_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";SPHCONV_CXX_FLAGS=\"${SPHCONV_CXX_FLAGS}\";SPHCONV_COMPILE_OPTIONS=\"${SPHCONV_COMPILE_OPTIONS}\";SPHCONV_COMPILER=\"${SPHCONV_COMPILER}\"")
+
+# suffix "" is the library; "_faults" the same with the test-only defects of
+# lib/method/fault_injection.hpp compiled in (only tests/regression's
+# fault-injection test links it).
+foreach(suffix IN ITEMS "" "_faults")
+  if(suffix STREQUAL "_faults")
+    set(_all EXCLUDE_FROM_ALL)
+  else()
+    set(_all "")
+  endif()
+  add_library(sphconv_method${suffix} STATIC ${_all} ${SPHCONV_METHOD_SOURCES})
+  target_include_directories(sphconv_method${suffix} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(sphconv_method${suffix} PUBLIC Eigen3::Eigen Boost::boost GSL::gsl OpenMP::OpenMP_CXX)
+
+  add_library(sphconv_harness${suffix} STATIC ${_all} ${SPHCONV_HARNESS_SOURCES})
+  target_link_libraries(sphconv_harness${suffix} PUBLIC sphconv_method${suffix} sphconv_reference PkgConfig::TOMLPP
+                        nlohmann_json::nlohmann_json)
+  target_link_libraries(sphconv_harness${suffix} PRIVATE CLI11::CLI11)  # its version macro only (provenance.cpp)
+  target_compile_definitions(sphconv_harness${suffix} PRIVATE SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}"
+                             SPHCONV_GIT_COMMIT="${SPHCONV_GIT_COMMIT}")
+endforeach()
+target_compile_definitions(sphconv_method_faults PUBLIC SPHCONV_FAULT_INJECTION)
+add_library(sphconv::method ALIAS sphconv_method)
+add_library(sphconv::harness ALIAS sphconv_harness)
+
+# The method layer must not reach the harness's libraries.
+get_target_property(_method_links sphconv_method LINK_LIBRARIES)
+foreach(_forbidden IN ITEMS PkgConfig::TOMLPP nlohmann_json::nlohmann_json CLI11::CLI11 sphconv_reference)
+  if(_forbidden IN_LIST _method_links)
+    message(FATAL_ERROR "lib/method links ${_forbidden}: the method layer must not know scenes or outputs")
+  endif()
+endforeach()

@@ -13,7 +13,7 @@ endif()
 # Tests of lib/ (the paper's properties of the scheme).
 file(GLOB LIB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp)
 add_executable(lib_tests ${LIB_TEST_SOURCES})
-target_link_libraries(lib_tests PRIVATE sphconv_lib GTest::gtest_main)
+target_link_libraries(lib_tests PRIVATE sphconv_harness GTest::gtest_main)
 # SPHCONV_BINARY: the sphconv executable, for the tests that run it as a child
 # process (kill-and-resume of a sweep, exit codes).
 target_compile_definitions(lib_tests PRIVATE SPHCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPHCONV_BINARY="$<TARGET_FILE:sphconv>"
@@ -21,13 +21,22 @@ target_compile_definitions(lib_tests PRIVATE SPHCONV_SOURCE_DIR="${PROJECT_SOURC
 add_dependencies(lib_tests sphconv)
 gtest_discover_tests(lib_tests DISCOVERY_TIMEOUT 60)
 
+# The two layers of lib/: the method alone links and runs (it links only
+# sphconv_method), and no file of lib/method includes the harness or its
+# libraries.
+add_executable(method_only_test layers/method_only_test.cpp)
+target_link_libraries(method_only_test PRIVATE sphconv_method GTest::gtest_main)
+gtest_discover_tests(method_only_test DISCOVERY_TIMEOUT 60)
+add_test(NAME layers.method_includes_no_harness
+         COMMAND sh -c "! grep -rnE '#include [<\"](lib/harness/|toml|nlohmann|CLI)' ${PROJECT_SOURCE_DIR}/lib/method")
+
 # The regression label: fresh coarse studies against tests/baselines/, and the
 # proof that the check bites (the same check on a library with test-only
-# defects, lib/fault_injection.hpp).
+# defects, lib/method/fault_injection.hpp).
 add_library(sphconv_regression_check STATIC EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_check.cpp)
-target_link_libraries(sphconv_regression_check PUBLIC sphconv_lib)
+target_link_libraries(sphconv_regression_check PUBLIC sphconv_harness)
 add_library(sphconv_regression_check_faults STATIC EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/regression/regression_check.cpp)
-target_link_libraries(sphconv_regression_check_faults PUBLIC sphconv_lib_faults)
+target_link_libraries(sphconv_regression_check_faults PUBLIC sphconv_harness_faults)
 
 add_executable(regression_tests regression/regression_test.cpp regression/regression_check_test.cpp)
 target_link_libraries(regression_tests PRIVATE sphconv_regression_check GTest::gtest_main)

@@ -3,5 +3,5 @@
 # compiled with -fsanitize=fuzzer-no-link (top-level CMakeLists.txt); this
 # executable links libFuzzer's main.
 add_executable(scene_fuzz scene_fuzz.cpp)
-target_link_libraries(scene_fuzz PRIVATE sphconv_lib)
+target_link_libraries(scene_fuzz PRIVATE sphconv_harness)
 target_link_options(scene_fuzz PRIVATE -fsanitize=fuzzer)

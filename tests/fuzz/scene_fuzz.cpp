@@ -11,7 +11,7 @@
 //     no particles, a non-finite or non-positive weight, a particle outside
 //     the domain's bounding box, Σ w_k ≠ |Ω| beyond round-off, or a
 //     non-finite initial value.  Each of these makes the run itself fail
-//     later (lib/run.cpp dereferences the extrema of an empty set) or report
+//     later (lib/harness/run.cpp dereferences the extrema of an empty set) or report
 //     numbers that are not what the scene states.
 //
 // The particle-count guard: scenes whose estimated particle count exceeds
@@ -28,10 +28,10 @@
 
 #include <toml++/toml.h>
 
-#include "lib/cell_quadrature.hpp"
-#include "lib/domain.hpp"
-#include "lib/scene.hpp"
-#include "lib/scene_particles.hpp"
+#include "lib/harness/cell_quadrature.hpp"
+#include "lib/method/domain.hpp"
+#include "lib/harness/scene.hpp"
+#include "lib/harness/scene_particles.hpp"
 #include "reference/catalogue.hpp"
 
 namespace {

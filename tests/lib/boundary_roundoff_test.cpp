@@ -1,14 +1,14 @@
 // Boundary forces (36) without round-off terms: a particle whose pairs are all
 // uncut has θ_k ñ_k = −Σ_l w_l 2 A_kl ≈ 1e-15 of the sum on a lattice, and that
-// noise is not a boundary term (lib/boundary_model.cpp).  Kept, its incremental
+// noise is not a boundary term (lib/method/boundary_model.cpp).  Kept, its incremental
 // coefficient C(ñ_k, u_k, b) entered the CFL bound (46) at full weight, so τ
 // depended on a datum the solution never attains.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "lib/boundary_model.hpp"
-#include "lib/solver.hpp"
+#include "lib/method/boundary_model.hpp"
+#include "lib/method/solver.hpp"
 #include "tests/lib/scene_runs.hpp"
 
 namespace sphconv {

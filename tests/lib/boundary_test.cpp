@@ -11,9 +11,9 @@
 #include <cstdio>
 #include <random>
 
-#include "lib/run.hpp"
+#include "lib/harness/run.hpp"
 #include "tests/lib/scene_runs.hpp"
-#include "lib/solver.hpp"
+#include "lib/method/solver.hpp"
 
 namespace sphconv {
 namespace {

@@ -1,5 +1,5 @@
 // `sphconv --version`: the version, then the identity that sweep point records
-// and provenance.json store (lib/build_identity.hpp).  Each part is checked
+// and provenance.json store (lib/harness/build_identity.hpp).  Each part is checked
 // against an independent source: the version against CMake's project version,
 // the commit and build against the library this test links (configured in the
 // same tree), and the executable hash against the FNV-1a of the binary's bytes
@@ -12,7 +12,7 @@
 #include <iterator>
 #include <string>
 
-#include "lib/build_identity.hpp"
+#include "lib/harness/build_identity.hpp"
 
 namespace {
 

@@ -1,13 +1,13 @@
-// The critical CFL number by bisection (lib/critical_cfl.hpp): the bracket
+// The critical CFL number by bisection (lib/harness/critical_cfl.hpp): the bracket
 // is tight to the digits asked, its ends really pass and fail when run
 // again, and on the lattice — where the paper proves the maximum principle
 // for cfl ≤ 1 — the bounded critical CFL is at least 1.
 #include <gtest/gtest.h>
 
-#include "lib/critical_cfl.hpp"
-#include "lib/run.hpp"
-#include "lib/solver.hpp"
-#include "lib/sweep.hpp"
+#include "lib/harness/critical_cfl.hpp"
+#include "lib/harness/run.hpp"
+#include "lib/method/solver.hpp"
+#include "lib/harness/sweep.hpp"
 
 namespace sphconv {
 namespace {

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "lib/boundary_model.hpp"
-#include "lib/domain.hpp"
-#include "lib/particles.hpp"
-#include "lib/solver.hpp"
+#include "lib/method/boundary_model.hpp"
+#include "lib/method/domain.hpp"
+#include "lib/method/particles.hpp"
+#include "lib/method/solver.hpp"
 #include "tests/lib/scene_runs.hpp"
 #include "reference/clipped.hpp"
 #include "reference/initial_fields.hpp"
@@ -166,7 +166,7 @@ TEST(Disc, LocalCoordinates) {
 }  // namespace
 }  // namespace sphconv
 
-#include "lib/run.hpp"
+#include "lib/harness/run.hpp"
 
 namespace sphconv {
 namespace {

@@ -1,13 +1,13 @@
-// The finite-volume baseline ([scheme] method = "fv", lib/finite_volume.hpp).
+// The finite-volume baseline ([scheme] method = "fv", lib/method/finite_volume.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <random>
 
-#include "lib/cell_quadrature.hpp"
-#include "lib/finite_volume.hpp"
-#include "lib/sweep.hpp"
+#include "lib/harness/cell_quadrature.hpp"
+#include "lib/method/finite_volume.hpp"
+#include "lib/harness/sweep.hpp"
 #include "reference/catalogue.hpp"
 #include "tests/lib/scene_runs.hpp"
 

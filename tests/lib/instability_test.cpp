@@ -1,6 +1,6 @@
 // A run that went unstable is never a result: blow-up is judged against the
 // bound M the problem admits (data and boundary values, scaled by the weight
-// ratios of moving particles, grown by the source; lib/solver.cpp), not an
+// ratios of moving particles, grown by the source; lib/method/solver.cpp), not an
 // absolute number; and moving particles that no longer make a quadrature of
 // Ω (Σ w(t) against Σ w(0)) stop the run.
 #include <gtest/gtest.h>
@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "lib/solver.hpp"
-#include "lib/sweep.hpp"
+#include "lib/method/solver.hpp"
+#include "lib/harness/sweep.hpp"
 #include "tests/lib/scene_runs.hpp"
 
 namespace sphconv {

@@ -1,4 +1,4 @@
-// The JSON writer of summary.json, provenance.json and bench (lib/json.hpp):
+// The JSON writer of summary.json, provenance.json and bench (lib/harness/json.hpp):
 // every double reads back bitwise (the hand-written writer before it used
 // %.17g, which round-trips; this one must not do worse), non-finite numbers
 // are null, members keep the order they were set in, and an invalid UTF-8
@@ -12,7 +12,7 @@
 #include <limits>
 #include <random>
 
-#include "lib/json.hpp"
+#include "lib/harness/json.hpp"
 
 namespace sphconv {
 namespace {

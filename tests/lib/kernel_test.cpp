@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "lib/kernel.hpp"
+#include "lib/method/kernel.hpp"
 
 namespace sphconv {
 namespace {

@@ -27,8 +27,8 @@
 #include <string>
 #include <vector>
 
-#include "lib/run.hpp"
-#include "lib/solver.hpp"
+#include "lib/harness/run.hpp"
+#include "lib/method/solver.hpp"
 #include "tests/lib/scene_runs.hpp"
 
 namespace sphconv {

@@ -7,8 +7,8 @@
 #include <set>
 #include <utility>
 
-#include "lib/neighbours.hpp"
-#include "lib/particles.hpp"
+#include "lib/method/neighbours.hpp"
+#include "lib/method/particles.hpp"
 
 namespace sphconv {
 namespace {
@@ -39,7 +39,7 @@ void expect_same_as_brute_force(bool periodic, double h, double radius, double j
   // The displacements are the minimum images, identical to the oracle's.
   for (std::size_t i = 0; i < fast.size(); ++i)
     EXPECT_LT((fast.d[i] - box.displacement(p.x[fast.k[i]], p.x[fast.l[i]])).norm(), 1e-15);
-  // Rows and slabs (lib/neighbours.hpp): a slab's pairs start in its own
+  // Rows and slabs (lib/method/neighbours.hpp): a slab's pairs start in its own
   // points and end in its own or the next slab's, and each k has one row.
   ASSERT_EQ(fast.slab_start.size(), static_cast<std::size_t>(cells.slabs()) + 1);
   EXPECT_EQ(fast.slab_start.back(), fast.size());

@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "lib/numerical_flux.hpp"
+#include "lib/method/numerical_flux.hpp"
 
 namespace sphconv {
 namespace {

@@ -1,5 +1,5 @@
-// The two pair loops (lib/flux_kernel.hpp) and the thread schedule
-// (lib/slab_schedule.hpp): stored pairs and pairs on the fly give the same
+// The two pair loops (lib/method/flux_kernel.hpp) and the thread schedule
+// (lib/method/slab_schedule.hpp): stored pairs and pairs on the fly give the same
 // bits, and so do 1 and 2 threads; mass is conserved (27) to round-off on
 // every path.
 #include <gtest/gtest.h>
@@ -8,10 +8,10 @@
 #include <cmath>
 #include <random>
 
-#include "lib/boundary_model.hpp"
-#include "lib/domain.hpp"
-#include "lib/particles.hpp"
-#include "lib/solver.hpp"
+#include "lib/method/boundary_model.hpp"
+#include "lib/method/domain.hpp"
+#include "lib/method/particles.hpp"
+#include "lib/method/solver.hpp"
 
 namespace sphconv {
 namespace {

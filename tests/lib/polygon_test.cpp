@@ -12,11 +12,11 @@
 #include <cstdio>
 #include <string>
 
-#include "lib/domain.hpp"
-#include "lib/particles.hpp"
-#include "lib/run.hpp"
-#include "lib/scene.hpp"
-#include "lib/solver.hpp"
+#include "lib/method/domain.hpp"
+#include "lib/method/particles.hpp"
+#include "lib/harness/run.hpp"
+#include "lib/harness/scene.hpp"
+#include "lib/method/solver.hpp"
 #include "tests/lib/scene_runs.hpp"
 
 namespace sphconv {

@@ -1,4 +1,4 @@
-// The run-time provenance (lib/provenance.hpp) of summary.json and
+// The run-time provenance (lib/harness/provenance.hpp) of summary.json and
 // provenance.json, each part checked against an independent source: the
 // commit against `git rev-parse HEAD` of the source tree run here, the dirty
 // flag against a temporary clone whose tracked file is then modified (never
@@ -14,8 +14,8 @@
 #include <iterator>
 #include <string>
 
-#include "lib/provenance.hpp"
-#include "lib/sweep.hpp"
+#include "lib/harness/provenance.hpp"
+#include "lib/harness/sweep.hpp"
 
 namespace sphconv {
 namespace {

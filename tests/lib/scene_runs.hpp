@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "lib/run.hpp"
+#include "lib/harness/run.hpp"
 
 namespace sphconv::test_scenes {
 

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "lib/run.hpp"
-#include "lib/scene.hpp"
-#include "lib/solver.hpp"
+#include "lib/harness/run.hpp"
+#include "lib/harness/scene.hpp"
+#include "lib/method/solver.hpp"
 
 namespace sphconv {
 namespace {

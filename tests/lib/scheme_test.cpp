@@ -9,8 +9,8 @@
 #include <numbers>
 #include <random>
 
-#include "lib/cell_quadrature.hpp"
-#include "lib/solver.hpp"
+#include "lib/harness/cell_quadrature.hpp"
+#include "lib/method/solver.hpp"
 #include "reference/catalogue.hpp"
 
 namespace sphconv {

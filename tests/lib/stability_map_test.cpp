@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 
-#include "lib/sweep.hpp"
+#include "lib/harness/sweep.hpp"
 
 namespace sphconv {
 namespace {

@@ -1,6 +1,6 @@
 // Modelling only what the scene requires: without advection the solver
 // builds the cell list, the pairs, their coefficients, Σ_l Γ_kl and the
-// boundary terms once (lib/solver.hpp).  Forcing all of it to be rebuilt
+// boundary terms once (lib/method/solver.hpp).  Forcing all of it to be rebuilt
 // after every step, as moving particles would, must give bitwise the same
 // particles: the static path leaves nothing out that the step needs.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "lib/run.hpp"
+#include "lib/harness/run.hpp"
 
 namespace sphconv {
 namespace {

@@ -16,7 +16,7 @@
 #include <sstream>
 #include <thread>
 
-#include "lib/sweep.hpp"
+#include "lib/harness/sweep.hpp"
 
 extern char** environ;
 
@@ -143,7 +143,7 @@ TEST(SweepFaults, KilledSweepResumesToTheTablesOfAnUninterruptedOne) {
   const fs::path study = dir / "study.toml", killed = dir / "killed", whole = dir / "whole";
   std::ofstream(study) << kStudy;
   const pid_t pid = spawn({"sweep", study.string(), "--out", killed.string()});
-  // The largest point (the finest, point 4) runs first (lib/sweep.cpp).
+  // The largest point (the finest, point 4) runs first (lib/harness/sweep.cpp).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (!fs::exists(killed / "points" / "point-4.toml") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));

@@ -1,4 +1,4 @@
-// The time left of a sweep's progress line (lib/sweep_progress.hpp) on a
+// The time left of a sweep's progress line (lib/harness/sweep_progress.hpp) on a
 // synthetic clock: points whose phases cost exactly b N + b0, s W + c S and
 // a N + a0 seconds, run one after another (largest first) or two at a time.
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "lib/sweep_progress.hpp"
+#include "lib/harness/sweep_progress.hpp"
 
 namespace sphconv {
 namespace {

@@ -10,8 +10,8 @@
 #include <limits>
 #include <sstream>
 
-#include "lib/sweep.hpp"
-#include "lib/vtk.hpp"
+#include "lib/harness/sweep.hpp"
+#include "lib/harness/vtk.hpp"
 
 namespace sphconv {
 namespace {

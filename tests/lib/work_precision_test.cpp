@@ -1,4 +1,4 @@
-// Work–precision (lib/work_precision.hpp) on synthetic errors.csv files whose
+// Work–precision (lib/harness/work_precision.hpp) on synthetic errors.csv files whose
 // answers are known in closed form: power laws e = C s^-p interpolate exactly
 // in log–log, a target beyond the finest point is "not reached", unstable and
 // round-off rows never enter a curve, and the Pareto front is the set of
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "lib/work_precision.hpp"
+#include "lib/harness/work_precision.hpp"
 
 namespace sphconv {
 namespace {

@@ -1,4 +1,4 @@
-// The regression check bites: with each small defect of lib/fault_injection.hpp
+// The regression check bites: with each small defect of lib/method/fault_injection.hpp
 // compiled in and switched on, the check of a study the defect touches fails;
 // with none switched on, the same build passes (so the failures come from the
 // defect, not from the build).
@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <string>
 
-#include "lib/fault_injection.hpp"
+#include "lib/method/fault_injection.hpp"
 #include "tests/regression/regression_check.hpp"
 
 namespace {

@@ -12,8 +12,8 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <toml++/toml.h>
 
-#include "lib/build_identity.hpp"
-#include "lib/sweep.hpp"
+#include "lib/harness/build_identity.hpp"
+#include "lib/harness/sweep.hpp"
 
 namespace sphconv::regression {
 

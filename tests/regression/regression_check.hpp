@@ -33,7 +33,7 @@ struct PointValues {
   long unstable_step = -1;
   long particles = 0, steps = 0;
   std::map<std::string, double> errors;  // L1, L2, L1_loc, L<p>_loc, L1_loc_spacetime (not L∞: measure())
-  // The value of a rate axis of lib/sweep.hpp (h, eps, kappa_ratio, cfl).
+  // The value of a rate axis of lib/harness/sweep.hpp (h, eps, kappa_ratio, cfl).
   double axis(const std::string& against) const;
 };
 

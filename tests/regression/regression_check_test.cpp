@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "lib/sweep.hpp"
+#include "lib/harness/sweep.hpp"
 #include "tests/regression/regression_check.hpp"
 
 namespace {

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "lib/build_identity.hpp"
+#include "lib/harness/build_identity.hpp"
 #include "tests/regression/regression_check.hpp"
 
 namespace {

@@ -1,0 +1,73 @@
+// The order in which the pair loops visit the slabs of a cell list
+// (lib/method/neighbours.hpp): a slab's pairs write only its own particles and those
+// of the next slab, so the slabs of one pass — every other slab, and on a
+// periodic axis with an odd number of slabs the last one alone, since it
+// writes slab 0 — can run on different threads.  Within a slab the order is
+// fixed, and the passes follow one another, so every sum of the loops is
+// taken in the same order whatever the number of threads: the results are
+// bitwise identical for 1 and N threads.
+#pragma once
+
+#include <omp.h>
+
+#include <ctime>
+#include <vector>
+
+namespace sphconv {
+
+using SlabPasses = std::vector<std::vector<long>>;
+
+inline SlabPasses slab_passes(long slabs, bool periodic) {
+  if (slabs <= 1) return {{0}};
+  SlabPasses passes(2);
+  const bool last_alone = periodic && slabs % 2 == 1;
+  for (long j = 0; j < slabs; ++j) {
+    if (last_alone && j == slabs - 1) continue;
+    passes[j % 2].push_back(j);
+  }
+  if (last_alone) passes.push_back({slabs - 1});
+  return passes;
+}
+
+// The CPU seconds that the other threads of the calling thread's pair loops
+// have spent (their work only, not their wait at the barrier), so that a
+// run's CPU time counts all its threads (lib/harness/run.cpp): per calling thread,
+// since the points of a sweep run on threads of their own.
+inline double& worker_cpu_seconds() {
+  thread_local double seconds = 0.0;
+  return seconds;
+}
+
+inline double this_thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// f(j) for every slab, pass after pass, the slabs of a pass on the threads of
+// the run (OpenMP; one thread runs them in the same order).
+template <class F>
+void for_each_slab(const SlabPasses& passes, F&& f) {
+  double& sink = worker_cpu_seconds();
+  for (const auto& pass : passes) {
+    const long n = static_cast<long>(pass.size());
+    if (n == 1 || omp_get_max_threads() == 1) {
+      for (long i = 0; i < n; ++i) f(pass[static_cast<std::size_t>(i)]);
+      continue;
+    }
+#pragma omp parallel
+    {
+      const bool worker = omp_get_thread_num() != 0;
+      const double t0 = worker ? this_thread_cpu_seconds() : 0.0;
+#pragma omp for schedule(dynamic, 1) nowait
+      for (long i = 0; i < n; ++i) f(pass[static_cast<std::size_t>(i)]);
+      if (worker) {
+        const double spent = this_thread_cpu_seconds() - t0;
+#pragma omp atomic
+        sink += spent;
+      }
+    }
+  }
+}
+
+}  // namespace sphconv

@@ -1,0 +1,354 @@
+#include "lib/method/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "lib/method/fault_injection.hpp"
+
+namespace sphconv {
+
+namespace {
+std::string number(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.6g", v);
+  return s;
+}
+}  // namespace
+
+BlowUp::BlowUp(const std::string& what, long step_, std::uint32_t particle_, std::vector<double> x_, double u_,
+               double time_, double bound_)
+    : std::runtime_error(what), step(step_), particle(particle_), x(std::move(x_)), u(u_), time(time_), bound(bound_) {}
+
+BlowUp::BlowUp(long step_, std::uint32_t particle_, std::vector<double> x_, double u_, double time_, double bound_)
+    : BlowUp("numerical blow-up at step " + std::to_string(step_) + " (t = " + number(time_) + "): particle " +
+                 std::to_string(particle_) + " has u = " + number(u_) + ", beyond the bound " + number(bound_) +
+                 " (blowup_factor × the largest |u| the data, boundary values, weight ratios and source admit)",
+             step_, particle_, std::move(x_), u_, time_, bound_) {}
+
+QuadratureLost::QuadratureLost(long step_, std::uint32_t particle_, std::vector<double> x_, double u_, double time_,
+                               double threshold, double sum_ratio_, double w_ratio_min_, double w_ratio_max_)
+    : BlowUp("quadrature lost at step " + std::to_string(step_) + " (t = " + number(time_) +
+                 "): the particle weights sum to " + number(sum_ratio_) + " × their initial sum |Ω| (tolerance " +
+                 number(threshold) + "); w(t)/w(0) in [" + number(w_ratio_min_) + ", " + number(w_ratio_max_) +
+                 "], smallest at particle " + std::to_string(particle_) + " (u = " + number(u_) + ")",
+             step_, particle_, std::move(x_), u_, time_, threshold),
+      sum_ratio(sum_ratio_),
+      w_ratio_min(w_ratio_min_),
+      w_ratio_max(w_ratio_max_) {}
+
+template <int dim>
+Solver<dim>::Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::unique_ptr<FluxKernel> flux)
+    : config_(std::move(config)),
+      particles_(std::move(particles)),
+      flux_(std::move(flux)),
+      kernel_(config_.kernel, config_.eps),
+      cells_(config_.box, config_.eps),
+      t_(config_.t0) {
+  if (!config_.velocity) throw std::invalid_argument("solver: the flux velocity V is required");
+  if (!(config_.tau > 0.0) && !(config_.cfl > 0.0))
+    throw std::invalid_argument("solver: cfl must be > 0 (or tau given)");
+  if (!stored() && config_.boundary)
+    throw std::invalid_argument("pairs on the fly do not support a boundary model yet (use stored pairs)");
+  bool periodic_last = config_.box.periodic[dim - 1];
+  passes_ = slab_passes(cells_.slabs(), periodic_last);
+  keep_geometry_ = config_.velocity->depends_on_t() || config_.advection;
+  // Cell order: neighbours in memory are neighbours in space.
+  particles_.permute(cells_.cell_order(particles_.x));
+  const auto [lo, hi] = std::minmax_element(particles_.u.begin(), particles_.u.end());
+  data_lo_ = particles_.size() ? *lo : 0.0;
+  data_hi_ = particles_.size() ? *hi : 0.0;
+  const std::size_t n = particles_.size();
+  mass_rate_.resize(n);
+  c_max_.resize(n);
+  gamma_.resize(n);
+  w_old_.resize(n);
+  w_initial_ = particles_.w;
+  rebuild_geometry();
+  // (75 i) with boundary data: the bounds are min/max of u⁰ and of b.
+  if (!one_sided_.b.empty()) {
+    const auto [blo, bhi] = std::minmax_element(one_sided_.b.begin(), one_sided_.b.end());
+    data_lo_ = std::min(data_lo_, *blo);
+    data_hi_ = std::max(data_hi_, *bhi);
+    update_directions(t_);  // the Lax–Friedrichs viscosity over the widened interval
+  }
+  bound_ = std::max(std::abs(data_lo_), std::abs(data_hi_));
+  for (double w : particles_.w) weights_.sum_initial += w;
+  weights_.sum = weights_.sum_initial;
+}
+
+template <int dim>
+void Solver<dim>::rebuild_geometry() {
+  if (steps_ > 0) {
+    // Moving particles drift out of cell order: restore it (O(N)), so that
+    // the pair loops keep neighbours close in memory.
+    const std::vector<std::uint32_t> order = cells_.cell_order(particles_.x);
+    bool identity = true;
+    for (std::size_t k = 0; k < order.size() && identity; ++k) identity = order[k] == k;
+    if (!identity) {
+      particles_.permute(order);
+      std::vector<double> w0(w_initial_.size());
+      for (std::size_t k = 0; k < order.size(); ++k) w0[k] = w_initial_[order[k]];
+      w_initial_.swap(w0);
+    }
+  }
+  if (!stored()) {
+    cells_.bin(particles_.x);
+    update_directions(t_);
+    return;
+  }
+  build_pair_geometry(cells_, kernel_, particles_.x, geometry_);
+  const std::size_t np = geometry_.size();
+  terms_.k.assign(geometry_.list.k.begin(), geometry_.list.k.end());
+  terms_.l.assign(geometry_.list.l.begin(), geometry_.list.l.end());
+  terms_.slab_start = geometry_.list.slab_start;
+  terms_.passes = passes_;
+  terms_.coef.resize(np);
+  terms_.s.resize(np);
+  // (35) with χ^κ ≡ 1 unless the boundary model cuts pairs off: coef = 2 χ_kl |A_kl|.
+  for (std::size_t p = 0; p < np; ++p) terms_.coef[p] = 2.0 * geometry_.abs_a[p];
+  if (config_.boundary) config_.boundary->build(particles_, geometry_, terms_, one_sided_);
+  // (54): Σ_l Γ_kl = Σ_l 2 w_l χ_kl |A_kl|, plus θ_k (forces) or the ghost Γ_kl.
+  std::fill(gamma_.begin(), gamma_.end(), 0.0);
+  add_cfl_sums(terms_, particles_.w.data(), gamma_.data());
+  for (std::size_t i = 0; i < one_sided_.size(); ++i) gamma_[one_sided_.k[i]] += one_sided_.coef[i];
+  update_directions(t_);
+  if (!keep_geometry_) geometry_ = PairGeometry<dim>{};  // the terms are all the loop needs
+}
+
+namespace {
+// max |V(x_kl, t)·n_kl| over the pairs, found on the fly.
+template <int dim>
+struct DirectionMax {
+  const PeriodicBox<dim>& box;
+  const std::vector<Vec<dim>>& x;
+  const VectorField<dim>& V;
+  double t;
+  double s_max = 0.0;
+  void begin_row(std::uint32_t) {}
+  void end_row(std::uint32_t) {}
+  void pair(std::uint32_t k, std::uint32_t, const Vec<dim>& d, double d2) {
+    const Vec<dim> n = pair_direction(d, std::sqrt(d2));
+    s_max = std::max(s_max, std::abs(V(box.wrap(x[k] + 0.5 * d), t).dot(n)));
+  }
+};
+
+// Neighbour counts on the fly.
+template <int dim>
+struct CountNeighbours {
+  std::vector<long>& count;
+  void begin_row(std::uint32_t) {}
+  void end_row(std::uint32_t) {}
+  void pair(std::uint32_t k, std::uint32_t l, const Vec<dim>&, double) { ++count[k], ++count[l]; }
+};
+}  // namespace
+
+template <int dim>
+OnTheFlyPairs<dim> Solver<dim>::on_the_fly_pairs(double t) const {
+  return {&cells_, &particles_.x, &kernel_, config_.velocity.get(), t, passes_};
+}
+
+template <int dim>
+void Solver<dim>::update_directions(double t) {
+  const VectorField<dim>& V = *config_.velocity;
+  if (stored() && geometry_.size() == terms_.size()) {
+    pair_s_max_ = 0.0;
+    for (std::size_t p = 0; p < geometry_.size(); ++p) {
+      // (29): the flux of a pair is evaluated at its midpoint x_kl.
+      terms_.s[p] = V(geometry_.mid[p], t).dot(geometry_.n[p]);
+      pair_s_max_ = std::max(pair_s_max_, std::abs(terms_.s[p]));
+    }
+  } else if (!stored() && flux_->needs_global_viscosity()) {
+    DirectionMax<dim> m{config_.box, particles_.x, V, t};
+    for (long j = 0; j < cells_.slabs(); ++j) cells_.for_each_pair_in_slab(j, particles_.x, m);
+    pair_s_max_ = m.s_max;
+  }
+  double s_max = pair_s_max_;
+  if (config_.boundary) {
+    config_.boundary->update(V, t, one_sided_);
+    for (double s : one_sided_.s) s_max = std::max(s_max, std::abs(s));
+  }
+  // Global Lax–Friedrichs: α = sup_n |V·n| sup_{[data]} |f'|.
+  flux_->set_global_viscosity(s_max * flux_->max_abs_df(data_lo_, data_hi_));
+}
+
+template <int dim>
+void Solver<dim>::move_particles(double t, double tau) {
+  // (37)/(38) by classical RK4 for (x, log w): dx/dt = a, d(log w)/dt = div a.
+  // The flux CFL bound does not see a (with F = 0 it is infinite), so each
+  // particle takes as many RK4 substeps as keep its motion per substep below
+  // ε/20: the flow is then integrated to ~(ε/20)^4 per substep.
+  const VectorField<dim>& a = *config_.advection;
+  const double max_move = 0.05 * config_.eps;
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    Vec<dim> x = particles_.x[k];
+    const int substeps = std::max(1, static_cast<int>(std::ceil(tau * a(x, t).norm() / max_move)));
+    const double dt = tau / substeps;
+    double log_w = 0.0, s = t;
+    for (int i = 0; i < substeps; ++i, s += dt) {
+      const Vec<dim> k1 = a(x, s);
+      const double d1 = a.divergence(x, s);
+      const Vec<dim> x1 = x + 0.5 * dt * k1;
+      const Vec<dim> k2 = a(x1, s + 0.5 * dt);
+      const double d2 = a.divergence(x1, s + 0.5 * dt);
+      const Vec<dim> x2 = x + 0.5 * dt * k2;
+      const Vec<dim> k3 = a(x2, s + 0.5 * dt);
+      const double d3 = a.divergence(x2, s + 0.5 * dt);
+      const Vec<dim> x3 = x + dt * k3;
+      const Vec<dim> k4 = a(x3, s + dt);
+      const double d4 = a.divergence(x3, s + dt);
+      x += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      log_w += dt / 6.0 * (d1 + 2.0 * d2 + 2.0 * d3 + d4);
+    }
+    particles_.x[k] = config_.box.wrap(x);
+    particles_.w[k] *= std::exp(log_w);
+  }
+}
+
+template <int dim>
+StepReport Solver<dim>::step(double t_max) {
+  const std::size_t n = particles_.size();
+  auto& u = particles_.u;
+  const auto& w = particles_.w;
+  if (steps_ > 0) {
+    if (config_.velocity->depends_on_t()) update_directions(t_);
+    else if (config_.boundary) config_.boundary->update(*config_.velocity, t_, one_sided_);  // b(x̄, t)
+  }
+
+  std::fill(mass_rate_.begin(), mass_rate_.end(), 0.0);
+  std::fill(c_max_.begin(), c_max_.end(), 0.0);
+  if (stored()) {
+    flux_->pairs(terms_, w.data(), u.data(), mass_rate_.data(), c_max_.data());
+  } else {
+    std::fill(gamma_.begin(), gamma_.end(), 0.0);  // (54), summed by the same loop
+    flux_->pairs(on_the_fly_pairs(t_), w.data(), u.data(), mass_rate_.data(), c_max_.data(), gamma_.data());
+  }
+  const double boundary_rate =
+      one_sided_.size() ? flux_->one_sided(one_sided_, w.data(), u.data(), mass_rate_.data(), c_max_.data()) : 0.0;
+
+  // The local CFL bound of (46)/(54).
+  double bound = 0.0;
+  for (std::size_t k = 0; k < n; ++k) bound = std::max(bound, gamma_[k] * c_max_[k]);
+  StepReport report;
+  report.tau = config_.tau > 0.0 ? config_.tau
+               : bound > 0.0     ? config_.cfl / bound
+                                 : std::numeric_limits<double>::infinity();
+  if (t_max - t_ < report.tau && !fault_injection::injected(fault_injection::Fault::last_step_not_cut)) {
+    report.tau = t_max - t_;
+    report.clipped = true;
+  }
+  report.cfl_number = report.tau * bound;
+  const double tau = report.tau;
+  report.boundary_outflow = tau * boundary_rate;
+
+  // The admissible bound M^{n+1} (header: admissible_bound()).  Under the CFL
+  // condition (46), (57)/(58) make ũ_k a convex combination of u^n and b^n
+  // plus τ S(u_k^n), and (36 iii) scales it by w_k^n/w_k^{n+1}; so
+  //   max_k |u_k^{n+1}| ≤ M^{n+1} = (max(M^n, |b^n|) + τ sup_{|u| ≤ M, k} |S(u, x_k, t^n)|)
+  //                                  × max_k w_k^n/w_k^{n+1},
+  // with M^0 = max |u⁰, b⁰|.  The sources are affine in u with a constant
+  // slope (lib/method/source.hpp): sup_{|u| ≤ M} |S| = |S(u_k) − slope u_k| + |slope| M
+  // from the evaluation the step makes anyway.  Without a source and
+  // advection, M is max(|data_lo|, |data_hi|) of (75 i).
+  for (double b : one_sided_.b) bound_ = std::max(bound_, std::abs(b));
+  double growth = 0.0;
+
+  // (36 ii): ũ_k = u_k − τ (1/w_k) Σ_l w_k w_l 2χ|A| g + τ S(u_k^n, x_k^n, t^n).
+  if (config_.source) {
+    const Source<dim>& S = *config_.source;
+    const double slope = S.slope();
+    for (std::size_t k = 0; k < n; ++k) {
+      const double s_k = S(u[k], particles_.x[k], t_);
+      mass_rate_[k] -= w[k] * s_k;
+      growth = std::max(growth, std::abs(s_k - slope * u[k]) + std::abs(slope) * bound_);
+    }
+  }
+  bound_ += tau * growth;
+  for (std::size_t k = 0; k < n; ++k) u[k] -= tau * mass_rate_[k] / w[k];
+  if (config_.advection) {
+    std::copy(w.begin(), w.end(), w_old_.begin());
+    move_particles(t_, tau);
+    // (36 iii): u^{n+1} = ũ^{n+1} w^n / w^{n+1}.
+    double compression = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double ratio = w_old_[k] / w[k];
+      u[k] *= ratio;
+      compression = std::max(compression, ratio);
+    }
+    bound_ *= compression;
+  }
+  t_ += tau;
+  ++steps_;
+  const double limit = config_.blowup_factor * bound_;
+  for (std::size_t k = 0; k < n; ++k)
+    if (!std::isfinite(u[k]) || std::abs(u[k]) > limit) {
+      const Vec<dim>& xk = particles_.x[k];
+      throw BlowUp(steps_, particles_.id[k], std::vector<double>(xk.data(), xk.data() + dim), u[k], t_, limit);
+    }
+  if (config_.advection) check_quadrature();
+  if (config_.advection || config_.rebuild_every_step) rebuild_geometry();
+  return report;
+}
+
+template <int dim>
+void Solver<dim>::check_quadrature() {
+  // Σ_k w_k(t) is the particle quadrature of |Ω| (the error norms and the
+  // cells of the final time rest on it); the exact flow keeps ∫ J = |Ω|, so a
+  // drift is the particles no longer sampling the flow map (all of them
+  // swept into a contracting region while the expanding one is left empty).
+  const auto& w = particles_.w;
+  double sum = 0.0, lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  std::size_t most_compressed = 0;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    sum += w[k];
+    const double r = w[k] / w_initial_[k];
+    if (r < lo) lo = r, most_compressed = k;
+    hi = std::max(hi, r);
+  }
+  weights_.sum = sum;
+  const double ratio = weights_.sum_initial > 0.0 ? sum / weights_.sum_initial : 1.0;
+  weights_.loss_max = std::max(weights_.loss_max, std::abs(ratio - 1.0));
+  if (!w.empty()) weights_.ratio_min = std::min(weights_.ratio_min, lo), weights_.ratio_max = std::max(weights_.ratio_max, hi);
+  if (!(std::abs(ratio - 1.0) <= config_.max_quadrature_loss)) {
+    const Vec<dim>& xk = particles_.x[most_compressed];
+    throw QuadratureLost(steps_, particles_.id[most_compressed], std::vector<double>(xk.data(), xk.data() + dim),
+                         particles_.u[most_compressed], t_, config_.max_quadrature_loss, ratio, lo, hi);
+  }
+}
+
+template <int dim>
+void Solver<dim>::run(double t_end, const std::function<void(const Solver&, const StepReport&)>& on_step) {
+  // A step shorter than this fraction of t_end is the round-off remainder.
+  const double eps_t = 1e-14 * std::max(1.0, std::abs(t_end));
+  while (t_ < t_end - eps_t) {
+    const StepReport r = step(t_end);
+    if (on_step) on_step(*this, r);
+  }
+}
+
+template <int dim>
+NeighbourStats Solver<dim>::neighbour_stats() const {
+  std::vector<long> count(particles_.size(), 0);
+  if (stored()) {
+    for (std::size_t p = 0; p < terms_.size(); ++p) ++count[terms_.k[p]], ++count[terms_.l[p]];
+  } else {
+    CountNeighbours<dim> c{count};
+    for (long j = 0; j < cells_.slabs(); ++j) cells_.for_each_pair_in_slab(j, particles_.x, c);
+  }
+  NeighbourStats s;
+  if (count.empty()) return s;
+  const auto [mn, mx] = std::minmax_element(count.begin(), count.end());
+  s.min = *mn;
+  s.max = *mx;
+  double total = 0.0;
+  for (long c : count) total += static_cast<double>(c);
+  s.mean = total / static_cast<double>(count.size());
+  return s;
+}
+
+template class Solver<1>;
+template class Solver<2>;
+template class Solver<3>;
+
+}  // namespace sphconv

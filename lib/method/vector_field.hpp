@@ -1,0 +1,66 @@
+// Vector fields V(x, t): the velocity of a flux F = V f(u) and the advection
+// field a of (1).  Runtime-polymorphic: they are evaluated once per pair
+// (only when they change) or once per particle, never in the flux kernel.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lib/method/vector.hpp"
+
+namespace sphconv {
+
+template <int dim>
+class VectorField {
+ public:
+  virtual ~VectorField() = default;
+  virtual Vec<dim> operator()(const Vec<dim>& x, double t) const = 0;
+  virtual double divergence(const Vec<dim>& x, double t) const = 0;
+  virtual bool depends_on_x() const { return true; }
+  virtual bool depends_on_t() const { return false; }
+};
+
+// V = c, constant.
+template <int dim>
+class ConstantField final : public VectorField<dim> {
+ public:
+  explicit ConstantField(const Vec<dim>& c) : c_(c) {}
+  Vec<dim> operator()(const Vec<dim>&, double) const override { return c_; }
+  double divergence(const Vec<dim>&, double) const override { return 0.0; }
+  bool depends_on_x() const override { return false; }
+  const Vec<dim>& value() const { return c_; }
+
+ private:
+  Vec<dim> c_;
+};
+
+// a = A sin(2π (x_0 − x0) / L) e_0: a compressible periodic flow along the
+// first axis whose flow map is known in closed form (tests of (38)).
+template <int dim>
+class SineField final : public VectorField<dim> {
+ public:
+  SineField(double amplitude, double origin, double period)
+      : amplitude_(amplitude), origin_(origin), period_(period) {}
+  Vec<dim> operator()(const Vec<dim>& x, double) const override;
+  double divergence(const Vec<dim>& x, double) const override;
+
+ private:
+  double amplitude_, origin_, period_;
+};
+
+// a = ω (−(y − c_y), x − c_x): rigid rotation about c (2D; in 3D about the
+// z axis).  Divergence free, tangent to every circle about c.
+template <int dim>
+class RotationField final : public VectorField<dim> {
+ public:
+  RotationField(double omega, const Vec<dim>& center) : omega_(omega), center_(center) {}
+  Vec<dim> operator()(const Vec<dim>& x, double) const override;
+  double divergence(const Vec<dim>&, double) const override { return 0.0; }
+
+ private:
+  double omega_;
+  Vec<dim> center_;
+};
+
+}  // namespace sphconv
