@@ -1,11 +1,14 @@
 cmake_minimum_required(VERSION 3.25)
 project(sphconv VERSION 0.1 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+# Release unless the user chose a build type (-DCMAKE_BUILD_TYPE=Debug is kept
+# as given) or uses a multi-configuration generator, which has none.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (Release if none is given)" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -21,7 +24,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)      # summary.json, provenance.json, bench (lib/harness/json.hpp)
-find_package(GTest REQUIRED)
+# BUILD_TESTING=OFF (CTest's own switch) builds the libraries and the CLI only,
+# without GoogleTest.
+option(BUILD_TESTING "Build the tests (needs GoogleTest)" ON)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+endif()
 find_package(benchmark QUIET)
 # Threads inside a run (the pair loops, lib/method/slab_schedule.hpp): libgomp with
 # g++, libomp with clang (scripts/install-deps).
@@ -98,6 +106,12 @@ if(NOT SPHCONV_GIT_COMMIT)
   set(SPHCONV_GIT_COMMIT "unknown")
 endif()
 
+# What cmake --install covers (cmake/install.cmake): not the instrumented
+# builds (sanitizers, fuzzing), and not a reference-only build.
+if(NOT SPHCONV_ONLY_REFERENCE AND NOT SPHCONV_SANITIZE AND NOT SPHCONV_FUZZ)
+  set(SPHCONV_INSTALLABLE ON)
+endif()
+
 add_subdirectory(reference)   # exact solutions; depends on nothing in lib/
 if(NOT SPHCONV_ONLY_REFERENCE)
   add_subdirectory(lib)       # the SPH library
@@ -105,8 +119,16 @@ if(NOT SPHCONV_ONLY_REFERENCE)
   add_subdirectory(bench)     # Google Benchmark of the pair loop
 endif()
 
-enable_testing()
-add_subdirectory(tests)
-if(SPHCONV_FUZZ AND NOT SPHCONV_ONLY_REFERENCE)
-  add_subdirectory(tests/fuzz)
+if(BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(tests)
+  if(SPHCONV_FUZZ AND NOT SPHCONV_ONLY_REFERENCE)
+    add_subdirectory(tests/fuzz)
+  endif()
+endif()
+
+# cmake --install: the CLI, the three libraries with their headers, the
+# studies and plot scripts, and the package files (cmake/install.cmake).
+if(SPHCONV_INSTALLABLE)
+  include(cmake/install.cmake)
 endif()

@@ -24,7 +24,8 @@ foreach(suffix IN ITEMS "" "_faults")
     set(_all "")
   endif()
   add_library(sphconv_method${suffix} STATIC ${_all} ${SPHCONV_METHOD_SOURCES})
-  target_include_directories(sphconv_method${suffix} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(sphconv_method${suffix} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphconv>)
   target_link_libraries(sphconv_method${suffix} PUBLIC Eigen3::Eigen Boost::boost GSL::gsl OpenMP::OpenMP_CXX)
 
   add_library(sphconv_harness${suffix} STATIC ${_all} ${SPHCONV_HARNESS_SOURCES})
@@ -37,6 +38,9 @@ endforeach()
 target_compile_definitions(sphconv_method_faults PUBLIC SPHCONV_FAULT_INJECTION)
 add_library(sphconv::method ALIAS sphconv_method)
 add_library(sphconv::harness ALIAS sphconv_harness)
+# The names an installed package exports (sphconv::method, sphconv::harness).
+set_target_properties(sphconv_method PROPERTIES EXPORT_NAME method)
+set_target_properties(sphconv_harness PROPERTIES EXPORT_NAME harness)
 
 # The method layer must not reach the harness's libraries.
 get_target_property(_method_links sphconv_method LINK_LIBRARIES)

@@ -78,3 +78,16 @@ foreach(mode parallel slurm)
                                             $<TARGET_FILE:sphconv> ${CMAKE_CURRENT_SOURCE_DIR}/distributed/study.toml)
   set_tests_properties(distributed.${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endforeach()
+
+# The installed package (cmake/install.cmake): install into a temporary
+# prefix, build a small consumer project against it, run it.  And a configure
+# with BUILD_TESTING=OFF needs no GoogleTest and defines no test target.
+if(SPHCONV_INSTALLABLE)
+  add_test(NAME package.install_and_consume
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/malformed/good/quick.toml)
+  set_tests_properties(package.install_and_consume PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+  add_test(NAME package.build_testing_off
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/build_testing_off.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.build_testing_off PROPERTIES TIMEOUT 300)
+endif()
