@@ -97,6 +97,13 @@ Json dependency_versions() {
   return d;
 }
 
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return date;
+}
+
 }  // namespace
 
 std::string shell_quote(const std::string& a) {
@@ -143,12 +150,9 @@ std::string shell_command_line(int argc, const char* const* argv) {
 }
 
 void add_provenance(Json& o, const std::string& command_line) {
-  const std::time_t now = std::time(nullptr);
-  char date[64];
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   const SourceTree tree = source_tree(source_dir());
   o["command_line"] = command_line;
-  o["date"] = date;
+  o["date"] = utc_now();
   o["source_dir"] = source_dir();
   o["git_commit"] = tree.commit;
   if (tree.dirty) o["git_dirty"] = *tree.dirty;
@@ -162,6 +166,28 @@ void add_provenance(Json& o, const std::string& command_line) {
   o["host"] = host_name();
   o["cpu_model"] = cpu_model();
   o["hardware_threads"] = std::thread::hardware_concurrency();
+}
+
+PointOrigin point_origin(const std::string& command_line) {
+  // git runs twice per call of source_tree: once per process is enough for
+  // the hundreds of points of a sweep.
+  static const SourceTree tree = source_tree(source_dir());
+  static const std::string host = host_name();
+  PointOrigin o;
+  o.date = utc_now();
+  o.host = host;
+  o.git_commit = tree.commit;
+  o.git_dirty = tree.dirty ? (*tree.dirty ? "true" : "false") : "unknown";
+  o.command_line = command_line;
+  return o;
+}
+
+Json origin_json(const PointOrigin& origin) {
+  return Json{{"date", origin.date},
+              {"host", origin.host},
+              {"git_commit", origin.git_commit},
+              {"git_dirty", origin.git_dirty},
+              {"command_line", origin.command_line}};
 }
 
 }  // namespace sphconv

@@ -46,4 +46,16 @@ std::string shell_command_line(int argc, const char* const* argv);
 // host, cpu_model, hardware_threads.
 void add_provenance(Json& o, const std::string& command_line);
 
+// Where one sweep point was computed, kept in its record (lib/harness/sweep.cpp)
+// so that tables collected elsewhere (`sweep --collect`) still say, per
+// point, which machine, commit and command made it: the provenance of the
+// collecting command describes only the collection.
+struct PointOrigin {
+  std::string date, host, git_commit, git_dirty, command_line;
+};
+// This process's origin (the source tree read once per process), with the
+// date of the call.
+PointOrigin point_origin(const std::string& command_line);
+Json origin_json(const PointOrigin& origin);
+
 }  // namespace sphconv

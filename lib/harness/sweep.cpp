@@ -87,6 +87,12 @@ toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
   toml::table t;
   t.insert("fingerprint", pt.fingerprint);
   t.insert("binary", o.binary);
+  if (o.origin)
+    t.insert("origin", toml::table{{"date", o.origin->date},
+                                   {"host", o.origin->host},
+                                   {"git_commit", o.origin->git_commit},
+                                   {"git_dirty", o.origin->git_dirty},
+                                   {"command_line", o.origin->command_line}});
   t.insert("h", o.h);
   t.insert("eps", o.eps);
   t.insert("kappa_prime", o.kappa_prime);
@@ -158,6 +164,10 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
   PointOutcome o;
   o.binary = t["binary"].value_or(std::string());
   o.stale = o.binary != binary;
+  if (const auto* origin = t["origin"].as_table()) {
+    const auto text = [&](const char* key) { return (*origin)[key].value_or(std::string("unknown")); };
+    o.origin = PointOrigin{text("date"), text("host"), text("git_commit"), text("git_dirty"), text("command_line")};
+  }
   o.h = t["h"].value_or(kNaN);
   o.eps = t["eps"].value_or(kNaN);
   o.kappa_prime = t["kappa_prime"].value_or(kNaN);
@@ -631,6 +641,7 @@ SweepOutcome run_sweep(const Study& study, const SweepOptions& opt) {
       }
       PointOutcome o;
       o.binary = binary;
+      o.origin = point_origin(opt.command_line);
       o.fingerprint = pt.fingerprint;
       const auto& z = pt.scene.discretization;
       o.h = z.h;

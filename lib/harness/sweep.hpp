@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/harness/provenance.hpp"
 #include "lib/harness/run.hpp"
 #include "lib/harness/scene.hpp"
 
@@ -107,6 +108,9 @@ struct PointOutcome {
   // one's) and reused only because SweepOptions::reuse_stale was given.
   bool stale = false;
   std::string binary;       // the identity of the binary that computed it (build_identity.hpp)
+  // Where it was computed (date, host, commit, dirty flag, command line);
+  // empty for a record written before records kept it.
+  std::optional<PointOrigin> origin;
   double map_x = 0.0, map_y = 0.0;  // a map's point: its axis values
   std::string fingerprint;  // SweepPoint::fingerprint: the point's resolved scene (provenance.json lists it)
   std::optional<RunResult> result;

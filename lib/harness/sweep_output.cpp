@@ -347,7 +347,11 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
   // Every point's resolved scene (its record's fingerprint), in point order.
   Json points = Json::array();
   for (std::size_t i = 0; i < o.points.size(); ++i)
-    points.push_back(Json{{"point", i}, {"resolved_scene", o.points[i].fingerprint}});
+    points.push_back(Json{{"point", i},
+                          {"resolved_scene", o.points[i].fingerprint},
+                          {"binary", o.points[i].binary},
+                          {"computed", o.points[i].origin ? origin_json(*o.points[i].origin)
+                                                          : Json("not recorded (a record written before records kept it)")}});
   prov["study"] = s.file;
   // The run-time provenance (lib/harness/provenance.hpp): the commit and dirty flag
   // of the source tree when the tables were written, the build, the machine

@@ -14,6 +14,7 @@
 #include <iterator>
 #include <string>
 
+#include "lib/harness/json.hpp"
 #include "lib/harness/provenance.hpp"
 #include "lib/harness/sweep.hpp"
 
@@ -165,6 +166,59 @@ quick_points = 2
     std::string escaped;  // the fingerprint as a JSON string
     for (char c : points[i].fingerprint) escaped += c == '\n' ? std::string("\\n") : c == '"' ? std::string("\\\"") : std::string(1, c);
     EXPECT_EQ(json.find("\"resolved_scene\": \"" + escaped + "\"") != std::string::npos, i < 2) << i << "\n" << json;
+  }
+  fs::remove_all(dir);
+}
+
+// Points computed by separate commands (as GNU parallel or a Slurm array runs
+// them) and collected by another: provenance.json's command line is the
+// collecting one, and each point says which command, host and commit
+// computed it (its record keeps them).
+TEST(Provenance, CollectedPointsKeepTheCommandThatComputedThem) {
+  const fs::path dir = fresh_dir("collect");
+  const fs::path study = dir / "study.toml", out = dir / "out";
+  std::ofstream(study) << R"(dimension = 1
+t_end = 0.05
+[domain]
+shape = "interval"
+lo = [0.0]
+hi = [1.0]
+periodic = true
+[model]
+flux = "linear"
+[initial]
+kind = "sine"
+[discretization]
+h = 0.02
+eps = 0.08
+[exact]
+kind = "linear-advection"
+[sweep]
+regime = "fixed-neighbours"
+h = [0.04, 0.02]
+eps0 = 0.16
+h0 = 0.04
+)";
+  const std::string binary = SPHCONV_BINARY;
+  std::string point_command[2];
+  for (int i = 0; i < 2; ++i) {
+    point_command[i] = binary + " sweep " + study.string() + " --point " + std::to_string(i) + " --out " + out.string();
+    ASSERT_EQ(shell(point_command[i] + " > /dev/null 2>&1").second, 0) << point_command[i];
+  }
+  const std::string collect = binary + " sweep " + study.string() + " --collect " + out.string();
+  ASSERT_EQ(shell(collect + " > /dev/null 2>&1").second, 0) << collect;
+  const Json prov = Json::parse(read(out / "provenance.json"));
+  EXPECT_EQ(prov["command_line"], collect);
+  ASSERT_EQ(prov["points"].size(), 2u);
+  const std::string host = trimmed(shell("uname -n").first);
+  for (int i = 0; i < 2; ++i) {
+    const Json& computed = prov["points"][i]["computed"];
+    ASSERT_TRUE(computed.is_object()) << prov["points"][i];
+    EXPECT_EQ(computed["command_line"], point_command[i]);
+    EXPECT_EQ(computed["host"], host);
+    if (git_available())
+      EXPECT_EQ(computed["git_commit"], trimmed(shell(std::string("git -C ") + SPHCONV_SOURCE_DIR + " rev-parse HEAD").first));
+    EXPECT_EQ(prov["points"][i]["binary"], prov["binary"]);
   }
   fs::remove_all(dir);
 }
