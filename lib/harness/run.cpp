@@ -153,6 +153,79 @@ double record_final_state(RunResult& r, const ParticleSet<dim>& q, const referen
   return output0;
 }
 
+// What both schemes start from: the lattice's particles (the finite-volume
+// cells are the same cells), the exact solution, and the initial values as
+// cell averages (36 i), of the exact solution at t = 0 or of [initial].
+template <int dim>
+struct InitialState {
+  ParticleSet<dim> p;
+  std::shared_ptr<const reference::Field<dim>> exact;
+};
+
+template <int dim>
+InitialState<dim> initial_state(const Scene& s, RunResult& r) {
+  InitialState<dim> st;
+  Vec<dim> spacing;
+  st.p = make_scene_particles<dim>(s, &spacing);
+  r.spacing.assign(spacing.data(), spacing.data() + dim);
+  if (s.exact) st.exact = reference::make_exact<dim>(*s.exact, problem_of(s));
+  const double averages0 = thread_cpu_seconds();
+  if (s.initial.kind == "exact") set_cell_averages(st.p, *st.exact, 0.0);
+  else set_cell_averages(st.p, *reference::make_initial<dim>(s.initial));
+  r.initial_average_seconds = thread_cpu_seconds() - averages0;
+  return st;
+}
+
+// Running a built stepper (Solver or FiniteVolume) to t_end and measuring it
+// the same way for both: the bounds of (75 i), every step through
+// StepTracking, the snapshots of the space–time L¹_loc (the run stops at each
+// snapshot time, the step before it cut to land on it), the final mass, range
+// and admissible bound, and the final state (record_final_state).
+//   state(stepper)        the particles or cells now
+//   wall_values(stepper)  the boundary values the last step used
+//   cells(stepper)        the cells the norms integrate over now (for moving
+//                         particles, the cells advected with them)
+// Returns the thread CPU time at which the output loop began (see
+// record_final_state).
+template <int dim, class Stepper, class State, class WallValues, class Cells>
+double run_and_measure(RunResult& r, const Scene& s, const RunOptions& options, const Progress& progress,
+                       Stepper& stepper, const reference::Field<dim>* exact, const PeriodicBox<dim>& box,
+                       const State& state, const WallValues& wall_values, const Cells& cells) {
+  r.mass_initial = state(stepper).mass();
+  r.data_lo = stepper.data_lo();
+  r.data_hi = stepper.data_hi();
+  r.tau_min = std::numeric_limits<double>::infinity();
+  StepTracking track(r, s, progress, state(stepper).u);
+  const auto on_step = [&](const Stepper& v, const StepReport& rep) {
+    track(wall_values(v), state(v).u, rep, v.steps(), v.time());
+  };
+  for (double ts : options.snapshot_times) {
+    if (!exact || !(ts < s.t_end)) break;
+    const double run0 = thread_cpu_seconds();
+    stepper.run(ts, on_step);
+    const double norms0 = thread_cpu_seconds();
+    r.stepping_seconds += norms0 - run0;
+    r.snapshot_t.push_back(stepper.time());
+    r.snapshot_l1_loc.push_back(
+        error_norms(cells(stepper), *exact, stepper.time(), box, s.errors.loc_distance, s.errors.p).l1_loc);
+    r.norms_seconds += thread_cpu_seconds() - norms0;
+  }
+  const double run0 = thread_cpu_seconds();
+  stepper.run(s.t_end, on_step);
+  r.stepping_seconds += thread_cpu_seconds() - run0;
+  const ParticleSet<dim>& q = state(stepper);
+  r.particles = q.size();
+  r.steps = stepper.steps();
+  r.t_end = stepper.time();
+  r.mass_final = q.mass();
+  const auto [mn, mx] = std::minmax_element(q.u.begin(), q.u.end());
+  r.u_min = *mn;
+  r.u_max = *mx;
+  r.max_principle_violation = std::max({r.max_principle_violation, r.u_max - r.data_hi, r.data_lo - r.u_min});
+  r.admissible_bound = stepper.admissible_bound();
+  return record_final_state(r, q, exact, box, s, [&]() -> decltype(auto) { return cells(stepper); });
+}
+
 template <int dim>
 RunResult run_in(const Scene& s, const RunOptions& options, const Progress& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -165,21 +238,9 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   r.dimension = dim;
   const auto& z = s.discretization;
   const PeriodicBox<dim> box = scene_box<dim>(s);
-
-  Vec<dim> spacing;
-  ParticleSet<dim> p = make_scene_particles<dim>(s, &spacing);
-  r.spacing.assign(spacing.data(), spacing.data() + dim);
-  std::shared_ptr<const reference::Field<dim>> exact_field;
-  if (s.exact) exact_field = reference::make_exact<dim>(*s.exact, problem_of(s));
-  const double averages0 = thread_cpu_seconds();
-  if (s.initial.kind == "exact") {
-    set_cell_averages(p, *exact_field, 0.0);  // u0 = the exact solution at t = 0
-  } else {
-    set_cell_averages(p, *reference::make_initial<dim>(s.initial));
-  }
-  r.initial_average_seconds = thread_cpu_seconds() - averages0;
-  std::vector<double> w0(p.w);
-  std::vector<Vec<dim>> x0(p.x);
+  InitialState<dim> init = initial_state<dim>(s, r);
+  const std::vector<double> w0(init.p.w);
+  const std::vector<Vec<dim>> x0(init.p.x);
 
   const ModelFields<dim> fields = make_model_fields<dim>(s);
   SolverConfig<dim> c;
@@ -208,7 +269,7 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
       domain = std::make_shared<BoxDomain<dim>>(box);
     }
     const Kernel<dim> kernel(c.kernel, c.eps);
-    auto data = make_boundary_data<dim>(s, exact_field);
+    auto data = make_boundary_data<dim>(s, init.exact);
     if (s.boundary.method == "forces")
       c.boundary = std::make_shared<BoundaryForces<dim>>(domain, kernel, z.kappa_prime, data);
     else
@@ -225,51 +286,22 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   r.modelled.push_back(c.pair_storage == PairStorage::stored ? "pairs stored" : "pairs computed on the fly");
   std::unique_ptr<Solver<dim>> solver;
   try {
-    solver = std::make_unique<Solver<dim>>(c, std::move(p), make_flux_kernel(flux_choice(s)));
+    solver = std::make_unique<Solver<dim>>(c, std::move(init.p), make_flux_kernel(flux_choice(s)));
   } catch (const std::invalid_argument& e) {
     throw SceneError(s.file + ": [discretization] " + e.what());
   }
   r.setup_seconds = thread_cpu_seconds() - cpu0;
-  r.mass_initial = solver->particles().mass();
-  r.data_lo = solver->data_lo();
-  r.data_hi = solver->data_hi();
-  r.tau_min = std::numeric_limits<double>::infinity();
-  StepTracking track(r, s, progress, solver->particles().u);
-  const auto on_step = [&](const Solver<dim>& sv, const StepReport& rep) {
-    track(sv.boundary_terms().b, sv.particles().u, rep, sv.steps(), sv.time());
-  };
-  // Snapshots for the space–time L¹_loc (RunOptions): the run stops at each
-  // time (the step before it is cut to land on it) and measures L¹(K_δ) there.
-  for (double ts : options.snapshot_times) {
-    if (!exact_field || !(ts < s.t_end)) break;
-    const double run0 = thread_cpu_seconds();
-    solver->run(ts, on_step);
-    const double norms0 = thread_cpu_seconds();
-    r.stepping_seconds += norms0 - run0;
-    const auto cells = cells_at_final_time(solver->particles(), w0, x0, static_cast<bool>(fields.advection));
-    r.snapshot_t.push_back(solver->time());
-    r.snapshot_l1_loc.push_back(
-        error_norms(cells, *exact_field, solver->time(), box, s.errors.loc_distance, s.errors.p).l1_loc);
-    r.norms_seconds += thread_cpu_seconds() - norms0;
-  }
-  const double run0 = thread_cpu_seconds();
-  solver->run(s.t_end, on_step);
-  r.stepping_seconds += thread_cpu_seconds() - run0;
-  const auto& q = solver->particles();
-  r.particles = q.size();
+  const bool moving = static_cast<bool>(fields.advection);
+  const double output0 = run_and_measure<dim>(
+      r, s, options, progress, *solver, init.exact.get(), box,
+      [](const Solver<dim>& v) -> const ParticleSet<dim>& { return v.particles(); },
+      [](const Solver<dim>& v) -> const std::vector<double>& { return v.boundary_terms().b; },
+      [&](const Solver<dim>& v) { return cells_at_final_time(v.particles(), w0, x0, moving); });
   r.eps = z.eps;
   const auto ns = solver->neighbour_stats();
   r.mean_neighbours = ns.mean;
   r.min_neighbours = ns.min;
   r.max_neighbours = ns.max;
-  r.steps = solver->steps();
-  r.t_end = solver->time();
-  r.mass_final = q.mass();
-  const auto [mn, mx] = std::minmax_element(q.u.begin(), q.u.end());
-  r.u_min = *mn;
-  r.u_max = *mx;
-  r.max_principle_violation = std::max({r.max_principle_violation, r.u_max - r.data_hi, r.data_lo - r.u_min});
-  r.admissible_bound = solver->admissible_bound();
   r.quadrature_loss = solver->weight_stats().loss_max;
   r.w_ratio_min = solver->weight_stats().ratio_min;
   r.w_ratio_max = solver->weight_stats().ratio_max;
@@ -279,17 +311,12 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
     r.boundary_terms = solver->boundary_terms().size();
     r.equilibrium_defect = c.boundary->equilibrium_defect();
   }
-
-  const std::shared_ptr<const reference::Field<dim>>& exact = exact_field;
-  const double output0 = record_final_state(r, q, exact.get(), box, s, [&] {
-    return cells_at_final_time(q, w0, x0, static_cast<bool>(fields.advection));
-  });
   // All threads: this one's, and what the pair loops' other threads spent.
   const double workers = worker_cpu_seconds() - worker0;
   r.stepping_seconds += workers;
   r.cpu_seconds = thread_cpu_seconds() - cpu0 + workers;
   // The output loop is dominated by u_exact at the particles: a norm's cost.
-  if (exact) r.norms_seconds += thread_cpu_seconds() - output0;
+  if (init.exact) r.norms_seconds += thread_cpu_seconds() - output0;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }
@@ -308,15 +335,7 @@ RunResult run_fv_in(const Scene& s, const RunOptions& options, const Progress& p
   r.pairs = "none";
   const auto& z = s.discretization;
   const PeriodicBox<dim> box = scene_box<dim>(s);
-  Vec<dim> spacing;
-  ParticleSet<dim> p = make_scene_particles<dim>(s, &spacing);
-  r.spacing.assign(spacing.data(), spacing.data() + dim);
-  std::shared_ptr<const reference::Field<dim>> exact_field;
-  if (s.exact) exact_field = reference::make_exact<dim>(*s.exact, problem_of(s));
-  const double averages0 = thread_cpu_seconds();
-  if (s.initial.kind == "exact") set_cell_averages(p, *exact_field, 0.0);
-  else set_cell_averages(p, *reference::make_initial<dim>(s.initial));
-  r.initial_average_seconds = thread_cpu_seconds() - averages0;
+  InitialState<dim> init = initial_state<dim>(s, r);
 
   const ModelFields<dim> fields = make_model_fields<dim>(s);
   FiniteVolumeConfig<dim> c;
@@ -333,56 +352,27 @@ RunResult run_fv_in(const Scene& s, const RunOptions& options, const Progress& p
   r.modelled.push_back(fields.velocity->depends_on_x() ? "space-dependent flux velocity" : "constant flux velocity");
   bool walls = false;
   for (int a = 0; a < dim; ++a) walls = walls || !box.periodic[a];
-  if (walls) c.boundary = make_boundary_data<dim>(s, exact_field);
+  if (walls) c.boundary = make_boundary_data<dim>(s, init.exact);
   r.modelled.push_back(walls ? "walls: ghost cells with data " + s.boundary.data.kind : "periodic domain");
   std::unique_ptr<FiniteVolume<dim>> fv;
   try {
-    fv = std::make_unique<FiniteVolume<dim>>(c, std::move(p), make_flux_kernel(flux_choice(s)));
+    fv = std::make_unique<FiniteVolume<dim>>(c, std::move(init.p), make_flux_kernel(flux_choice(s)));
   } catch (const std::invalid_argument& e) {
     throw SceneError(s.file + ": [scheme] " + e.what());
   }
   r.setup_seconds = thread_cpu_seconds() - cpu0;
-  r.mass_initial = fv->cells().mass();
-  r.data_lo = fv->data_lo();
-  r.data_hi = fv->data_hi();
-  r.tau_min = std::numeric_limits<double>::infinity();
-  StepTracking track(r, s, progress, fv->cells().u);
-  const auto on_step = [&](const FiniteVolume<dim>& v, const StepReport& rep) {
-    track(v.step_wall_values(), v.cells().u, rep, v.steps(), v.time());
-  };
-  for (double ts : options.snapshot_times) {
-    if (!exact_field || !(ts < s.t_end)) break;
-    const double run0 = thread_cpu_seconds();
-    fv->run(ts, on_step);
-    const double norms0 = thread_cpu_seconds();
-    r.stepping_seconds += norms0 - run0;
-    r.snapshot_t.push_back(fv->time());
-    r.snapshot_l1_loc.push_back(
-        error_norms(fv->cells(), *exact_field, fv->time(), box, s.errors.loc_distance, s.errors.p).l1_loc);
-    r.norms_seconds += thread_cpu_seconds() - norms0;
-  }
-  const double run0 = thread_cpu_seconds();
-  fv->run(s.t_end, on_step);
-  r.stepping_seconds += thread_cpu_seconds() - run0;
-  const auto& q = fv->cells();
-  r.particles = q.size();
+  const auto cells_of = [](const FiniteVolume<dim>& v) -> const ParticleSet<dim>& { return v.cells(); };
+  const double output0 = run_and_measure<dim>(
+      r, s, options, progress, *fv, init.exact.get(), box, cells_of,
+      [](const FiniteVolume<dim>& v) -> decltype(auto) { return v.step_wall_values(); }, cells_of);
   r.eps = 0.0;
   // "Neighbours": the faces of a cell (periodic images and walls included).
   r.mean_neighbours = 2.0 * dim;
   r.min_neighbours = r.max_neighbours = 2 * dim;
-  r.steps = fv->steps();
-  r.t_end = fv->time();
-  r.mass_final = q.mass();
-  const auto [mn, mx] = std::minmax_element(q.u.begin(), q.u.end());
-  r.u_min = *mn;
-  r.u_max = *mx;
-  r.max_principle_violation = std::max({r.max_principle_violation, r.u_max - r.data_hi, r.data_lo - r.u_min});
-  r.admissible_bound = fv->admissible_bound();
-  r.weight_sum_initial = r.weight_sum_final = q.total_weight();
+  r.weight_sum_initial = r.weight_sum_final = fv->cells().total_weight();
   r.boundary_terms = fv->wall_faces();
-  const double output0 = record_final_state(r, q, exact_field.get(), box, s, [&]() -> const ParticleSet<dim>& { return q; });
   r.cpu_seconds = thread_cpu_seconds() - cpu0;
-  if (exact_field) r.norms_seconds += thread_cpu_seconds() - output0;
+  if (init.exact) r.norms_seconds += thread_cpu_seconds() - output0;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }
