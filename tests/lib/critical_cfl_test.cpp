@@ -8,31 +8,13 @@
 #include "lib/harness/run.hpp"
 #include "lib/method/solver.hpp"
 #include "lib/harness/sweep.hpp"
+#include "tests/lib/scene_runs.hpp"
 
 namespace sphconv {
 namespace {
 
 Scene advection(const std::string& particles) {
-  std::string text = R"(dimension = 1
-t_end = 0.5
-[domain]
-shape = "interval"
-lo = [0.0]
-hi = [1.0]
-periodic = true
-[model]
-flux = "linear"
-velocity = [1.0]
-[initial]
-kind = "sine"
-[discretization]
-h = 0.02
-eps = 0.08
-cfl = 0.5
-particles = ")" + particles + "\"\n" + (particles == "jittered" ? "jitter = 0.5\n" : "") + R"([exact]
-kind = "linear-advection"
-)";
-  return parse_scene(toml::parse(text), "<critical cfl>");
+  return parse_scene(toml::parse(test_scenes::periodic_sine_advection(0.5, 0.5, particles)), "<critical cfl>");
 }
 
 std::string class_at(Scene s, double cfl) {

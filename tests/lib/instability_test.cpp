@@ -16,26 +16,8 @@
 namespace sphconv {
 namespace {
 
-// Linear advection of sin 2πx (|u0| ≤ 1), periodic, 50 particles.
-const char* kAdvection = R"(dimension = 1
-t_end = 16.0
-[domain]
-shape = "interval"
-lo = [0.0]
-hi = [1.0]
-periodic = true
-[model]
-flux = "linear"
-velocity = [1.0]
-[initial]
-kind = "sine"
-[discretization]
-h = 0.02
-eps = 0.08
-cfl = 3.0
-[exact]
-kind = "linear-advection"
-)";
+// Linear advection of sin 2πx (|u0| ≤ 1), periodic, 50 particles, cfl = 3.
+const std::string kAdvection = test_scenes::periodic_sine_advection(16.0, 3.0);
 
 TEST(Instability, BlowUpIsRelativeToTheData) {
   // cfl = 3 is 3× the CFL bound: the highest lattice modes grow each step.

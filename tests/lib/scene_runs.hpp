@@ -19,6 +19,31 @@ inline RunResult run_scene_text(const std::string& text, const std::vector<std::
   return run_scene(parse_scene(std::move(t), name));
 }
 
+// Periodic linear advection of sin 2πx on [0, 1) (V = 1, |u0| ≤ 1), h = 0.02
+// (50 particles), ε = 0.08, with its exact solution: the small scene of the
+// stability, instability and critical-CFL tests.  `particles` is "lattice"
+// or "jittered" (jitter 0.5).
+inline std::string periodic_sine_advection(double t_end, double cfl, const std::string& particles = "lattice") {
+  return "dimension = 1\nt_end = " + std::to_string(t_end) + R"(
+[domain]
+shape = "interval"
+lo = [0.0]
+hi = [1.0]
+periodic = true
+[model]
+flux = "linear"
+velocity = [1.0]
+[initial]
+kind = "sine"
+[discretization]
+h = 0.02
+eps = 0.08
+cfl = )" + std::to_string(cfl) + "\nparticles = \"" + particles + "\"\n" +
+         (particles == "jittered" ? "jitter = 0.5\n" : "") + R"([exact]
+kind = "linear-advection"
+)";
+}
+
 // reference/'s manufactured 2D problem (Burgers with V = sin(2πx) e_0, the
 // source that makes u exact, b = u on ∂Ω, t = 0.2) on the domain given as a
 // [domain] table, at one point of the theory regime ε = 0.16 (h/0.04)^0.4,
