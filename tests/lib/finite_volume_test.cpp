@@ -91,6 +91,18 @@ TEST(FiniteVolume, SineBurgersFirstOrderMatchesClawpack) {
   fit_log_slope(h, e_clawpack, slope_clawpack, ci);
   EXPECT_NEAR(slope, slope_clawpack, 0.15);
   EXPECT_NEAR(std::log(e[2] / e[3]) / std::log(2.0), 1.0, 0.15);  // the finest pair
+  // The rate "within 0.15 of 1": four levels are too few for it, Clawpack's
+  // own included (1.17); the error oscillates as the shock moves across the
+  // cells (1.43e-3 at N = 800, 1.16e-3 at 1600, 5.46e-4 at 3200, 2.03e-4 at
+  // 6400), so the least squares settles only over a longer path: N = 100 to
+  // 6400 (seven levels) fit 1.003 (measured).
+  for (int n : {1600, 3200, 6400}) {
+    const Scene s = scene_of(kSineBurgers, {"discretization.h=" + std::to_string(2.0 / n)});
+    h.push_back(2.0 / n);
+    e.push_back(l1_against_cell_averages(run_scene(s), s));
+  }
+  fit_log_slope(h, e, slope, ci);
+  EXPECT_NEAR(slope, 1.0, 0.15);
 }
 
 // The smooth phase (t = 0.2 < 1/π) at N = 400.
