@@ -33,6 +33,13 @@ set xlabel "x"; set ylabel "y"
 unset key
 unset grid
 ps = N > 20000 ? 0.25 : 0.5
+# On a full lattice (as many distinct x times distinct y as particles, in
+# scan order) the particles are drawn as an image, one pixel a cell: exact,
+# and the PDF then holds one embedded image instead of N squares (a 400 × 400
+# lattice: ~20 kB against 6 MB).  Other sets (jittered, clipped to a disc or
+# polygon) are drawn as points.
+lattice = system(sprintf("awk -F, 'NR == 1 {for (i = 1; i <= NF; ++i) c[$i] = i; next} {x[$c[\"x\"]]; y[$c[\"y\"]]; n++} END {print (length(x) * length(y) == n && n > 3) ? 1 : 0}' %s", last)) eq "1"
+style = lattice ? "with image" : "with points pt 5 ps ps palette"
 do for [term in "png pdf"] {
   if (term eq "png") { set terminal pngcairo size 1300,580 font "sans,10"; set output out.".png" }
   else { set terminal pdfcairo size 13in,5.8in font "sans,10"; set output out.".pdf" }
@@ -40,12 +47,12 @@ do for [term in "png pdf"] {
   set title "u at t_{end}".(u_constant ? " (constant to round-off)" : "")
   set cblabel "u"
   if (u_signed) { eval "set palette ".palette_diverging; set cbrange [-u_m:u_m] } else { eval "set palette ".palette_sequential; set cbrange [u_lo:u_hi] }
-  splot last using "x":"y":(0):"u" with points pt 5 ps ps palette
+  splot last using "x":"y":(0):"u" @style
   set title "error u_k − u(x_k) at t_{end}"
   set cblabel "u_k − u(x_k)"
   eval "set palette ".palette_diverging
   set cbrange [-e_m:e_m]
-  splot last using "x":"y":(0):(column("u") - column("u_exact")) with points pt 5 ps ps palette
+  splot last using "x":"y":(0):(column("u") - column("u_exact")) @style
   unset multiplot
   set output
 }
