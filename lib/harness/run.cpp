@@ -170,8 +170,16 @@ InitialState<dim> initial_state(const Scene& s, RunResult& r) {
   r.spacing.assign(spacing.data(), spacing.data() + dim);
   if (s.exact) st.exact = reference::make_exact<dim>(*s.exact, problem_of(s));
   const double averages0 = thread_cpu_seconds();
-  if (s.initial.kind == "exact") set_cell_averages(st.p, *st.exact, 0.0);
-  else set_cell_averages(st.p, *reference::make_initial<dim>(s.initial));
+  if (s.initial.kind == "exact") {
+    set_cell_averages(st.p, *st.exact, 0.0);
+  } else if (s.domain.shape == "ball") {
+    // Constant data only (the scene reader refuses others on a ball): the
+    // average of a constant over B_k ∩ Ω is its value.
+    const auto u0 = reference::make_initial<dim>(s.initial);
+    for (std::size_t k = 0; k < st.p.size(); ++k) st.p.u[k] = (*u0)(to_reference_point(st.p.x[k]), 0.0);
+  } else {
+    set_cell_averages(st.p, *reference::make_initial<dim>(s.initial));
+  }
   r.initial_average_seconds = thread_cpu_seconds() - averages0;
   return st;
 }
@@ -258,7 +266,7 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   r.modelled.push_back(fields.velocity->depends_on_x() ? "space-dependent flux velocity" : "constant flux velocity");
   if (s.boundary.method != "none") {
     std::shared_ptr<const Domain<dim>> domain;
-    if (s.domain.shape == "disc") {
+    if (s.domain.shape == "disc" || s.domain.shape == "ball") {
       domain = std::make_shared<DiscDomain<dim>>(scene_disc_center<dim>(s), s.domain.radius);
     } else if (s.domain.shape == "polygon") {
       if constexpr (dim == 2)

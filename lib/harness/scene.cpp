@@ -394,7 +394,7 @@ Scene parse_scene(toml::table table, const std::string& file) {
 
   Section domain = section(table, "domain", file);
   if (!domain.exists()) top.fail("domain", "a table [domain]");
-  s.domain.shape = domain.string("shape", "interval | box | disc | polygon");
+  s.domain.shape = domain.string("shape", "interval | box | disc | ball | polygon");
   const std::string dims = std::to_string(D) + " numbers";
   if (s.domain.shape == "interval" || s.domain.shape == "box") {
     if (s.domain.shape == "interval" && D != 1) domain.fail("shape", "box for dimension " + std::to_string(D), "\"interval\"");
@@ -409,6 +409,11 @@ Scene parse_scene(toml::table table, const std::string& file) {
     s.domain.center = domain.vector("center", 2, "an array of 2 numbers");
     s.domain.radius = domain.number("radius", "a number > 0");
     if (!(s.domain.radius > 0.0)) domain.fail("radius", "a number > 0");
+  } else if (s.domain.shape == "ball") {
+    if (D != 3) domain.fail("shape", "interval | box | disc for dimension " + std::to_string(D) + " (a ball is 3D)", "\"ball\"");
+    s.domain.center = domain.vector("center", 3, "an array of 3 numbers");
+    s.domain.radius = domain.number("radius", "a number > 0");
+    if (!(s.domain.radius > 0.0)) domain.fail("radius", "a number > 0");
   } else if (s.domain.shape == "polygon") {
     if (D != 2) domain.fail("shape", "interval | box for dimension " + std::to_string(D) + " (a polygon is 2D)", "\"polygon\"");
     const auto flat = domain.pairs("vertices", "an array of [x, y] pairs, convex, counter-clockwise");
@@ -416,7 +421,7 @@ Scene parse_scene(toml::table table, const std::string& file) {
     for (std::size_t i = 0; i < flat.size(); i += 2) s.domain.vertices.push_back({flat[i], flat[i + 1]});
     check_polygon(domain, s.domain.vertices);
   } else {
-    domain.fail("shape", "interval | box | disc | polygon", '"' + s.domain.shape + '"');
+    domain.fail("shape", "interval | box | disc | ball | polygon", '"' + s.domain.shape + '"');
   }
 
   Section model = section(table, "model", file);
@@ -623,6 +628,21 @@ Scene parse_scene(toml::table table, const std::string& file) {
     if (!s.domain.periodic && (kind == "problem" || kind == "exact-trace") && !table.get("exact"))
       boundary.fail("data", "constant | ends, or an [exact] kind whose boundary values serve as data (the walls' ghost cells need b)",
                     '"' + kind + '"');
+  }
+  if (s.domain.shape == "ball") {
+    // Cells clipped to a ball have exact weights and centroids
+    // (lib/method/box_ball_intersection.hpp), but reference/ has no
+    // quadrature of a function over cube ∩ ball cells yet: without it there
+    // are no cell averages (36 i) of varying data and no error norms.
+    if (z.particles != "lattice")
+      disc.fail("particles", "lattice on a ball (lattice cells clipped to the ball)", '"' + z.particles + '"');
+    if (s.initial.kind != "constant")
+      throw SceneError(file + ":" + line_of(table.get("initial")) + ": [initial] kind: expected \"constant\" on a ball "
+                       "(the cell averages of varying data over cells clipped to a ball are not implemented), got \"" +
+                       s.initial.kind + "\"");
+    if (s.exact)
+      throw SceneError(file + ":" + line_of(table.get("exact")) + ": [exact]: not on a ball (the error norms over cells "
+                       "clipped to a ball are not implemented)");
   }
   if (s.domain.shape == "disc" && z.particles == "jittered")
     disc.fail("particles", "rings | lattice on a disc (lattice cells clipped to the disc)", "\"jittered\"");

@@ -10,7 +10,7 @@ template <int dim>
 PeriodicBox<dim> scene_box(const Scene& s) {
   PeriodicBox<dim> b;
   for (int i = 0; i < dim; ++i) {
-    if (s.domain.shape == "disc") {
+    if (s.domain.shape == "disc" || s.domain.shape == "ball") {
       b.lo[i] = s.domain.center[i] - s.domain.radius;
       b.hi[i] = s.domain.center[i] + s.domain.radius;
     } else if (s.domain.shape == "polygon") {
@@ -38,7 +38,7 @@ ParticleSet<dim> make_scene_particles(const Scene& s, Vec<dim>* spacing) {
   Vec<dim> dx = Vec<dim>::Constant(z.h);
   ParticleSet<dim> p = s.domain.shape == "polygon" ? make_clipped_lattice<dim>(s.domain.vertices, z.h)
                        : z.particles == "rings"    ? make_rings(scene_disc_center<dim>(s), s.domain.radius, z.h)
-                       : s.domain.shape == "disc"  ? make_disc_lattice(scene_disc_center<dim>(s), s.domain.radius, z.h, &dx)
+                       : s.domain.shape == "disc" || s.domain.shape == "ball" ? make_disc_lattice(scene_disc_center<dim>(s), s.domain.radius, z.h, &dx)
                        : z.particles == "jittered" ? make_jittered_lattice(scene_box<dim>(s), z.h, z.jitter, z.seed, &dx)
                                                    : make_lattice(scene_box<dim>(s), z.h, &dx);
   // An empty set has nothing to run or measure (the scene reader refuses

@@ -42,7 +42,11 @@ Extent extent_of(const Scene& s) {
   Extent e;
   const int d = s.dimension;
   const auto& dom = s.domain;
-  if (dom.shape == "disc") {
+  if (dom.shape == "ball") {
+    for (int a = 0; a < 3; ++a) e.lo[a] = dom.center[a] - dom.radius, e.hi[a] = dom.center[a] + dom.radius;
+    e.volume = 4.0 / 3.0 * std::numbers::pi * dom.radius * dom.radius * dom.radius;
+    e.boundary = 4.0 * std::numbers::pi * dom.radius * dom.radius;
+  } else if (dom.shape == "disc") {
     for (int a = 0; a < 2; ++a) e.lo[a] = dom.center[a] - dom.radius, e.hi[a] = dom.center[a] + dom.radius;
     e.volume = std::numbers::pi * dom.radius * dom.radius;
     e.boundary = 2.0 * std::numbers::pi * dom.radius;

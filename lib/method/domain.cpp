@@ -78,7 +78,8 @@ DiscDomain<dim>::DiscDomain(const Vec<dim>& center, double radius) : c_(center),
 
 template <int dim>
 double DiscDomain<dim>::volume() const {
-  return dim == 2 ? 3.14159265358979323846 * R_ * R_ : 0.0;
+  constexpr double pi = 3.14159265358979323846;
+  return dim == 2 ? pi * R_ * R_ : dim == 3 ? 4.0 / 3.0 * pi * R_ * R_ * R_ : 2.0 * R_;
 }
 
 template <int dim>
@@ -99,7 +100,11 @@ void DiscDomain<dim>::mirror_images(const Vec<dim>& x, double radius, std::vecto
   if (!(R_ - r < radius) || r <= 0.0) return;
   MirrorImage<dim> m;
   m.x = c_ + ((2.0 * R_ - r) / r) * d;
-  m.jacobian = (2.0 * R_ - r) / r;
+  // |det DM| at x: the radial reflection r ↦ 2R − r stretches each of the
+  // dim − 1 tangential directions by (2R − r)/r and keeps the radial length
+  // (|d(2R − r)/dr| = 1): ((2R − r)/r)^(dim−1), the weight factor of (20).
+  const double stretch = (2.0 * R_ - r) / r;
+  m.jacobian = dim == 1 ? 1.0 : dim == 2 ? stretch : stretch * stretch;
   if (fault_injection::injected(fault_injection::Fault::ghost_disc_weight_one)) m.jacobian = 1.0;
   m.xbar = c_ + (R_ / r) * d;
   out.push_back(m);

@@ -64,10 +64,11 @@ class BoxDomain final : public Domain<dim> {
   PeriodicBox<dim> box_;
 };
 
-// A disc of radius R about c (2D), a curved wall.  The mirror of (19) is
-// M(x) = x̄ + y n = c + (2R − r)(x − c)/r with r = |x − c|; its Jacobian at the
-// real particle is |det DM| = (2R − r)/r (the radial factor is 1, the
-// tangential one (2R − r)/r), so a ghost's weight is w (2R − r)/r (20).
+// A disc of radius R about c (2D), or a ball (3D): a curved wall.  The
+// mirror of (19) is M(x) = x̄ + y n = c + (2R − r)(x − c)/r with r = |x − c|;
+// its Jacobian at the real particle is |det DM| = ((2R − r)/r)^(d−1) (the
+// radial factor is 1, each of the d − 1 tangential ones (2R − r)/r), so a
+// ghost's weight is w (2R − r)/r in 2D and w ((2R − r)/r)² in 3D (20).
 template <int dim>
 class DiscDomain final : public Domain<dim> {
  public:

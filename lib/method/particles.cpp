@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "lib/method/box_ball_intersection.hpp"
 #include "lib/method/box_disc_intersection.hpp"
 
 namespace sphconv {
@@ -204,25 +205,34 @@ ParticleSet<dim> make_clipped_lattice(const std::vector<std::vector<double>>& ve
 
 template <int dim>
 ParticleSet<dim> make_disc_lattice(const Vec<dim>& center, double radius, double h, Vec<dim>* spacing) {
-  if constexpr (dim != 2) {
-    throw std::invalid_argument("discs are 2D");
+  if constexpr (dim == 1) {
+    throw std::invalid_argument("discs are 2D and balls 3D");
   } else {
-    if (!(radius > 0.0)) throw std::invalid_argument("disc radius must be > 0");
-    PeriodicBox<2> box;
-    box.lo = center - Vec<2>::Constant(radius);
-    box.hi = center + Vec<2>::Constant(radius);
-    Vec<2> dx;
-    const ParticleSet<2> lattice = make_lattice(box, h, &dx);
+    if (!(radius > 0.0)) throw std::invalid_argument(dim == 2 ? "disc radius must be > 0" : "ball radius must be > 0");
+    PeriodicBox<dim> box;
+    box.lo = center - Vec<dim>::Constant(radius);
+    box.hi = center + Vec<dim>::Constant(radius);
+    Vec<dim> dx;
+    const ParticleSet<dim> lattice = make_lattice(box, h, &dx);
     if (spacing) *spacing = dx;
-    ParticleSet<2> p;
+    ParticleSet<dim> p;
     p.disc_center = center;
     p.clip_disc_radius = radius;
     for (std::size_t k = 0; k < lattice.size(); ++k) {
-      const auto cut = intersect_box_disc(lattice.cell_lo[k], lattice.cell_hi[k], center, radius);
-      if (!(cut.area > 1e-14 * dx.prod())) continue;
+      double measure;
+      Vec<dim> centroid;
+      bool whole;
+      if constexpr (dim == 2) {
+        const auto cut = intersect_box_disc(lattice.cell_lo[k], lattice.cell_hi[k], center, radius);
+        measure = cut.area, centroid = cut.centroid, whole = cut.whole_box;
+      } else {
+        const auto cut = intersect_box_ball(lattice.cell_lo[k], lattice.cell_hi[k], center, radius);
+        measure = cut.volume, centroid = cut.centroid, whole = cut.whole_box;
+      }
+      if (!(measure > 1e-14 * dx.prod())) continue;
       p.id.push_back(static_cast<std::uint32_t>(p.x.size()));
-      p.x.push_back(cut.whole_box ? lattice.x[k] : cut.centroid);
-      p.w.push_back(cut.whole_box ? lattice.w[k] : cut.area);
+      p.x.push_back(whole ? lattice.x[k] : centroid);
+      p.w.push_back(whole ? lattice.w[k] : measure);
       p.u.push_back(0.0);
       p.cell_lo.push_back(lattice.cell_lo[k]);
       p.cell_hi.push_back(lattice.cell_hi[k]);

@@ -67,7 +67,9 @@ ParticleSet<dim> make_clipped_lattice(const std::vector<std::vector<double>>& ve
 // x_k its centroid, both in closed form (lib/method/box_disc_intersection.hpp);
 // cells inside the disc keep their centre, so the interior of the set is a
 // regular lattice.  Cells that meet Ω in less than 1e-14 h² are dropped.
-// Σ w_k = π R² to round-off.
+// Σ w_k = π R² to round-off.  In 3D the same over the ball of radius R
+// (lib/method/box_ball_intersection.hpp: the volume and centroid of each
+// cube ∩ ball), Σ w_k = (4/3) π R³ to round-off.
 template <int dim>
 ParticleSet<dim> make_disc_lattice(const Vec<dim>& center, double radius, double h, Vec<dim>* spacing = nullptr);
 

@@ -216,8 +216,9 @@ h0 = 0.04
     ASSERT_TRUE(computed.is_object()) << prov["points"][i];
     EXPECT_EQ(computed["command_line"], point_command[i]);
     EXPECT_EQ(computed["host"], host);
-    if (git_available())
+    if (git_available()) {
       EXPECT_EQ(computed["git_commit"], trimmed(shell(std::string("git -C ") + SPHCONV_SOURCE_DIR + " rev-parse HEAD").first));
+    }
     EXPECT_EQ(prov["points"][i]["binary"], prov["binary"]);
   }
   fs::remove_all(dir);
