@@ -18,6 +18,7 @@ title_line = system("sed -n '1s/^### //p' ".dir."/table.md")
 x_axis = system("sed -n 's/^stability map: \\([^ ]*\\) (x).*/\\1/p' ".dir."/table.md")
 y_axis = system("sed -n 's/^stability map: [^ ]* (x) × \\([^ ]*\\) (y).*/\\1/p' ".dir."/table.md")
 label(a) = a eq "cfl" ? "CFL number (τ / the bound (46))" : a eq "eps_over_h" ? "ε / h" : a eq "kappa_over_eps" ? "κ'/ε" : \
+           a eq "h_over_eps2" ? "h / ε²" : a eq "eps_over_sqrt_tau" ? "ε / √τ (a fixed τ)" : \
            a eq "discretization.jitter" ? "jitter (largest displacement / (h/2))" : a[strstrt(a, ".") + 1:]
 stats f using (column("map_x")):(column("map_y")) nooutput
 # Logarithmic axes where the values span a decade or more and are positive.
@@ -32,11 +33,16 @@ set grid
 set xlabel label(x_axis); set ylabel label(y_axis)
 # Sequential, colour-blind-safe (viridis) for the excess, which is ≥ 0.
 eval "set palette ".palette_sequential
-set cblabel "log_{10} of the largest excess over the data's bounds"
+moving = system("grep -c '^moving particles:' ".dir."/table.md") + 0
+set cblabel (moving ? "log_{10} of the largest excess of ũ over its step's bounds" : "log_{10} of the largest excess over the data's bounds")
 set key at screen 0.45, screen 0.035 center horizontal maxrows 1 samplen 1 width 1 font ",9"
 set bmargin 6
 is(k) = strcol("class") eq k
-excess(k) = is(k) ? log10(column("max_principle_violation")) : 1/0
+# The excess the class was judged on (class_excess: of the convex part ũ
+# for moving particles); errors.csv from before that column has only the
+# excess over the data's bounds, which is the same for fixed particles.
+excess_column = system("head -1 ".f." | grep -c class_excess") + 0 ? "class_excess" : "max_principle_violation"
+excess(k) = is(k) ? log10(column(excess_column)) : 1/0
 at(k) = is(k) ? column("map_y") : 1/0
 do for [term in "png pdf"] {
   if (term eq "png") { set terminal pngcairo size 820,620 font "sans,10"; set output out.".png" }

@@ -94,6 +94,9 @@ struct StepTracking {
                   double time) {
     r.boundary_outflow += rep.boundary_outflow;
     for (double v : b) step_lo = std::min(step_lo, v), step_hi = std::max(step_hi, v);
+    if (std::isfinite(rep.convex_lo))  // moving particles: (75 i) on ũ^{n+1}, before the weight ratio
+      r.convex_step_violation = std::max({std::isfinite(r.convex_step_violation) ? r.convex_step_violation : 0.0,
+                                          rep.convex_hi - step_hi, step_lo - rep.convex_lo});
     const auto [mn, mx] = std::minmax_element(u.begin(), u.end());
     if (mn != u.end()) {
       r.max_principle_step_violation = std::max({r.max_principle_step_violation, *mx - step_hi, step_lo - *mn});
@@ -471,6 +474,7 @@ std::string summary_json(const Scene& s, const RunResult& r, const std::string& 
   o["u_max"] = r.u_max;
   o["max_principle_violation"] = r.max_principle_violation;
   o["max_principle_step_violation"] = r.max_principle_step_violation;
+  if (std::isfinite(r.convex_step_violation)) o["convex_step_violation"] = r.convex_step_violation;
   o["admissible_bound"] = r.admissible_bound;
   o["weight_sum_initial"] = r.weight_sum_initial;
   o["weight_sum_final"] = r.weight_sum_final;

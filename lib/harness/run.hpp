@@ -50,6 +50,11 @@ struct RunResult {
   // the O(τ h/ε²) remainder of the convex decomposition (57)/(58) (linear in
   // τ at fixed h, ε; docs/max-principle.md).
   double max_principle_step_violation = 0.0;
+  // Moving particles only (NaN when nothing moves): the largest excess of the
+  // convex part ũ^{n+1} of (36 ii), before (36 iii) scales it by w^n/w^{n+1},
+  // over that step's bounds [min(uⁿ, bⁿ), max(uⁿ, bⁿ)].  This is what
+  // (75 i) bounds when the weights change; u itself follows w(0)/w(t).
+  double convex_step_violation = std::numeric_limits<double>::quiet_NaN();
   // Σ over steps of τ Σ_k w_k coef g(s, u_k, b): the discrete boundary flux.
   // Without a source, mass_final − mass_initial + boundary_outflow is round-off.
   double boundary_outflow = 0.0;

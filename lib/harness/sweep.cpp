@@ -79,7 +79,15 @@ std::vector<double> positive_list(const toml::table& t, const std::string& file,
 bool is_one_parameter(const std::string& r) { return r == "eps-alone" || r == "kappa-alone" || r == "cfl-alone"; }
 
 // A map axis: one of the derived parameters, or a dotted scene key.
-bool is_derived_axis(const std::string& a) { return a == "cfl" || a == "eps_over_h" || a == "kappa_over_eps"; }
+bool is_derived_axis(const std::string& a) {
+  return a == "cfl" || a == "eps_over_h" || a == "h_over_eps2" || a == "kappa_over_eps" || a == "eps_over_sqrt_tau";
+}
+// The axes that set ε from h (at most one of them in a map).
+bool sets_eps(const std::string& a) { return a == "eps_over_h" || a == "h_over_eps2" || a == "discretization.eps"; }
+// The axes that set the time step (at most one of them in a map).
+bool sets_time_step(const std::string& a) {
+  return a == "cfl" || a == "eps_over_sqrt_tau" || a == "discretization.tau" || a == "discretization.cfl";
+}
 
 // The point's record: its resolved scene (the fingerprint a rerun compares)
 // and the numbers the tables need, written atomically when the point ends.
@@ -116,6 +124,7 @@ toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
     t.insert("mass_final", r.mass_final);
     t.insert("max_principle_violation", r.max_principle_violation);
     t.insert("max_principle_step_violation", r.max_principle_step_violation);
+    if (std::isfinite(r.convex_step_violation)) t.insert("convex_step_violation", r.convex_step_violation);
     t.insert("boundary_outflow", r.boundary_outflow);
     t.insert("equilibrium_defect", r.equilibrium_defect);
     t.insert("boundary_terms", static_cast<int64_t>(r.boundary_terms));
@@ -188,6 +197,7 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
     r.mass_final = t["mass_final"].value_or(kNaN);
     r.max_principle_violation = t["max_principle_violation"].value_or(kNaN);
     r.max_principle_step_violation = t["max_principle_step_violation"].value_or(kNaN);
+    r.convex_step_violation = t["convex_step_violation"].value_or(kNaN);  // absent: nothing moved
     r.boundary_outflow = t["boundary_outflow"].value_or(kNaN);
     r.equilibrium_defect = t["equilibrium_defect"].value_or(kNaN);
     r.boundary_terms = static_cast<std::size_t>(t["boundary_terms"].value_or(int64_t{0}));
@@ -241,12 +251,19 @@ int SweepOutcome::failed_points() const {
   return static_cast<int>(std::count_if(points.begin(), points.end(), [](const PointOutcome& p) { return p.failed; }));
 }
 
+double class_excess(const RunResult& r) {
+  return std::isfinite(r.convex_step_violation) ? r.convex_step_violation : r.max_principle_violation;
+}
+
 std::string stability_class(const PointOutcome& p) {
   if (p.failed) return "failed";
   if (!p.stable || !p.result) return "blown-up";
   const auto& r = *p.result;
-  const double range = std::max(1.0, r.data_hi - r.data_lo);
-  return r.max_principle_violation <= kExcessRoundOff * range ? "bounded" : "violating";
+  double range = std::max(1.0, r.data_hi - r.data_lo);
+  // Moving particles: u itself spans more than the data (it follows
+  // w(0)/w(t)), and its round-off with it.
+  if (std::isfinite(r.convex_step_violation)) range = std::max(range, r.u_max - r.u_min);
+  return class_excess(r) <= kExcessRoundOff * range ? "bounded" : "violating";
 }
 
 std::vector<std::string> Study::rate_axes() const {
@@ -367,7 +384,9 @@ Study parse_study(toml::table table, const std::string& file) {
   } else if (s.is_map()) {
     for (const char* k : {"h", "h0", "alpha", "values", "eps0", "spacetime_t0", "spacetime_snapshots"})
       if (t.contains(k)) sweep_fail(file, t.get(k), k, std::string("no ") + k + " in a map (its points are x_values × y_values)");
-    const std::string axis_kinds = "\"cfl\", \"eps_over_h\", \"kappa_over_eps\" or a numeric scene key \"section.key\"";
+    const std::string axis_kinds =
+        "\"cfl\", \"eps_over_h\", \"h_over_eps2\", \"kappa_over_eps\", \"eps_over_sqrt_tau\" or a numeric scene key "
+        "\"section.key\"";
     for (const char* k : {"x", "y"}) {
       const auto name = t[k].value<std::string>();
       if (!name || name->empty() || (!is_derived_axis(*name) && name->find('.') == std::string::npos))
@@ -375,11 +394,15 @@ Study parse_study(toml::table table, const std::string& file) {
       (std::string(k) == "x" ? s.map_x : s.map_y) = *name;
     }
     if (s.map_x == s.map_y) sweep_fail(file, t.get("y"), "y", "an axis other than x");
+    if (sets_eps(s.map_x) && sets_eps(s.map_y))
+      sweep_fail(file, t.get("y"), "y", "an axis that does not set ε (x = \"" + s.map_x + "\" sets it)");
+    if (sets_time_step(s.map_x) && sets_time_step(s.map_y))
+      sweep_fail(file, t.get("y"), "y", "an axis that does not set the time step (x = \"" + s.map_x + "\" sets it)");
     if (fv)
       for (const char* k : {"x", "y"}) {
         const std::string& a = std::string(k) == "x" ? s.map_x : s.map_y;
-        if (a == "eps_over_h" || a == "kappa_over_eps")
-          sweep_fail(file, t.get(k), k, "an axis that does not set ε or κ' (a [scheme] method = \"fv\" scene has none)");
+        if (a == "eps_over_h" || a == "h_over_eps2" || a == "kappa_over_eps" || a == "eps_over_sqrt_tau")
+          sweep_fail(file, t.get(k), k, "an axis that does not set ε, κ' or ε/√τ (a [scheme] method = \"fv\" scene has no ε)");
       }
     // The derived axes are positive; a scene key's values are checked by the
     // scene itself (every point is parsed below).
@@ -411,9 +434,9 @@ Study parse_study(toml::table table, const std::string& file) {
       sweep_fail(file, t.get("kappa_ratio"), "kappa_ratio", "0 on a periodic domain (κ' is a boundary layer width)");
   }
   if (!fv && s.regime != "h-alone" && (t.contains("tau0") || t.contains("gamma"))) {
-    if (s.regime == "cfl-alone" || (s.is_map() && (s.map_x == "cfl" || s.map_y == "cfl")))
+    if (s.regime == "cfl-alone" || (s.is_map() && (sets_time_step(s.map_x) || sets_time_step(s.map_y))))
       sweep_fail(file, t.get("tau0") ? t.get("tau0") : t.get("gamma"), "tau0",
-                 "no time-step schedule in a sweep of the CFL number");
+                 "no time-step schedule in a sweep of the CFL number or of the time step");
     TauSchedule sc;
     sc.tau0 = sweep_number(t, file, "tau0", std::nullopt, "a number > 0 (τ = tau0 (ε/eps0)^gamma)");
     if (!(sc.tau0 > 0.0)) sweep_fail(file, t.get("tau0"), "tau0", "a number > 0");
@@ -473,19 +496,25 @@ std::vector<SweepPoint> sweep_points(const Study& s) {
       cfl = s.values[i];
     }
     // A map: scene keys first (discretization.h among them), then ε from
-    // ε/h, then κ' from κ'/ε.
+    // ε/h or h/ε², then κ' from κ'/ε, then a fixed τ from ε/√τ.
     std::vector<std::string> keys_set;
-    std::optional<double> eps_over_h;
+    std::optional<double> eps_over_h, h_over_eps2, eps_over_sqrt_tau, tau;
     if (s.is_map()) {
       for (const auto& [axis, value] : {std::pair{s.map_x, s.map_x_of(i)}, std::pair{s.map_y, s.map_y_of(i)}}) {
-        if (axis == "cfl") cfl = value;
+        if (axis == "cfl" || axis == "discretization.cfl") cfl = value;
         else if (axis == "eps_over_h") eps_over_h = value;
+        else if (axis == "h_over_eps2") h_over_eps2 = value;
         else if (axis == "kappa_over_eps") ratio = value;
+        else if (axis == "eps_over_sqrt_tau") eps_over_sqrt_tau = value;
+        else if (axis == "discretization.tau") tau = value;
         else if (axis == "discretization.h") h = value;
         else if (axis == "discretization.eps") eps = value;
         else keys_set.push_back(axis + "=" + exact_number(value));
       }
       if (eps_over_h) eps = *eps_over_h * h;
+      if (h_over_eps2) eps = std::sqrt(h / *h_over_eps2);
+      // A fixed τ, not the CFL step: τ = (ε/value)², so ε/√τ is the axis value.
+      if (eps_over_sqrt_tau) tau = (eps / *eps_over_sqrt_tau) * (eps / *eps_over_sqrt_tau);
     }
     p.sets = {"discretization.h=" + exact_number(h)};
     if (!h_only)
@@ -495,8 +524,9 @@ std::vector<SweepPoint> sweep_points(const Study& s) {
     toml::table t = s.scene_table;
     if (auto* d = t["discretization"].as_table()) {
       if (!h_only) d->erase("n_sph");
-      if (s.schedule || cfl) d->erase("tau"), d->erase("cfl");
+      if (s.schedule || cfl || tau) d->erase("tau"), d->erase("cfl");
     }
+    if (tau) p.sets.push_back("discretization.tau=" + exact_number(*tau));
     if (s.schedule)
       p.sets.push_back("discretization.tau=" + exact_number(s.schedule->tau0 * std::pow(eps / s.eps0, s.schedule->gamma)));
     if (cfl) p.sets.push_back("discretization.cfl=" + exact_number(*cfl));

@@ -135,8 +135,16 @@ inline bool at_round_off(double error) { return std::isfinite(error) && error < 
 //   "failed"     an error, not an instability
 // 1e-12 is ~4,500 ulps: the excesses measured where (75 i) is proved are
 // ≤ 1e-15 on data of size 1 (tests/lib/max_principle_test.cpp).
+// With moving particles ([model] advection) u follows w(0)/w(t) and leaves
+// the data's bounds by design; (75 i) bounds the convex part ũ^{n+1} before
+// (36 iii) scales it, so the class is judged on the largest excess of ũ over
+// each step's bounds (RunResult::convex_step_violation), against
+// kExcessRoundOff × max(1, data range, range of u at t_end).
 inline constexpr double kExcessRoundOff = 1e-12;
 std::string stability_class(const PointOutcome& point);
+// The excess a run's class is judged on: convex_step_violation for moving
+// particles, else max_principle_violation.
+double class_excess(const RunResult& result);
 
 struct Rate {
   std::string norm;               // L1, L2, L1_loc or L1_loc_spacetime

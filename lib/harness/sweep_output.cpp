@@ -106,7 +106,7 @@ std::string sweep_table_tex(const Study& s, const SweepOutcome& o, bool wide) {
     point_columns.push_back({tex_axis(s.map_x), [](const PointOutcome& p, std::size_t) { return fmt(p.map_x, 3); }});
     point_columns.push_back({tex_axis(s.map_y), [](const PointOutcome& p, std::size_t) { return fmt(p.map_y, 3); }});
     run_columns.push_back({"class", [](const PointOutcome& p, std::size_t) { return stability_class(p); }});
-    run_columns.push_back({"excess", [](const PointOutcome& p, std::size_t) { return fmt(p.result->max_principle_violation, 2); }});
+    run_columns.push_back({"excess", [](const PointOutcome& p, std::size_t) { return fmt(class_excess(*p.result), 2); }});
   }
   point_columns.push_back({"$h/\\varepsilon^2$", [](const PointOutcome& p, std::size_t) { return fmt(p.h / (p.eps * p.eps), 3); }});
   if (wide) {
@@ -191,6 +191,12 @@ std::string regime_line(const Study& s) {
   if (s.schedule)
     m << "; time-step schedule τ = " << s.schedule->tau0 << " (ε/" << s.eps0 << ")^" << s.schedule->gamma
       << (s.schedule->gamma > 2.0 ? " (γ > 2: ε/√τ grows as ε → 0)" : s.schedule->gamma == 2.0 ? " (γ = 2: ε/√τ constant)" : "");
+  else if (s.is_map() && (s.map_x == "eps_over_sqrt_tau" || s.map_y == "eps_over_sqrt_tau"))
+    m << "; a fixed τ = (ε / (ε/√τ))² at each point (not the CFL step)";
+  else if (s.is_map() && (s.map_x == "discretization.tau" || s.map_y == "discretization.tau"))
+    m << "; a fixed τ at each point (not the CFL step)";
+  else if (const double tau = s.scene_table["discretization"]["tau"].value_or(0.0); tau > 0.0)
+    m << "; a fixed τ = " << tau << " of the scene (not the CFL step)";
   else if (s.regime != "cfl-alone")
     m << "; τ from the CFL number of the scene";
   return m.str();
@@ -203,11 +209,23 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
   const auto axes = s.rate_axes();
   const std::string headline = s.norm == "L1" ? "L¹" : s.norm == "L2" ? "L²" : s.norm == "L1_loc" ? "L¹_loc" : "L¹_loc(K_δ×[t0,T])";
   const bool st = s.spacetime_snapshots > 0;
+  // A map's extra columns: under a fixed τ the CFL number the run reached
+  // (the largest max_k τ (θ_k + ΣΓ_kl) C_k of (54): the theorem needs ≤ 1);
+  // with moving particles the extremes of w_k(t)/w_k(0) and the excess of ũ
+  // the class is judged on (stability_class).
+  bool fixed_tau = false, moving = false;
+  for (const auto& p : o.points) {
+    fixed_tau = fixed_tau || (s.is_map() && std::isfinite(p.tau_fixed));
+    moving = moving || (s.is_map() && p.result && std::isfinite(p.result->convex_step_violation));
+  }
+  const std::size_t extra = (fixed_tau ? 1 : 0) + (moving ? 3 : 0);
   m << "| scheme | h | ε | κ' | cfl | τ | h/ε² | ε/√τ | κ'/ε | N | neighbours | steps | wall s | CPU s | L¹ | L² | L¹_loc |";
   if (st) m << " L¹_loc(K_δ×[t0,T]) |";
+  if (fixed_tau) m << " CFL reached |";
+  if (moving) m << " min w(t)/w(0) | max w(t)/w(0) | excess of ũ |";
   for (const auto& a : axes) m << " rate " << headline << "(" << axis_symbol(a) << ") |";
   m << "\n|";
-  for (std::size_t c = 0; c < 17 + axes.size() + st; ++c) m << "---|";
+  for (std::size_t c = 0; c < 17 + axes.size() + st + extra; ++c) m << "---|";
   m << "\n";
   for (std::size_t i = 0; i < o.points.size(); ++i) {
     const auto& p = o.points[i];
@@ -218,7 +236,7 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
     if (!p.stable || !p.result) {
       if (p.failed) m << "**failed**: " << one_line(p.reason) << " |";
       else m << "**unstable** at step " << p.unstable_step << ": " << one_line(p.reason) << " |";
-      for (std::size_t c = 0; c < 7 + axes.size() + st; ++c) m << " |";
+      for (std::size_t c = 0; c < 7 + axes.size() + st + extra; ++c) m << " |";
       m << "\n";
       continue;
     }
@@ -227,6 +245,9 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
       << " | " << fmt(r.cpu_seconds, 3) << " | " << fmt_error(norm_of(p, "L1")) << " | " << fmt_error(norm_of(p, "L2")) << " | "
       << fmt_error(norm_of(p, "L1_loc")) << " |";
     if (st) m << " " << fmt_error(norm_of(p, "L1_loc_spacetime")) << " |";
+    if (fixed_tau) m << " " << fmt(r.cfl_max, 3) << " |";
+    if (moving)
+      m << " " << fmt(r.w_ratio_min, 3) << " | " << fmt(r.w_ratio_max, 3) << " | " << fmt(r.convex_step_violation, 2) << " |";
     for (const auto& a : axes) m << " " << fmt(find_rate(o, s.norm, a)->successive[i], 3) << " |";
     m << "\n";
   }
@@ -242,6 +263,10 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
   if (s.is_map()) {
     // The map itself: y down the rows, x along the columns.
     const std::size_t nx = s.map_x_values.size();
+    if (moving)
+      m << "\nmoving particles: u follows w(0)/w(t) and leaves the data's bounds by design; the class is judged on the "
+           "convex part ũ of each step (before the weight ratio), against that step's bounds [min(uⁿ, bⁿ), max(uⁿ, bⁿ)], "
+           "to " << kExcessRoundOff << " × max(1, the data range, the range of u at t_end).\n";
     m << "\nstability map (bounded: the bounds of (75 i) kept to " << kExcessRoundOff
       << " × the data range; violating: bounded by 10 M but outside them, with the largest excess; blown up: "
          "|u| > 10 M or the quadrature lost, with the step):\n\n| " << s.map_y << " \\ " << s.map_x << " |";
@@ -256,7 +281,7 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
         if (i >= o.points.size()) { m << " |"; continue; }
         const auto& p = o.points[i];
         const std::string k = stability_class(p);
-        if (k == "violating") m << " violating " << fmt(p.result->max_principle_violation, 2) << " |";
+        if (k == "violating") m << " violating " << fmt(class_excess(*p.result), 2) << " |";
         else if (k == "blown-up") m << " blown up (step " << p.unstable_step << ") |";
         else m << " " << k << " |";
       }
@@ -285,10 +310,14 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
   // A point without a run leaves the run's columns empty.
   const std::string empty_run_columns(std::count(run_columns.begin(), run_columns.end(), ',') + 1, ',');
   std::ostringstream csv;
-  csv << point_columns << "," << run_columns << ",status,unstable_step,reason" << (s.is_map() ? ",map_x,map_y,class" : "") << "\n";
-  // A map's axis values and the point's class (stability_class) end its rows.
+  csv << point_columns << "," << run_columns << ",status,unstable_step,reason"
+      << (s.is_map() ? ",map_x,map_y,class,class_excess" : "") << "\n";
+  // A map's axis values, the point's class (stability_class) and the excess
+  // it was judged on (class_excess: of ũ for moving particles) end its rows.
   auto map_columns = [&](const PointOutcome& p) {
-    return s.is_map() ? "," + csv_number(p.map_x) + "," + csv_number(p.map_y) + "," + stability_class(p) : std::string();
+    return s.is_map() ? "," + csv_number(p.map_x) + "," + csv_number(p.map_y) + "," + stability_class(p) + "," +
+                            (p.stable && p.result ? csv_number(class_excess(*p.result)) : std::string())
+                      : std::string();
   };
   for (std::size_t i = 0; i < o.points.size(); ++i) {
     const auto& p = o.points[i];

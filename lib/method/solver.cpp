@@ -267,6 +267,8 @@ StepReport Solver<dim>::step(double t_max) {
   bound_ += tau * growth;
   for (std::size_t k = 0; k < n; ++k) u[k] -= tau * mass_rate_[k] / w[k];
   if (config_.advection) {
+    const auto [lo, hi] = std::minmax_element(u.begin(), u.end());
+    if (lo != u.end()) report.convex_lo = *lo, report.convex_hi = *hi;
     std::copy(w.begin(), w.end(), w_old_.begin());
     move_particles(t_, tau);
     // (36 iii): u^{n+1} = ũ^{n+1} w^n / w^{n+1}.

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -71,6 +72,11 @@ struct StepReport {
   // τ Σ_k w_k coef g(s, u_k, b): the mass the boundary terms removed this step
   // (the discrete boundary flux), so that Σ w u^{n+1} = Σ w u^n − this + τ Σ w S.
   double boundary_outflow = 0.0;
+  // Moving particles only (NaN otherwise): the extremes over k of the convex
+  // part ũ_k^{n+1} of (36 ii), before (36 iii) scales it by w_k^n/w_k^{n+1}.
+  // (75 i) bounds ũ, not u: compression and expansion change u itself.
+  double convex_lo = std::numeric_limits<double>::quiet_NaN();
+  double convex_hi = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct NeighbourStats {
