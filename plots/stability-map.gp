@@ -19,7 +19,8 @@ x_axis = system("sed -n 's/^stability map: \\([^ ]*\\) (x).*/\\1/p' ".dir."/tabl
 y_axis = system("sed -n 's/^stability map: [^ ]* (x) × \\([^ ]*\\) (y).*/\\1/p' ".dir."/table.md")
 label(a) = a eq "cfl" ? "CFL number (τ / the bound (46))" : a eq "eps_over_h" ? "ε / h" : a eq "kappa_over_eps" ? "κ'/ε" : \
            a eq "h_over_eps2" ? "h / ε²" : a eq "eps_over_sqrt_tau" ? "ε / √τ (a fixed τ)" : \
-           a eq "discretization.jitter" ? "jitter (largest displacement / (h/2))" : a[strstrt(a, ".") + 1:]
+           a eq "discretization.jitter" ? "jitter (largest displacement / (h/2))" : \
+           a eq "model.advection_parameters.amplitude" ? "advection amplitude A (a = A sin 2πx)" : a[strstrt(a, ".") + 1:]
 stats f using (column("map_x")):(column("map_y")) nooutput
 # Logarithmic axes where the values span a decade or more and are positive.
 log_x = STATS_min_x > 0 && STATS_max_x / STATS_min_x >= 10
@@ -30,7 +31,8 @@ if (log_x) { call plots_dir."/log-axis.gp" "x" x_lo x_hi } else { dx = (STATS_ma
 if (log_y) { call plots_dir."/log-axis.gp" "y" y_lo y_hi } else { dy = (STATS_max_y - STATS_min_y) * 0.08 + 1e-9; set yrange [STATS_min_y - dy:STATS_max_y + dy] }
 set xtics nomirror; set ytics nomirror
 set grid
-set xlabel label(x_axis); set ylabel label(y_axis)
+# noenhanced: a scene key's underscores are not subscripts.
+set xlabel label(x_axis) noenhanced; set ylabel label(y_axis) noenhanced
 # Sequential, colour-blind-safe (viridis) for the excess, which is ≥ 0.
 eval "set palette ".palette_sequential
 moving = system("grep -c '^moving particles:' ".dir."/table.md") + 0
