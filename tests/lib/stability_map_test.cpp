@@ -137,25 +137,30 @@ TEST(StabilityMap, AxesThatSetTheSameThingTwiceAreRefused) {
 // E-flux, and the uniform-state equilibrium (32) exact — the lattice without
 // a boundary, the forces model (θ_k n_k built from (32)), and ghost
 // particles on a box, whose mirror images continue the lattice.  There
-// every point must keep (75 i) to round-off.
+// every point must keep (75 i) to round-off.  Each map also has points
+// beyond the bound, and some of them must leave it (or blow up): the classes
+// tell the two sides apart, and the filter on the CFL number is needed.
 void expect_bounded_where_cfl_holds(const Study& s, std::size_t at_least) {
   const SweepOutcome o = run_sweep(s, {});
-  std::size_t checked = 0;
+  std::size_t checked = 0, beyond_and_not_bounded = 0;
   for (const auto& p : o.points) {
-    ASSERT_TRUE(p.result) << s.title << ": x " << p.map_x << ", y " << p.map_y << ": " << p.reason;
-    if (p.result->cfl_max > 1.0) continue;
+    if (!p.result || p.result->cfl_max > 1.0) {
+      beyond_and_not_bounded += stability_class(p) != "bounded";
+      continue;
+    }
     ++checked;
     EXPECT_EQ(stability_class(p), "bounded") << s.title << ": x " << p.map_x << ", y " << p.map_y << ", CFL reached "
                                              << p.result->cfl_max << ": excess " << class_excess(*p.result);
     EXPECT_LE(class_excess(*p.result), 1e-14);
   }
   EXPECT_GE(checked, at_least) << s.title << ": too few points under the CFL bound to test anything";
+  EXPECT_GE(beyond_and_not_bounded, 1u) << s.title << ": no point beyond the CFL bound leaves (75 i)";
 }
 
 TEST(StabilityMap, UnderTheCflBoundTheNewMapsKeepTheMaximumPrincipleWhereItIsProved) {
   // τ ≪ ε² with a fixed τ (ε/√τ up to 20) and h/ε² up to 12 (ε ≈ 2 h at
   // h = 0.02, three neighbours).
-  Study fixed_tau = map_of("lattice", "x = \"eps_over_sqrt_tau\"\nx_values = [1, 5, 20]\ny = \"h_over_eps2\"\ny_values = [0.3, 3, 12]\n");
+  Study fixed_tau = map_of("lattice", "x = \"eps_over_sqrt_tau\"\nx_values = [0.5, 1, 5, 20]\ny = \"h_over_eps2\"\ny_values = [0.3, 3, 12]\n");
   fixed_tau.title = "fixed τ, lattice";
   expect_bounded_where_cfl_holds(fixed_tau, 8);
   // A jump in the wall data that runs along the wall (the exact trace of an
@@ -187,7 +192,7 @@ kind = "linear-advection"
 [sweep]
 regime = "map"
 x = "cfl"
-x_values = [0.5, 1]
+x_values = [0.5, 1, 4]
 y = "eps_over_h"
 y_values = [2, 3]
 )";
@@ -215,7 +220,7 @@ cfl = 0.5
 [sweep]
 regime = "map"
 x = "cfl"
-x_values = [0.5, 1]
+x_values = [0.5, 1, 4]
 y = "eps_over_h"
 y_values = [2, 3]
 kappa_ratio = 1.0
@@ -236,7 +241,7 @@ kappa_ratio = 1.0
   Study still = parse_study(
       toml::parse(scene("lattice").replace(scene("lattice").find("velocity = [1.0]"), 16,
                                            "velocity = [1.0]\nadvection = \"sine\"\nadvection_parameters = { amplitude = 0.0 }") +
-                  "[sweep]\nregime = \"map\"\nx = \"cfl\"\nx_values = [0.5, 1]\ny = \"model.advection_parameters.amplitude\"\ny_values = [0]\n"),
+                  "[sweep]\nregime = \"map\"\nx = \"cfl\"\nx_values = [0.5, 1, 4]\ny = \"model.advection_parameters.amplitude\"\ny_values = [0]\n"),
       "<still>");
   still.title = "advection with A = 0";
   expect_bounded_where_cfl_holds(still, 2);
