@@ -15,10 +15,14 @@
 //   cfl-alone         cfl = values[i]
 // A stability map over a grid of two parameters (no rate):
 //   map               x = values of x_values, y = values of y_values; an axis
-//                     is "cfl", "eps_over_h" (ε = value × h), "kappa_over_eps"
-//                     (κ' = value × ε) or any numeric scene key "section.key"
-//                     (discretization.jitter, initial.amplitude, ...); point
-//                     i is (x_values[i % nx], y_values[i / nx])
+//                     is "cfl", "eps_over_h" (ε = value × h), "h_over_eps2"
+//                     (ε = √(h / value)), "kappa_over_eps" (κ' = value × ε),
+//                     "eps_over_sqrt_tau" (a fixed τ = (ε / value)², not the
+//                     CFL step) or any numeric scene key "section.key"
+//                     (discretization.jitter, discretization.tau,
+//                     initial.amplitude, ...); at most one axis sets ε and at
+//                     most one the time step; point i is
+//                     (x_values[i % nx], y_values[i / nx])
 // κ' = kappa_ratio × ε except in kappa-alone (and a map along kappa_over_eps).  The time step comes from the
 // scene's CFL number unless the study gives a schedule
 //   τ = tau0 (ε/ε0)^γ        (discretization.tau, independent of the CFL bound;
