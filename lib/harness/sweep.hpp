@@ -15,10 +15,14 @@
 //   cfl-alone         cfl = values[i]
 // A stability map over a grid of two parameters (no rate):
 //   map               x = values of x_values, y = values of y_values; an axis
-//                     is "cfl", "eps_over_h" (ε = value × h), "kappa_over_eps"
-//                     (κ' = value × ε) or any numeric scene key "section.key"
-//                     (discretization.jitter, initial.amplitude, ...); point
-//                     i is (x_values[i % nx], y_values[i / nx])
+//                     is "cfl", "eps_over_h" (ε = value × h), "h_over_eps2"
+//                     (ε = √(h / value)), "kappa_over_eps" (κ' = value × ε),
+//                     "eps_over_sqrt_tau" (a fixed τ = (ε / value)², not the
+//                     CFL step) or any numeric scene key "section.key"
+//                     (discretization.jitter, discretization.tau,
+//                     initial.amplitude, ...); at most one axis sets ε and at
+//                     most one the time step; point i is
+//                     (x_values[i % nx], y_values[i / nx])
 // κ' = kappa_ratio × ε except in kappa-alone (and a map along kappa_over_eps).  The time step comes from the
 // scene's CFL number unless the study gives a schedule
 //   τ = tau0 (ε/ε0)^γ        (discretization.tau, independent of the CFL bound;
@@ -139,8 +143,16 @@ inline bool at_round_off(double error) { return std::isfinite(error) && error < 
 //   "failed"     an error, not an instability
 // 1e-12 is ~4,500 ulps: the excesses measured where (75 i) is proved are
 // ≤ 1e-15 on data of size 1 (tests/lib/max_principle_test.cpp).
+// With moving particles ([model] advection) u follows w(0)/w(t) and leaves
+// the data's bounds by design; (75 i) bounds the convex part ũ^{n+1} before
+// (36 iii) scales it, so the class is judged on the largest excess of ũ over
+// each step's bounds (RunResult::convex_step_violation), against
+// kExcessRoundOff × max(1, data range, range of u at t_end).
 inline constexpr double kExcessRoundOff = 1e-12;
 std::string stability_class(const PointOutcome& point);
+// The excess a run's class is judged on: convex_step_violation for moving
+// particles, else max_principle_violation.
+double class_excess(const RunResult& result);
 
 struct Rate {
   std::string norm;               // L1, L2, L1_loc or L1_loc_spacetime
