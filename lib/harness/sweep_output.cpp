@@ -65,10 +65,22 @@ double norm_of(const PointOutcome& p, const std::string& norm) {
   return e.l1_loc;
 }
 
+// A reason as one CSV field: no comma, quote or newline (the plot scripts
+// split errors.csv on commas with awk).
 std::string one_line(std::string s) {
   for (char& c : s)
     if (c == ',' || c == '"' || c == '|' || c == '\n') c = ';';
   return s;
+}
+
+// A reason in a Markdown table cell: | escaped, newlines as spaces.
+std::string markdown_cell(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '|') out += "\\|";
+    else out += c == '\n' ? ' ' : c;
+  }
+  return out;
 }
 
 // A map axis in TeX.
@@ -234,8 +246,8 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
       << fmt(tau) << " | " << fmt(p.h / (p.eps * p.eps)) << " | " << fmt(p.eps / std::sqrt(tau)) << " | "
       << fmt(p.kappa_prime / p.eps) << " | ";
     if (!p.stable || !p.result) {
-      if (p.failed) m << "**failed**: " << one_line(p.reason) << " |";
-      else m << "**unstable** at step " << p.unstable_step << ": " << one_line(p.reason) << " |";
+      if (p.failed) m << "**failed**: " << markdown_cell(p.reason) << " |";
+      else m << "**unstable** at step " << p.unstable_step << ": " << markdown_cell(p.reason) << " |";
       for (std::size_t c = 0; c < 7 + axes.size() + st + extra; ++c) m << " |";
       m << "\n";
       continue;
@@ -284,6 +296,25 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
         if (k == "violating") m << " violating " << fmt(class_excess(*p.result), 2) << " |";
         else if (k == "blown-up") m << " blown up (step " << p.unstable_step << ") |";
         else m << " " << k << " |";
+      }
+      m << "\n";
+    }
+    // The mass defect of each point (27): Σ w u at t_end − Σ w u at 0 + the
+    // discrete boundary outflow, which is round-off for every conservative
+    // step whatever its stability, until the run blows up.
+    m << "\nmass defect |M(t_end) − M(0) + boundary outflow| (M = Σ_k w_k u_k; – where the run blew up):\n\n| "
+      << s.map_y << " \\ " << s.map_x << " |";
+    for (double x : s.map_x_values) m << " " << fmt(x) << " |";
+    m << "\n|---|";
+    for (std::size_t c = 0; c < nx; ++c) m << "---|";
+    m << "\n";
+    for (std::size_t row = 0; row < s.map_y_values.size(); ++row) {
+      m << "| " << fmt(s.map_y_values[row]) << " |";
+      for (std::size_t c = 0; c < nx; ++c) {
+        const std::size_t i = row * nx + c;
+        if (i >= o.points.size() || !o.points[i].result) { m << " – |"; continue; }
+        const auto& r = *o.points[i].result;
+        m << " " << fmt(std::abs(r.mass_final - r.mass_initial + r.boundary_outflow), 2) << " |";
       }
       m << "\n";
     }

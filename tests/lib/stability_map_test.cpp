@@ -9,37 +9,18 @@
 #include <string>
 
 #include "lib/harness/sweep.hpp"
+#include "tests/lib/scene_runs.hpp"
 
 namespace sphconv {
 namespace {
 
-// Periodic linear advection of sin 2πx at h = 0.02 (50 particles).
-std::string scene(const std::string& particles) {
-  return std::string(R"(dimension = 1
-t_end = 0.3
-[domain]
-shape = "interval"
-lo = [0.0]
-hi = [1.0]
-periodic = true
-[model]
-flux = "linear"
-velocity = [1.0]
-[initial]
-kind = "sine"
-[discretization]
-h = 0.02
-eps = 0.08
-cfl = 0.5
-particles = ")") + particles + "\"\n" + (particles == "jittered" ? "jitter = 0.5\n" : "") + R"([exact]
-kind = "linear-advection"
-)";
+// Periodic linear advection of sin 2πx at h = 0.02 (50 particles), cfl 0.5.
+std::string scene(const std::string& particles, double t_end = 0.3) {
+  return test_scenes::periodic_sine_advection(t_end, 0.5, particles);
 }
 
 Study map_of(const std::string& particles, const std::string& sweep, const std::string& t_end = "0.3") {
-  std::string text = scene(particles);
-  text.replace(text.find("t_end = 0.3"), 11, "t_end = " + t_end);
-  return parse_study(toml::parse(text + "[sweep]\nregime = \"map\"\n" + sweep), "<map>");
+  return parse_study(toml::parse(scene(particles, std::stod(t_end)) + "[sweep]\nregime = \"map\"\n" + sweep), "<map>");
 }
 
 TEST(StabilityMap, PointsRunOverTheGridRowByRow) {
