@@ -20,7 +20,7 @@ std::vector<CatalogueEntry> exact_catalogue() {
        {}},
       {"lax-oleinik",
        {1, 2, 3},
-       "Lax–Oleinik for a flux strictly convex on the data's range (burgers; cubic for data in u > 0): "
+       "Lax–Oleinik for a flux strictly convex on the data's range (burgers; cubic for data in u > 0; a polynomial or sine/cosine with f'' > 0 there, checked exactly): "
        "[initial] sine, square, riemann, piecewise-constant or constant (1D: also gaussian, "
        "affine), periodic "
        "or on the line, before and after shocks form and interact; plane wave in 2D/3D "

@@ -6,6 +6,7 @@
 #include <array>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "reference/catalogue.hpp"
@@ -17,10 +18,15 @@ struct ScalarFlux {
   std::function<double(double)> f, df, d2f;
   // f'' >= 0 everywhere (Burgers, linear): Lax–Oleinik applies.
   bool convex = false;
+  // The exact (min, max) of f'' over [a, b] where the flux knows it
+  // (polynomial, sine, cosine); empty otherwise (then f'' is sampled).
+  std::function<std::pair<double, double>(double, double)> d2f_range;
 };
 
 // "linear" f = u; "burgers" f = u²/2; "cubic" f = u³;
-// "buckley-leverett" f = u² / (u² + a (1 − u)²), parameter a > 0 (default 1).
+// "buckley-leverett" f = u² / (u² + a (1 − u)²), parameter a > 0 (default 1);
+// "polynomial" f = Σ c_i u^i, parameter coefficients = [c0, c1, ...] (1 to 9);
+// "sine" f = sin u; "cosine" f = cos u.
 ScalarFlux make_flux(const Spec& flux);
 
 // The flux along a direction: c f(u) (c = n·V), for plane waves.

@@ -29,10 +29,15 @@ LaxOleinikProfile::LaxOleinikProfile(std::shared_ptr<const Profile> u0,
                                      double period, double p0)
     : u0_(std::move(u0)), f_(std::move(f)), umin_(umin), umax_(umax),
       L_(period), p0_(p0) {
-  for (int i = 0; i <= 64; ++i)
-    if (!(f_.d2f(umin_ + (umax_ - umin_) * i / 64) > 0))
-      throw std::invalid_argument(
-          "lax-oleinik: the flux must be strictly convex on the data's range");
+  // Exact where the flux knows the range of f'' (polynomial, sine, cosine);
+  // otherwise f'' sampled at 65 points.
+  bool convex = true;
+  if (f_.d2f_range)
+    convex = f_.d2f_range(umin_, umax_).first > 0;
+  else
+    for (int i = 0; i <= 64; ++i) convex = convex && f_.d2f(umin_ + (umax_ - umin_) * i / 64) > 0;
+  if (!convex)
+    throw std::invalid_argument("lax-oleinik: the flux must be strictly convex on the data's range");
 }
 
 double LaxOleinikProfile::integral(double a, double b) const {

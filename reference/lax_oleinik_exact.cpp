@@ -108,7 +108,7 @@ std::unique_ptr<Field<dim>> make_lax_oleinik_exact(const ParamReader&,
   } catch (const std::invalid_argument&) {
     throw ParameterError("flux", "a flux convex on the data's range [" +
                                      std::to_string(umin) + ", " + std::to_string(umax) +
-                                     "] for lax-oleinik (burgers; cubic for data in u > 0)");
+                                     "] for lax-oleinik (burgers; cubic for data in u > 0; a polynomial with f'' > 0 on it)");
   }
   return std::make_unique<PlaneWave<dim>>(sol, w, shift);
 }

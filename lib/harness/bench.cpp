@@ -85,6 +85,9 @@ void plain_loop(const G& g, const PeriodicBox<dim>& box, const Kernel<dim>& kern
   }
 }
 
+// --flux polynomial times f(u) = u³ − 3u (a cubic with two critical points).
+const std::vector<double> kBenchPolynomial = {0.0, -3.0, 0.0, 1.0};
+
 template <class F>
 void with_numerical_flux(const BenchConfig& c, F&& f) {
   const NumericalFluxKind kind = numerical_flux_from_name(c.numerical_flux);
@@ -102,6 +105,9 @@ void with_numerical_flux(const BenchConfig& c, F&& f) {
     case FluxKind::burgers: return go(BurgersFlux{});
     case FluxKind::cubic: return go(CubicFlux{});
     case FluxKind::buckley_leverett: return go(BuckleyLeverettFlux{1.0});
+    case FluxKind::polynomial: return go(PolynomialFlux{kBenchPolynomial});
+    case FluxKind::sine: return go(SineFlux{});
+    case FluxKind::cosine: return go(CosineFlux{});
   }
 }
 
@@ -142,6 +148,7 @@ std::string bench_in(const BenchConfig& c) {
   else if (c.pairs != "stored") throw std::invalid_argument("bench: --pairs must be stored or on-the-fly");
   FluxChoice choice;
   choice.flux = flux_from_name(c.flux);
+  choice.polynomial_coefficients = kBenchPolynomial;
   choice.numerical_flux = numerical_flux_from_name(c.numerical_flux);
   const long rss0 = resident_kib();
   Solver<dim> solver(config, std::move(p), make_flux_kernel(choice));

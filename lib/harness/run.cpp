@@ -35,6 +35,8 @@ FluxChoice flux_choice(const Scene& s) {
   c.flux = flux_from_name(s.model.flux.kind);
   if (auto it = s.model.flux.params.find("a"); it != s.model.flux.params.end())
     c.buckley_leverett_a = std::get<double>(it->second);
+  if (auto it = s.model.flux.params.find("coefficients"); it != s.model.flux.params.end())
+    c.polynomial_coefficients = std::get<std::vector<double>>(it->second);
   c.numerical_flux = numerical_flux_from_name(s.discretization.numerical_flux);
   return c;
 }

@@ -431,6 +431,16 @@ Scene parse_scene(toml::table table, const std::string& file) {
   for (const auto& [k, v] : s.model.flux.params)
     if (!(s.model.flux.kind == "buckley-leverett" && k == "a"))
       model.fail("flux_parameters", s.model.flux.kind == "buckley-leverett" ? "{ a = number > 0 }" : "no parameters for flux " + s.model.flux.kind);
+  // f = Σ c_i u^i: the coefficients are a key of [model] (the flux's own
+  // parameter, carried to reference/ as flux parameter "coefficients").
+  const std::string coefficients_expected = "an array of 1 to 9 numbers [c0, c1, ...] (f = c0 + c1 u + ... + c8 u^8)";
+  if (s.model.flux.kind == "polynomial") {
+    const auto c = model.vector("coefficients", 0, coefficients_expected);
+    if (c.empty() || c.size() > 9) model.fail("coefficients", coefficients_expected, std::to_string(c.size()) + " numbers");
+    s.model.flux.params["coefficients"] = c;
+  } else if (model.has("coefficients")) {
+    model.fail("coefficients", "no coefficients for flux " + s.model.flux.kind + " (they belong to flux = \"polynomial\")");
+  }
   s.model.velocity = model.vector("velocity", D, std::vector<double>(D, 1.0), "an array of " + dims);
   s.model.velocity_field = named_with_parameters(model, "velocity_field", "", "sine | rotation", file);
   // The scheme would use the field and the exact solution the constant.

@@ -292,6 +292,12 @@ std::unique_ptr<FluxKernel> make_flux_kernel(const FluxChoice& c) {
       return with_numerical_flux(c.numerical_flux, CubicFlux{});
     case FluxKind::buckley_leverett:
       return with_numerical_flux(c.numerical_flux, BuckleyLeverettFlux{c.buckley_leverett_a});
+    case FluxKind::polynomial:
+      return with_numerical_flux(c.numerical_flux, PolynomialFlux{c.polynomial_coefficients});
+    case FluxKind::sine:
+      return with_numerical_flux(c.numerical_flux, SineFlux{});
+    case FluxKind::cosine:
+      return with_numerical_flux(c.numerical_flux, CosineFlux{});
   }
   return nullptr;
 }

@@ -18,6 +18,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "lib/method/flux_terms.hpp"
 #include "lib/method/kernel.hpp"
@@ -31,6 +32,7 @@ namespace sphconv {
 struct FluxChoice {
   FluxKind flux = FluxKind::burgers;
   double buckley_leverett_a = 1.0;
+  std::vector<double> polynomial_coefficients;  // c0, c1, ... for FluxKind::polynomial
   NumericalFluxKind numerical_flux = NumericalFluxKind::godunov;
 };
 

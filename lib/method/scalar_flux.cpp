@@ -20,11 +20,15 @@ FluxKind flux_from_name(const std::string& name) {
   if (name == BurgersFlux::name) return FluxKind::burgers;
   if (name == CubicFlux::name) return FluxKind::cubic;
   if (name == BuckleyLeverettFlux::name) return FluxKind::buckley_leverett;
+  if (name == PolynomialFlux::name) return FluxKind::polynomial;
+  if (name == SineFlux::name) return FluxKind::sine;
+  if (name == CosineFlux::name) return FluxKind::cosine;
   throw std::invalid_argument("unknown flux '" + name + "'");
 }
 
 std::vector<std::string> flux_names() {
-  return {LinearFlux::name, BurgersFlux::name, CubicFlux::name, BuckleyLeverettFlux::name};
+  return {LinearFlux::name,     BurgersFlux::name, CubicFlux::name, BuckleyLeverettFlux::name,
+          PolynomialFlux::name, SineFlux::name,    CosineFlux::name};
 }
 
 }  // namespace sphconv

@@ -9,7 +9,9 @@
 // branch: lib/method/numerical_flux.hpp), and the points
 // where f' and f'' vanish: extrema of φ over a state interval (Godunov), the
 // total variation of φ (Engquist–Osher) and sup |φ'| (Lax–Friedrichs) are then
-// exact, for nonconvex f as well.
+// exact, for nonconvex f as well.  A flux whose critical points are not a
+// short fixed list (sine, cosine: lib/method/trigonometric_flux.hpp) gives
+// the three interval quantities below itself (range, max_abs_df, variation).
 #pragma once
 
 #include <algorithm>
@@ -18,6 +20,9 @@
 #include <vector>
 
 #include <boost/container/static_vector.hpp>
+
+#include "lib/method/polynomial_flux.hpp"
+#include "lib/method/trigonometric_flux.hpp"
 
 namespace sphconv {
 
@@ -82,7 +87,7 @@ struct BuckleyLeverettFlux {
   FluxPoints inflections_;
 };
 
-enum class FluxKind { linear, burgers, cubic, buckley_leverett };
+enum class FluxKind { linear, burgers, cubic, buckley_leverett, polynomial, sine, cosine };
 
 FluxKind flux_from_name(const std::string& name);  // throws std::invalid_argument
 std::vector<std::string> flux_names();
@@ -90,37 +95,49 @@ std::vector<std::string> flux_names();
 // min and max of f over [lo, hi]: endpoints and interior critical points.
 template <class Flux>
 void flux_range(const Flux& flux, double lo, double hi, double& fmin, double& fmax) {
-  fmin = std::min(flux.f(lo), flux.f(hi));
-  fmax = std::max(flux.f(lo), flux.f(hi));
-  for (double p : flux.critical_points())
-    if (p > lo && p < hi) {
-      const double fp = flux.f(p);
-      fmin = std::min(fmin, fp);
-      fmax = std::max(fmax, fp);
-    }
+  if constexpr (requires { flux.range(lo, hi, fmin, fmax); }) {
+    flux.range(lo, hi, fmin, fmax);
+  } else {
+    fmin = std::min(flux.f(lo), flux.f(hi));
+    fmax = std::max(flux.f(lo), flux.f(hi));
+    for (double p : flux.critical_points())
+      if (p > lo && p < hi) {
+        const double fp = flux.f(p);
+        fmin = std::min(fmin, fp);
+        fmax = std::max(fmax, fp);
+      }
+  }
 }
 
 // sup |f'| over [lo, hi]: endpoints and interior inflection points.
 template <class Flux>
 [[gnu::always_inline]] inline double max_abs_df(const Flux& flux, double lo, double hi) {
-  double m = std::max(std::abs(flux.df(lo)), std::abs(flux.df(hi)));
-  for (double p : flux.inflection_points())
-    if (p > lo && p < hi) m = std::max(m, std::abs(flux.df(p)));
-  return m;
+  if constexpr (requires { flux.max_abs_df(lo, hi); }) {
+    return flux.max_abs_df(lo, hi);
+  } else {
+    double m = std::max(std::abs(flux.df(lo)), std::abs(flux.df(hi)));
+    for (double p : flux.inflection_points())
+      if (p > lo && p < hi) m = std::max(m, std::abs(flux.df(p)));
+    return m;
+  }
 }
 
 // ∫_lo^hi |f'(w)| dw for lo <= hi: the total variation of f, exact by
 // splitting at the critical points where f is monotone between them.
 template <class Flux>
 double flux_variation(const Flux& flux, double lo, double hi) {
-  double total = 0.0, f_left = flux.f(lo);
-  for (double p : flux.critical_points())
-    if (p > lo && p < hi) {
-      const double fp = flux.f(p);
-      total += std::abs(fp - f_left);
-      f_left = fp;
-    }
-  return total + std::abs(flux.f(hi) - f_left);
+  if constexpr (requires { flux.variation(lo, hi); }) {
+    return flux.variation(lo, hi);
+  } else {
+    double total = 0.0, f_left = flux.f(lo);
+    for (double p : flux.critical_points())
+      if (p > lo && p < hi) {
+        const double fp = flux.f(p);
+        total += std::abs(fp - f_left);
+        f_left = fp;
+      }
+    return total + std::abs(flux.f(hi) - f_left);
+  }
 }
 
 }  // namespace sphconv
