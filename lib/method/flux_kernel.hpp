@@ -32,8 +32,8 @@ namespace sphconv {
 struct FluxChoice {
   FluxKind flux = FluxKind::burgers;
   double buckley_leverett_a = 1.0;
-  std::vector<double> polynomial_coefficients;  // c0, c1, ... for FluxKind::polynomial
   NumericalFluxKind numerical_flux = NumericalFluxKind::godunov;
+  std::vector<double> polynomial_coefficients{};  // c0, c1, ... for FluxKind::polynomial
 };
 
 // The pairs of a cell list binned on x (CellList::bin), their geometry from

@@ -1,6 +1,6 @@
 // E-flux properties (29)/(30) for every numerical flux and every scalar flux,
-// on random states (the nonconvex Buckley–Leverett and cubic fluxes among
-// them): consistency g(s,u,u) = s f(u), conservation g(s,u,v) = −g(−s,v,u),
+// on random states (the nonconvex Buckley–Leverett, cubic, polynomial, sine
+// and cosine fluxes among them): consistency g(s,u,u) = s f(u), conservation g(s,u,v) = −g(−s,v,u),
 // E-flux Q ≥ Q_Godunov, and C ≥ 0.
 #include <gtest/gtest.h>
 
@@ -62,6 +62,38 @@ TEST(EFlux, Linear) { check_all(Case<LinearFlux>{{}, -2.0, 2.0}); }
 TEST(EFlux, Burgers) { check_all(Case<BurgersFlux>{{}, -2.0, 2.0}); }
 TEST(EFlux, Cubic) { check_all(Case<CubicFlux>{{}, -1.5, 1.5}); }
 TEST(EFlux, BuckleyLeverett) { check_all(Case<BuckleyLeverettFlux>{BuckleyLeverettFlux{0.5}, 0.0, 1.0}); }
+// u³ − 3u (critical points ±1, inflection 0) over states that straddle them.
+TEST(EFlux, PolynomialCubic) { check_all(Case<PolynomialFlux>{PolynomialFlux({0.0, -3.0, 0.0, 1.0}), -2.0, 2.0}); }
+// Degree 8 with several extrema in the sampled interval (roots of f' at
+// ±0.3, ±0.6, ±0.9 and 0: f' = u (u² − 0.09)(u² − 0.36)(u² − 0.81)).
+TEST(EFlux, PolynomialDegreeEight) {
+  const double a = 0.09, b = 0.36, c = 0.81;
+  // f' = u⁷ − (a+b+c) u⁵ + (ab+bc+ca) u³ − abc u, integrated.
+  check_all(Case<PolynomialFlux>{
+      PolynomialFlux({0.1, 0.0, -a * b * c / 2, 0.0, (a * b + b * c + c * a) / 4, 0.0, -(a + b + c) / 6, 0.0, 1.0 / 8}),
+      -1.0, 1.0});
+}
+// u⁸: a 7-fold critical point and a 6-fold inflection at 0.
+TEST(EFlux, PolynomialFlatMinimum) {
+  check_all(Case<PolynomialFlux>{PolynomialFlux({0, 0, 0, 0, 0, 0, 0, 0, 1}), -1.2, 1.2});
+}
+TEST(EFlux, Sine) { check_all(Case<SineFlux>{{}, -7.0, 7.0}); }
+TEST(EFlux, Cosine) { check_all(Case<CosineFlux>{{}, -7.0, 7.0}); }
+
+TEST(EFlux, GodunovOfTheCubicPolynomialIsTheExactRiemannFlux) {
+  // f = u³ − 3u, s = 1: u = −2 ≤ v = 2 gives min f over [−2, 2] = f(1) = −2
+  // (and f(−2) = −2): the Godunov flux is −2; v = −2 ≤ u = 2 gives the max, f(−1) = 2.
+  const Godunov<PolynomialFlux> g{PolynomialFlux({0.0, -3.0, 0.0, 1.0})};
+  EXPECT_DOUBLE_EQ(g(1.0, -0.5, 2.0), -2.0);
+  EXPECT_DOUBLE_EQ(g(1.0, 2.0, -1.5), 2.0);
+  // Rusanov's viscosity is sup |f'| = 9 at u = ±2, not at the inflection (|f'(0)| = 3).
+  const Rusanov<PolynomialFlux> r{PolynomialFlux({0.0, -3.0, 0.0, 1.0})};
+  EXPECT_DOUBLE_EQ(r.viscosity(1.0, -2.0, 0.5), 9.0);
+  EXPECT_DOUBLE_EQ(r.viscosity(1.0, -0.5, 0.5), 3.0);
+  // sin over [0, π]: max 1 at π/2 inside the interval.
+  const Godunov<SineFlux> s{};
+  EXPECT_EQ(s(1.0, 3.0, 0.0), 1.0);
+}
 
 TEST(EFlux, GodunovIsTheExactRiemannFluxOfANonconvexFlux) {
   // Buckley–Leverett, a = 1: f(u) = u²/(u² + (1−u)²), f(1/2) = 1/2, f' ≥ 0 on [0,1],
