@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "reference/catalogue.hpp"
 #include "reference/quadrature.hpp"
@@ -232,6 +233,52 @@ TEST(LaxOleinik, ShocksMerge) {
   // Conservation on [−1, 3]: the initial mass 2·1 + 1·½ plus the inflow
   // f(2)·t = 2 at x = −1 (no wave reaches either end by t = 1).
   EXPECT_NEAR(cell_integral<1>(*u, {{-1.0}, {3.0}}, 1.0), 2.5 + 2.0, 1e-13);
+}
+
+// Lax–Oleinik for the new fluxes where they are convex on the data's range:
+// u³ − 3u on [0.5, 2] (f'' = 6u > 0) and sin u on [−3, −0.2] (f'' = −sin u > 0)
+// equal the Riemann engine on Riemann data.
+TEST(LaxOleinik, EqualsTheRiemannEngineForConvexPolynomialAndSine) {
+  const Spec cubic{"polynomial", {{"coefficients", std::vector<double>{0.0, -3.0, 0.0, 1.0}}}};
+  for (auto [flux, ul, ur] : {std::tuple{cubic, 0.5, 2.0}, {cubic, 2.0, 0.5}, {Spec{"sine", {}}, -3.0, -0.2},
+                              {Spec{"sine", {}}, -0.2, -3.0}}) {
+    Problem p;
+    p.flux = flux;
+    p.initial = {"riemann", {{"u_left", ul}, {"u_right", ur}, {"position", 0.1}}};
+    auto lo = make_exact<1>({"lax-oleinik", {}}, p);
+    auto rs = make_exact<1>({"riemann", {}}, p);
+    const double t = 0.3;
+    for (int i = 0; i <= 60; ++i) {
+      const double x = -3.0 + 6.0 * i / 60;
+      EXPECT_NEAR((*lo)({x}, t), (*rs)({x}, t), 1e-12) << flux.kind << " " << ul << "|" << ur << " x=" << x;
+    }
+  }
+}
+
+// Refused where f is not strictly convex on the data's range, with the
+// [model] flux named — also where f'' < 0 only on a stretch narrower than the
+// 1/64 of the range that sampling f'' would see: f'' = (u − a)² − η² with
+// a = 1/2 + 1/128 (half-way between samples of [0, 1]) and η = 10⁻³.
+TEST(LaxOleinik, RefusesAPolynomialNotConvexOnTheData) {
+  const double a = 0.5 + 1.0 / 128, eta = 1e-3;
+  // f = u⁴/12 − a u³/3 + (a² − η²) u²/2
+  const std::vector<double> dip{0.0, 0.0, 0.5 * (a * a - eta * eta), -a / 3, 1.0 / 12};
+  for (auto [c, ul, ur] : {std::tuple{std::vector<double>{0.0, -3.0, 0.0, 1.0}, -1.5, 1.5}, {dip, 0.0, 1.0}}) {
+    Problem p;
+    p.flux = {"polynomial", {{"coefficients", c}}};
+    p.initial = {"riemann", {{"u_left", ul}, {"u_right", ur}, {"position", 0.0}}};
+    try {
+      make_exact<1>({"lax-oleinik", {}}, p);
+      ADD_FAILURE() << "accepted a flux that is not convex on [" << ul << ", " << ur << "]";
+    } catch (const ParameterError& e) {
+      EXPECT_EQ(e.key(), "flux");
+    }
+  }
+  // The same dip outside the data's range is no obstacle.
+  Problem p;
+  p.flux = {"polynomial", {{"coefficients", dip}}};
+  p.initial = {"riemann", {{"u_left", 0.6}, {"u_right", 1.0}, {"position", 0.0}}};
+  EXPECT_NO_THROW(make_exact<1>({"lax-oleinik", {}}, p));
 }
 
 }  // namespace

@@ -1,9 +1,12 @@
 // The Riemann engine: closed forms, and on every wave it returns the
 // Rankine–Hugoniot relation, Oleinik's chord condition and the tangency of a
-// shock to the fan it borders (checked from f directly, not from the engine).
+// shock to the fan it borders (checked from f directly, not from the engine);
+// for the polynomial, sine and cosine fluxes also the whole solution against
+// an independent construction from dense samples of f.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "reference/catalogue.hpp"
 #include "reference/riemann.hpp"
@@ -125,6 +128,80 @@ TEST(Riemann, PlaneWaveExactKindIn2D) {
     const double xi = (c * x + s * 0.2 - 0.1) / t;
     EXPECT_NEAR((*u)({x, 0.2}, t), std::clamp(xi / nv, 0.0, 1.0), 1e-14);
   }
+}
+
+// Osher's formula read pointwise, without an envelope: for u_l < u_r,
+// u(ξ) = argmin over u in [u_l, u_r] of f(u) − ξ u (the tangent of slope ξ
+// to the lower convex hull touches it there), argmax for u_l > u_r; here the
+// argmin over n + 1 equispaced samples, within one spacing of the exact one
+// wherever the minimiser is unique (not on a shock).
+struct SampledOsher {
+  SampledOsher(const ScalarFlux& f, double ul_, double ur_, int n) : ul(ul_), ur(ur_) {
+    for (int i = 0; i <= n; ++i) u.push_back(ul + (ur - ul) * i / n), fu.push_back(f.f(u.back()));
+  }
+  double operator()(double xi) const {
+    const double sg = ul < ur ? 1.0 : -1.0;
+    double best = INFINITY, arg = ul;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      const double g = sg * (fu[i] - xi * u[i]);
+      if (g < best) best = g, arg = u[i];
+    }
+    return arg;
+  }
+  double ul, ur;
+  std::vector<double> u, fu;
+};
+
+// The engine's u(ξ) against the sampled construction on a grid of ξ through
+// every wave, and at ξ ± 1e-6 on either side of every break (a shock placed
+// wrong by more than that, or a state on the wrong side of it, differs by
+// the jump).
+void check_against_sampling(const ScalarFlux& f, double ul, double ur) {
+  const auto r = solve_riemann(f, ul, ur);
+  check_admissible(f, r);
+  constexpr int n = 200000;
+  const double du = std::abs(ur - ul) / n;
+  const SampledOsher sampled(f, ul, ur, n);
+  std::vector<double> xis;
+  const auto br = r.breaks();
+  const double lo = br.front() - 1.0, hi = br.back() + 1.0;
+  for (int i = 0; i <= 200; ++i) xis.push_back(lo + (hi - lo) * i / 200);
+  for (double b : br) xis.push_back(b - 1e-6), xis.push_back(b + 1e-6);
+  for (double xi : xis) {
+    bool on_shock = false;
+    for (const auto& w : r.waves())
+      on_shock = on_shock || (w.kind == Wave::Kind::shock && std::abs(xi - w.speed_minus) < 1e-9);
+    if (on_shock) continue;
+    EXPECT_NEAR(r.value(xi), sampled(xi), 1.01 * du) << ul << " | " << ur << " at ξ = " << xi;
+  }
+}
+
+ScalarFlux polynomial(std::vector<double> c) { return make_flux({"polynomial", {{"coefficients", c}}}); }
+
+TEST(Riemann, CubicPolynomialCompoundWaves) {
+  // f = u³ − 3u, inflection at 0.  −1.5 | 1.5: the chord from −1.5 touches f
+  // at q with f'(q)(q − u_l) = f(q) − f(u_l), i.e. 2q³ + 4.5 q² − 3.375 = 0,
+  // q = 0.75 = −u_l/2: a shock of speed f'(0.75) = −1.3125 attached to a fan
+  // 0.75 … 1.5 (speeds up to f'(1.5) = 3.75).
+  const auto f = polynomial({0.0, -3.0, 0.0, 1.0});
+  const auto r = solve_riemann(f, -1.5, 1.5);
+  ASSERT_EQ(r.waves().size(), 2u);
+  EXPECT_EQ(r.waves()[0].kind, Wave::Kind::shock);
+  EXPECT_NEAR(r.waves()[0].u_plus, 0.75, 1e-13);
+  EXPECT_NEAR(r.waves()[0].speed_minus, -1.3125, 1e-12);
+  EXPECT_EQ(r.waves()[1].kind, Wave::Kind::fan);
+  EXPECT_NEAR(r.waves()[1].speed_plus, 3.75, 1e-13);
+  for (auto [ul, ur] : {std::pair{-1.5, 1.5}, {1.5, -1.5}, {-2.0, 2.0}, {2.0, -2.5}, {-0.5, 2.5}, {0.9, -1.1}})
+    check_against_sampling(f, ul, ur);
+}
+
+TEST(Riemann, PolynomialSineAndCosineAgainstSampling) {
+  // Degree 5 with two inflections (f'' = 20u³ − 6u), sine and cosine across
+  // several inflections: envelopes with a shock and fans on both sides.
+  const auto quintic = polynomial({0.0, 0.2, 0.0, -1.0, 0.0, 1.0});
+  for (auto [ul, ur] : {std::pair{-1.0, 1.0}, {1.0, -1.0}, {-0.3, 1.2}}) check_against_sampling(quintic, ul, ur);
+  for (const char* name : {"sine", "cosine"})
+    for (auto [ul, ur] : {std::pair{-4.0, 4.0}, {5.0, -2.0}, {0.3, 2.9}}) check_against_sampling(flux(name), ul, ur);
 }
 
 }  // namespace
