@@ -340,7 +340,7 @@ int main(int argc, char** argv) {
   bench->add_option("--dimensions", bench_dims, "dimensions to run")->check(CLI::Range(1, 3));
   bench->add_option("--particles", bench_config.particles, "N (rounded to a lattice)")->check(CLI::PositiveNumber);
   bench->add_option("--eps-over-h", bench_config.eps_over_h, "ε/h")->check(CLI::PositiveNumber);
-  bench->add_option("--flux", bench_config.flux, "scalar flux");
+  bench->add_option("--flux", bench_config.flux, "scalar flux (polynomial: u^3 - 3u)");
   bench->add_option("--numerical-flux", bench_config.numerical_flux, "numerical flux");
   bench->add_option("--data", bench_config.data, "random | smooth");
   bench->add_flag("--moving", bench_config.moving, "advect the particles (pairs rebuilt every step)");
