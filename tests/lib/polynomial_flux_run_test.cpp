@@ -6,8 +6,10 @@
 // the state interval: f' vanishes at ±1).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "tests/lib/scene_runs.hpp"
 
@@ -35,7 +37,6 @@ data = "exact-trace"
 [discretization]
 h = 0.008
 eps = 0.06
-cfl = 0.5
 [exact]
 kind = "riemann"
 )";
@@ -56,6 +57,40 @@ TEST(PolynomialFlux, SphConvergesToTheCompoundWaveOfTheCubic) {
     }
     EXPECT_LT(previous, 0.06) << nf;
   }
+}
+
+// The generic path (critical points from the companion matrix, the quotient
+// polynomial's divided difference) against the named fluxes it generalises:
+// polynomial [0, 0, 0.5] is Burgers (whose Godunov pair flux is a separate
+// closed form), [0, 0, 0, 1] the cubic, on the same Riemann data with every
+// numerical flux, at a fixed τ (the CFL-chosen τ takes the incremental
+// coefficients' limit form where |v − u| < 1e-9, which Burgers' closed form
+// does not, and moves τ by 1e-9): the final states agree to round-off, and a
+// wrong extremum or viscosity would move them by the scheme's O(1)
+// differences.
+TEST(PolynomialFlux, EqualsTheNamedFluxesItGeneralises) {
+  const std::string base = kCubicRiemann;
+  const auto without_coefficients = [&](const std::string& flux) {
+    std::string t = base;
+    t.replace(t.find("flux = \"polynomial\"\ncoefficients = [0.0, -3.0, 0.0, 1.0]"),
+              std::string("flux = \"polynomial\"\ncoefficients = [0.0, -3.0, 0.0, 1.0]").size(),
+              "flux = \"" + flux + "\"");
+    return t;
+  };
+  for (const std::string nf : {"godunov", "rusanov", "lax-friedrichs", "engquist-osher"})
+    for (const auto& [named, coefficients] : {std::pair{"burgers", "[0.0, 0.0, 0.5]"}, {"cubic", "[0.0, 0.0, 0.0, 1.0]"}}) {
+      const std::string set_nf = "discretization.numerical_flux=\"" + nf + "\"";
+      const std::vector<std::string> fixed_tau{set_nf, "discretization.tau=0.0005"};
+      auto with_coefficients = fixed_tau;
+      with_coefficients.push_back(std::string("model.coefficients=") + coefficients);
+      const RunResult a = test_scenes::run_scene_text(without_coefficients(named), fixed_tau);
+      const RunResult b = test_scenes::run_scene_text(base, with_coefficients);
+      ASSERT_EQ(a.steps, b.steps) << named << " " << nf;
+      ASSERT_EQ(a.u.size(), b.u.size());
+      double worst = 0.0;
+      for (std::size_t k = 0; k < a.u.size(); ++k) worst = std::max(worst, std::abs(a.u[k] - b.u[k]));
+      EXPECT_LT(worst, 1e-13) << named << " " << nf;
+    }
 }
 
 }  // namespace
