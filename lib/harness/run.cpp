@@ -418,6 +418,9 @@ std::string summary_json(const Scene& s, const RunResult& r, const std::string& 
   params["domain"] = s.domain.shape;
   params["periodic"] = s.domain.periodic;
   params["flux"] = s.model.flux.kind;
+  // f itself, where the name does not say it (only polynomial scenes carry the key).
+  if (auto it = s.model.flux.params.find("coefficients"); it != s.model.flux.params.end())
+    params["coefficients"] = std::get<std::vector<double>>(it->second);
   params["numerical_flux"] = z.numerical_flux;
   params["kernel"] = fv ? "" : z.kernel;
   params["particles"] = z.particles;

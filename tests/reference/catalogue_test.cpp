@@ -95,7 +95,7 @@ TEST(Catalogue, ExactKindsRejectUnknownKeysAndMismatchedProblems) {
   p.flux = {"cubic", {}};
   EXPECT_THROW(make_exact<1>({"lax-oleinik", {}}, p), ParameterError);
   EXPECT_THROW(make_exact<1>({"no-such", {}}, p), ParameterError);
-  EXPECT_EQ(flux_catalogue().size(), 4u);
+  EXPECT_EQ(flux_catalogue().size(), 7u);  // linear, burgers, cubic, buckley-leverett, polynomial, sine, cosine
 }
 
 }  // namespace
