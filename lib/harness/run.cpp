@@ -35,6 +35,8 @@ FluxChoice flux_choice(const Scene& s) {
   c.flux = flux_from_name(s.model.flux.kind);
   if (auto it = s.model.flux.params.find("a"); it != s.model.flux.params.end())
     c.buckley_leverett_a = std::get<double>(it->second);
+  if (auto it = s.model.flux.params.find("coefficients"); it != s.model.flux.params.end())
+    c.polynomial_coefficients = std::get<std::vector<double>>(it->second);
   c.numerical_flux = numerical_flux_from_name(s.discretization.numerical_flux);
   return c;
 }
@@ -417,6 +419,9 @@ std::string summary_json(const Scene& s, const RunResult& r, const std::string& 
   params["domain"] = s.domain.shape;
   params["periodic"] = s.domain.periodic;
   params["flux"] = s.model.flux.kind;
+  // f itself, where the name does not say it (only polynomial scenes carry the key).
+  if (auto it = s.model.flux.params.find("coefficients"); it != s.model.flux.params.end())
+    params["coefficients"] = std::get<std::vector<double>>(it->second);
   params["numerical_flux"] = z.numerical_flux;
   params["kernel"] = fv ? "" : z.kernel;
   params["particles"] = z.particles;

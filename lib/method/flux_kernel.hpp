@@ -18,6 +18,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "lib/method/flux_terms.hpp"
 #include "lib/method/kernel.hpp"
@@ -32,6 +33,7 @@ struct FluxChoice {
   FluxKind flux = FluxKind::burgers;
   double buckley_leverett_a = 1.0;
   NumericalFluxKind numerical_flux = NumericalFluxKind::godunov;
+  std::vector<double> polynomial_coefficients{};  // c0, c1, ... for FluxKind::polynomial
 };
 
 // The pairs of a cell list binned on x (CellList::bin), their geometry from
