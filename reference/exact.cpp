@@ -28,6 +28,8 @@ std::unique_ptr<Field<dim>> make_exact(const Spec& exact,
     out = make_rotation_exact<dim>(r, problem);
   else if (exact.kind == "manufactured")
     out = make_manufactured_exact<dim>(r, problem);
+  else if (exact.kind == "diagonal")
+    out = make_diagonal_exact<dim>(r, problem);
   else
     throw ParameterError("kind", "one of the exact solutions of `sphconv list`, not '" +
                                      exact.kind + "'");

@@ -61,6 +61,14 @@ std::vector<CatalogueEntry> exact_catalogue() {
         {"amplitude", "0.25", ""},
         {"speed", "1", ""},
         {"lambda", "0", ">= 0: the u-dependence of the source"}}},
+      {"diagonal",
+       {2},
+       "F = (f(u), f(u)) (velocity [1, 1], any flux): on each line x − y = c the 1D problem "
+       "u_t + f(u)_s = 0 in s = (x + y)/2; [initial] quadrants: the two Riemann solutions "
+       "of each line until their waves meet, and past that for burgers the closed forms "
+       "of the interaction (other fluxes throw there); posed on all of R² (on a box use "
+       "boundary data \"exact-trace\")",
+       {}},
   };
 }
 

@@ -19,6 +19,7 @@ SPHCONV_DECLARE_MAKER(make_boundary_riemann_exact)
 SPHCONV_DECLARE_MAKER(make_burgers_linear_profile)
 SPHCONV_DECLARE_MAKER(make_rotation_exact)
 SPHCONV_DECLARE_MAKER(make_manufactured_exact)
+SPHCONV_DECLARE_MAKER(make_diagonal_exact)
 #undef SPHCONV_DECLARE_MAKER
 
 #define SPHCONV_INSTANTIATE_MAKER(name)                                 \

@@ -6,6 +6,7 @@
 
 #include "reference/initial_fields.hpp"
 #include "reference/params.hpp"
+#include "reference/quadrants.hpp"
 #include "reference/slotted_disc.hpp"
 
 namespace sphconv::reference {
@@ -123,6 +124,12 @@ std::unique_ptr<Field<dim>> make_initial(const Spec& initial) {
     } else {
       throw ParameterError("kind", "slotted-disc only in 2D");
     }
+  } else if (initial.kind == "quadrants") {
+    if constexpr (dim == 2) {
+      out = std::make_unique<QuadrantsField>(read_quadrants(r));
+    } else {
+      throw ParameterError("kind", "quadrants only in 2D");
+    }
   } else {
     throw ParameterError("kind", "one of the initial data of `sphconv list`, not '" +
                                      initial.kind + "'");
@@ -191,6 +198,15 @@ std::vector<CatalogueEntry> initial_catalogue() {
         {"slot_depth", "0.5", "> 0, < 2 radius (measured from the disc's bottom)"},
         {"inside", "1", ""},
         {"outside", "0", ""}}},
+      {"quadrants",
+       {2},
+       "a 2D Riemann problem: u0 = ne where x ≥ cx and y ≥ cy, nw where x < cx and y ≥ cy, "
+       "sw where x < cx and y < cy, se where x ≥ cx and y < cy",
+       {{"ne", "", ""},
+        {"nw", "", ""},
+        {"sw", "", ""},
+        {"se", "", ""},
+        {"center", "the domain's centre", "[cx, cy], where the four states meet"}}},
   };
 }
 

@@ -464,6 +464,18 @@ Scene parse_scene(toml::table table, const std::string& file) {
   if (!initial.exists()) top.fail("initial", "a table [initial]");
   s.initial.kind = initial.string("kind", "an initial-data kind from `sphconv list`");
   s.initial.params = initial.remaining_as_params();
+  // Four-quadrant data meet at the domain's centre unless the scene says
+  // where (reference/ takes the point as given).
+  if (s.initial.kind == "quadrants" && !s.initial.params.count("center")) {
+    std::vector<double> c = s.domain.center;
+    if (c.empty() && s.domain.lo.size() == s.domain.hi.size() && !s.domain.lo.empty())
+      for (std::size_t i = 0; i < s.domain.lo.size(); ++i) c.push_back(0.5 * (s.domain.lo[i] + s.domain.hi[i]));
+    if (c.empty() && !s.domain.vertices.empty()) {  // a polygon: the mean of its vertices
+      c.assign(2, 0.0);
+      for (const auto& v : s.domain.vertices) c[0] += v[0] / s.domain.vertices.size(), c[1] += v[1] / s.domain.vertices.size();
+    }
+    s.initial.params["center"] = c;
+  }
 
   Section scheme = section(table, "scheme", file);
   s.scheme_method = scheme.string("method", "sph", "sph | fv");
