@@ -19,6 +19,12 @@ std::unique_ptr<Field<dim>> make_diagonal_exact(const ParamReader&, const Proble
     const auto V = flux_velocity<2>(problem);
     if (V[0] != 1.0 || V[1] != 1.0)
       throw ParameterError("kind", "[model] velocity = [1, 1] (F = (f(u), f(u))) for exact kind diagonal");
+    // Box cells only (polar and disc-clipped cells would need arc breaks),
+    // and not periodic: four-quadrant data are not periodic.
+    if (!problem.domain.kind.empty() && problem.domain.kind != "box")
+      throw ParameterError("kind", "a box [domain] for exact kind diagonal");
+    if (problem.periodic)
+      throw ParameterError("kind", "a box that is not periodic for exact kind diagonal (the data are not periodic)");
     ParamReader r(problem.initial.params);
     const auto q = read_quadrants(r);
     return std::make_unique<DiagonalQuadrants>(q, make_flux(problem.flux),
