@@ -206,7 +206,7 @@ std::vector<CatalogueEntry> initial_catalogue() {
         {"nw", "", ""},
         {"sw", "", ""},
         {"se", "", ""},
-        {"center", "the domain's centre", "[cx, cy], where the four states meet"}}},
+        {"center", "", "[cx, cy], where the four states meet (a scene without it gets the domain's centre)"}}},
   };
 }
 

@@ -33,6 +33,7 @@ TEST(Catalogue, EveryDocumentedInitialKindBuildsWithDefaults) {
     if (e.name == "riemann") p = {{"u_left", 1.0}, {"u_right", 0.0}};
     if (e.name == "piecewise-constant")
       p = {{"points", std::vector<double>{0.0}}, {"values", std::vector<double>{1.0, 0.0}}};
+    if (e.name == "quadrants") p["center"] = std::vector<double>{0.5, 0.5};
     for (int dim : e.dimensions) {
       if (dim == 1) { EXPECT_NO_THROW(make_initial<1>({e.name, p})) << e.name; }
       if (dim == 2) { EXPECT_NO_THROW(make_initial<2>({e.name, p})) << e.name; }
@@ -62,6 +63,9 @@ Problem problem_for(const std::string& kind, int dim = 1) {
     p.velocity[0] = 1.0;
   }
   if (kind == "burgers-linear-profile") p.initial = {"affine", {}};
+  if (kind == "diagonal")
+    p.initial = {"quadrants", {{"ne", 0.0}, {"nw", -0.5}, {"sw", 1.0}, {"se", 0.5},
+                               {"center", std::vector<double>{0.5, 0.5}}}};
   if (kind == "rotation") {
     p.velocity = {0.0, 0.0};
     p.advection = {"rotation", {}};
