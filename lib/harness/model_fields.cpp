@@ -29,6 +29,9 @@ std::shared_ptr<const VectorField<dim>> make_field(const reference::Spec& spec, 
     const auto cv = r.vector("center", dim, std::vector<double>(dim, 0.0));
     c = to_vec<dim>(cv);
     f = std::make_shared<RotationField<dim>>(r.number("omega", 1.0), c);
+  } else if (spec.kind == "rotating") {
+    const double omega = r.number("omega");
+    f = std::make_shared<RotatingField<dim>>(omega, to_vec<dim>(r.vector("velocity", dim, std::vector<double>(dim, 1.0))));
   }
   r.finish();
   return f;
@@ -43,6 +46,10 @@ ModelFields<dim> make_model_fields(const Scene& scene) {
   m.velocity = model.velocity_field.kind.empty()
                    ? std::make_shared<ConstantField<dim>>(to_vec<dim>(model.velocity))
                    : make_field<dim>(model.velocity_field, scene);
+  for (const auto& t : model.terms)
+    m.terms.push_back(t.velocity_field.kind.empty() ? std::make_shared<ConstantField<dim>>(to_vec<dim>(t.velocity))
+                                                    : make_field<dim>(t.velocity_field, scene));
+  if (!m.terms.empty()) m.velocity = m.terms[0];
   if (model.advection.kind != "none") m.advection = make_field<dim>(model.advection, scene);
   if (model.source.kind == "manufactured") {
     // S = R + λ(u_ex − u): the source that makes the [exact] manufactured

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "lib/harness/scene.hpp"
 #include "lib/method/source.hpp"
@@ -14,7 +15,8 @@ namespace sphconv {
 
 template <int dim>
 struct ModelFields {
-  std::shared_ptr<const VectorField<dim>> velocity;   // never null
+  std::shared_ptr<const VectorField<dim>> velocity;   // never null (several terms: term 0's)
+  std::vector<std::shared_ptr<const VectorField<dim>>> terms;  // V_j of [[model.terms]], two or more; else empty
   std::shared_ptr<const VectorField<dim>> advection;  // null: particles fixed
   std::shared_ptr<const Source<dim>> source;          // null: no source
 };

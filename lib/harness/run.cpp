@@ -37,6 +37,12 @@ FluxChoice flux_choice(const Scene& s) {
     c.buckley_leverett_a = std::get<double>(it->second);
   if (auto it = s.model.flux.params.find("coefficients"); it != s.model.flux.params.end())
     c.polynomial_coefficients = std::get<std::vector<double>>(it->second);
+  for (const auto& t : s.model.terms) {  // [[model.terms]], two or more
+    TermFluxChoice term{flux_from_name(t.flux.kind), {}};
+    if (auto it = t.flux.params.find("coefficients"); it != t.flux.params.end())
+      term.polynomial_coefficients = std::get<std::vector<double>>(it->second);
+    c.terms.push_back(term);
+  }
   c.numerical_flux = numerical_flux_from_name(s.discretization.numerical_flux);
   return c;
 }
@@ -263,6 +269,7 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   c.cfl = z.cfl;
   c.tau = z.tau;
   c.velocity = fields.velocity;
+  c.terms = fields.terms;
   c.advection = fields.advection;
   c.source = fields.source;
   r.modelled.push_back(fields.advection ? "moving particles (advection " + s.model.advection.kind + ")"
@@ -419,6 +426,11 @@ std::string summary_json(const Scene& s, const RunResult& r, const std::string& 
   params["domain"] = s.domain.shape;
   params["periodic"] = s.domain.periodic;
   params["flux"] = s.model.flux.kind;
+  if (!s.model.terms.empty()) {  // [[model.terms]]: each term's flux (flux is term 0's)
+    std::vector<std::string> names;
+    for (const auto& t : s.model.terms) names.push_back(t.flux.kind);
+    params["terms"] = names;
+  }
   // f itself, where the name does not say it (only polynomial scenes carry the key).
   if (auto it = s.model.flux.params.find("coefficients"); it != s.model.flux.params.end())
     params["coefficients"] = std::get<std::vector<double>>(it->second);

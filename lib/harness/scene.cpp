@@ -1,5 +1,6 @@
 #include "lib/harness/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -244,6 +245,72 @@ void with_reference_checks(Section& s, F&& build) {
   }
 }
 
+// A flux velocity field V(x, t) of [model] or of a [[model.terms]] entry:
+// sine | rotation (as advection), or rotating, V(t) = R(ωt) V₀ (2D; in 3D
+// about the z axis), with velocity_field_parameters = { omega = ω, velocity = V₀ }.
+void check_velocity_field(Section& s, const reference::Spec& field, const std::string& key, std::size_t D) {
+  const auto& k = field.kind;
+  if (!(k.empty() || k == "sine" || ((k == "rotation" || k == "rotating") && D >= 2)))
+    s.fail(key, D >= 2 ? "sine | rotation | rotating" : "sine", '"' + k + '"');
+  if (k == "rotating" && !field.params.count("omega"))
+    s.fail(key + "_parameters", "{ omega = number, velocity = [V₀] } for velocity_field \"rotating\"");
+}
+
+// [[model.terms]]: an array of tables, each { flux, its parameters, velocity
+// or velocity_field }; F = Σ_j V_j f_j.  Term j's velocity defaults to the
+// axis e_j (F = (f_0(u), f_1(u), ...)), so a term beyond the dimension must
+// give one.  One entry is read as today's one-term [model] (flux, velocity,
+// velocity_field): the same scene, the same kernel.
+void read_terms(Section& model, Scene& s, const std::string& file) {
+  const std::size_t D = static_cast<std::size_t>(s.dimension);
+  const std::string dims = std::to_string(D) + " numbers";
+  for (const char* k : {"flux", "flux_parameters", "coefficients", "velocity", "velocity_field", "velocity_field_parameters"})
+    if (model.has(k))
+      model.fail(k, std::string("no ") + k + " with [[model.terms]] (each term gives its own flux and velocity)");
+  const toml::node* n = model.node("terms");
+  const toml::array* a = n->as_array();
+  if (!a || a->empty() || !a->is_array_of_tables())
+    model.fail("terms", "an array of tables [[model.terms]], one per term { flux = ..., velocity = [...] }");
+  std::vector<std::string> fluxes;
+  for (const auto& f : flux_names())
+    if (f != "buckley-leverett") fluxes.push_back(f);
+  std::vector<Scene::Model::Term> terms;
+  for (std::size_t j = 0; j < a->size(); ++j) {
+    const toml::node& e = *a->get(j);
+    Section t(e.as_table(), "[model.terms]", file, &e);
+    Scene::Model::Term term;
+    term.flux.kind = t.string("flux", join(fluxes));
+    if (std::find(fluxes.begin(), fluxes.end(), term.flux.kind) == fluxes.end())
+      t.fail("flux", join(fluxes) + (term.flux.kind == "buckley-leverett" ? " (buckley-leverett is one-term only)" : ""),
+             '"' + term.flux.kind + '"');
+    const std::string coefficients_expected = "an array of 1 to 9 numbers [c0, c1, ...] (f = c0 + c1 u + ... + c8 u^8)";
+    if (term.flux.kind == "polynomial") {
+      const auto c = t.vector("coefficients", 0, coefficients_expected);
+      if (c.empty() || c.size() > 9) t.fail("coefficients", coefficients_expected, std::to_string(c.size()) + " numbers");
+      term.flux.params["coefficients"] = c;
+    } else if (t.has("coefficients")) {
+      t.fail("coefficients", "no coefficients for flux " + term.flux.kind + " (they belong to flux = \"polynomial\")");
+    }
+    std::vector<double> axis(D, 0.0);
+    if (j < D) axis[j] = 1.0;
+    term.velocity_field = named_with_parameters(t, "velocity_field", "", "sine | rotation | rotating", file);
+    check_velocity_field(t, term.velocity_field, "velocity_field", D);
+    if (t.has("velocity") && !term.velocity_field.kind.empty())
+      t.fail("velocity", "either velocity (a constant V_j) or velocity_field, not both (a rotating V₀ is velocity_field_parameters.velocity)");
+    if (term.velocity_field.kind == "rotating" && !term.velocity_field.params.count("velocity"))
+      term.velocity_field.params["velocity"] = axis;
+    if (j >= D && !t.has("velocity") && term.velocity_field.kind.empty())
+      t.fail("velocity", "an array of " + dims + " (term " + std::to_string(j + 1) + " has no axis e_j to default to)");
+    term.velocity = t.vector("velocity", D, axis, "an array of " + dims);
+    t.finish();
+    terms.push_back(std::move(term));
+  }
+  s.model.flux = terms[0].flux;
+  s.model.velocity = terms[0].velocity;
+  s.model.velocity_field = terms[0].velocity_field;
+  if (terms.size() >= 2) s.model.terms = std::move(terms);
+}
+
 // Convex and counter-clockwise is checked by PolygonDomain turn by turn; a
 // polygon can pass that and still be degenerate: two vertices at the same
 // place (or within 1e-12 of its extent, e.g. [[0,0],[5e-324,0],[0,1]]), a
@@ -426,6 +493,9 @@ Scene parse_scene(toml::table table, const std::string& file) {
 
   Section model = section(table, "model", file);
   if (!model.exists()) top.fail("model", "a table [model]");
+  if (model.has("terms")) {
+    read_terms(model, s, file);
+  } else {
   s.model.flux = named_with_parameters(model, "flux", "", join(flux_names()), file);
   if (s.model.flux.kind.empty()) model.fail("flux", join(flux_names()));
   try {
@@ -447,16 +517,17 @@ Scene parse_scene(toml::table table, const std::string& file) {
     model.fail("coefficients", "no coefficients for flux " + s.model.flux.kind + " (they belong to flux = \"polynomial\")");
   }
   s.model.velocity = model.vector("velocity", D, std::vector<double>(D, 1.0), "an array of " + dims);
-  s.model.velocity_field = named_with_parameters(model, "velocity_field", "", "sine | rotation", file);
+  s.model.velocity_field = named_with_parameters(model, "velocity_field", "", "sine | rotation | rotating", file);
   // The scheme would use the field and the exact solution the constant.
   if (model.has("velocity") && model.has("velocity_field"))
     model.fail("velocity", "either velocity (a constant V) or velocity_field, not both");
+  check_velocity_field(model, s.model.velocity_field, "velocity_field", D);
+  }
   s.model.advection = named_with_parameters(model, "advection", "none", "none | sine | rotation", file);
   s.model.source = named_with_parameters(model, "source", "none", "none | linear | manufactured", file);
-  for (const auto* f : {&s.model.velocity_field, &s.model.advection})
+  for (const auto* f : {&s.model.advection})
     if (!(f->kind.empty() || f->kind == "none" || f->kind == "sine" || (f->kind == "rotation" && D >= 2)))
-      model.fail(f == &s.model.advection ? "advection" : "velocity_field", D >= 2 ? "none | sine | rotation" : "none | sine",
-                 '"' + f->kind + '"');
+      model.fail("advection", D >= 2 ? "none | sine | rotation" : "none | sine", '"' + f->kind + '"');
   if (!(s.model.source.kind == "none" || s.model.source.kind == "linear" || s.model.source.kind == "manufactured"))
     model.fail("source", "none | linear | manufactured", '"' + s.model.source.kind + '"');
 
@@ -598,6 +669,17 @@ Scene parse_scene(toml::table table, const std::string& file) {
     e.kind = exact.string("kind", "an exact-solution kind from `sphconv list`");
     e.params = exact.remaining_as_params();
     s.exact = e;
+  }
+
+  if (s.model.terms.size() >= 2) {
+    // What several terms do not have yet: an exact solution in reference/,
+    // the finite-volume kernel, pairs on the fly.
+    if (s.exact)
+      exact.fail("kind", "no [exact] with several [[model.terms]] (reference/ has no solution of F = Σ_j V_j f_j(u))",
+                 '"' + s.exact->kind + '"');
+    if (fv) scheme.fail("method", "sph with several [[model.terms]] (the finite-volume kernel takes one term)", "\"fv\"");
+    if (z.pairs == "on-the-fly")
+      disc.fail("pairs", "auto | stored with several [[model.terms]] (their kernel takes stored pairs)", "\"on-the-fly\"");
   }
 
   Section errors = section(table, "errors", file);

@@ -44,6 +44,16 @@ struct Scene {
     reference::Spec velocity_field;    // a space-dependent V(x, t), kind "" if constant
     reference::Spec advection;         // a(x, t), kind "none" if none
     reference::Spec source;            // S(u, x, t), kind "none" if none
+    // [[model.terms]]: F = Σ_j V_j f_j(u) with two or more terms (flux,
+    // velocity and velocity_field above are then term 0's).  A single
+    // [[model.terms]] entry is read into flux, velocity and velocity_field
+    // and leaves this empty: one term is today's F = V f(u).
+    struct Term {
+      reference::Spec flux;            // f_j and its parameters ("coefficients")
+      std::vector<double> velocity;    // constant V_j
+      reference::Spec velocity_field;  // V_j(x, t), kind "" if constant
+    };
+    std::vector<Term> terms;
   } model;
 
   reference::Spec initial;

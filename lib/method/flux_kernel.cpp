@@ -4,6 +4,7 @@
 
 #include "lib/method/fault_injection.hpp"
 #include "lib/method/pair_geometry.hpp"
+#include "lib/method/terms_kernel.hpp"
 
 namespace sphconv {
 
@@ -283,6 +284,7 @@ std::unique_ptr<FluxKernel> with_numerical_flux(NumericalFluxKind kind, Flux flu
 }  // namespace
 
 std::unique_ptr<FluxKernel> make_flux_kernel(const FluxChoice& c) {
+  if (c.terms.size() >= 2) return make_terms_kernel(c.terms, c.numerical_flux);
   switch (c.flux) {
     case FluxKind::linear:
       return with_numerical_flux(c.numerical_flux, LinearFlux{});

@@ -29,11 +29,20 @@
 
 namespace sphconv {
 
+// One term f_j of a flux with several terms (lib/method/terms_kernel.hpp).
+struct TermFluxChoice {
+  FluxKind flux = FluxKind::linear;
+  std::vector<double> polynomial_coefficients{};  // c0, c1, ... for FluxKind::polynomial
+};
+
 struct FluxChoice {
   FluxKind flux = FluxKind::burgers;
   double buckley_leverett_a = 1.0;
   NumericalFluxKind numerical_flux = NumericalFluxKind::godunov;
   std::vector<double> polynomial_coefficients{};  // c0, c1, ... for FluxKind::polynomial
+  // Two or more: F = Σ_j V_j f_j, the kernel of lib/method/terms_kernel.hpp
+  // (flux and its parameters above are then unused).  Empty: F = V f.
+  std::vector<TermFluxChoice> terms{};
 };
 
 // The pairs of a cell list binned on x (CellList::bin), their geometry from
@@ -81,8 +90,12 @@ class FluxKernel {
 
   // s f(u), the physical flux along a direction.
   virtual double physical(double s, double u) const = 0;
-  // sup |f'| over [lo, hi].
+  // sup |f'| over [lo, hi] (several terms: Σ_j sup |f_j'|).
   virtual double max_abs_df(double lo, double hi) const = 0;
+  // The number J of flux terms (the stride of PairTerms::s and
+  // OneSidedTerms::s) and sup |f_j'| over [lo, hi] of term j.
+  virtual std::size_t terms() const { return 1; }
+  virtual double term_max_abs_df(std::size_t, double lo, double hi) const { return max_abs_df(lo, hi); }
   // The viscosity of global Lax–Friedrichs (ignored by the other fluxes).
   virtual void set_global_viscosity(double alpha) = 0;
   virtual bool needs_global_viscosity() const = 0;

@@ -47,13 +47,22 @@ Solver<dim>::Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::u
       cells_(config_.box, config_.eps),
       t_(config_.t0) {
   if (!config_.velocity) throw std::invalid_argument("solver: the flux velocity V is required");
+  if (config_.terms.size() != (flux_->terms() == 1 ? 0 : flux_->terms()))
+    throw std::invalid_argument("solver: " + std::to_string(config_.terms.size()) +
+                                " term velocities for a flux of " + std::to_string(flux_->terms()) + " terms");
+  for (const auto& v : config_.terms) {
+    if (!v) throw std::invalid_argument("solver: a term velocity V_j is required");
+    term_fields_.push_back(v.get());
+  }
+  if (!term_fields_.empty() && !stored())
+    throw std::invalid_argument("several flux terms need stored pairs (pairs = \"stored\")");
   if (!(config_.tau > 0.0) && !(config_.cfl > 0.0))
     throw std::invalid_argument("solver: cfl must be > 0 (or tau given)");
   if (!stored() && config_.boundary)
     throw std::invalid_argument("pairs on the fly do not support a boundary model yet (use stored pairs)");
   bool periodic_last = config_.box.periodic[dim - 1];
   passes_ = slab_passes(cells_.slabs(), periodic_last);
-  keep_geometry_ = config_.velocity->depends_on_t() || config_.advection;
+  keep_geometry_ = velocity_depends_on_t() || config_.advection;
   // Cell order: neighbours in memory are neighbours in space.
   particles_.permute(cells_.cell_order(particles_.x));
   const auto [lo, hi] = std::minmax_element(particles_.u.begin(), particles_.u.end());
@@ -105,7 +114,7 @@ void Solver<dim>::rebuild_geometry() {
   terms_.slab_start = geometry_.list.slab_start;
   terms_.passes = passes_;
   terms_.coef.resize(np);
-  terms_.s.resize(np);
+  terms_.s.resize(np * std::max<std::size_t>(1, term_fields_.size()));  // J directions per pair
   // (35) with χ^κ ≡ 1 unless the boundary model cuts pairs off: coef = 2 χ_kl |A_kl|.
   for (std::size_t p = 0; p < np; ++p) terms_.coef[p] = 2.0 * geometry_.abs_a[p];
   if (config_.boundary) config_.boundary->build(particles_, geometry_, terms_, one_sided_);
@@ -150,7 +159,58 @@ OnTheFlyPairs<dim> Solver<dim>::on_the_fly_pairs(double t) const {
 }
 
 template <int dim>
+bool Solver<dim>::velocity_depends_on_t() const {
+  bool any = config_.velocity->depends_on_t();
+  for (const auto* V : term_fields_) any = any || V->depends_on_t();
+  return any;
+}
+
+template <int dim>
+void Solver<dim>::update_boundary(double t) {
+  if (term_fields_.empty()) return config_.boundary->update(*config_.velocity, t, one_sided_);
+  // The boundary model writes one s per one-sided term: once per V_j, gathered
+  // into the stride-J layout of the terms kernel.
+  const std::size_t J = term_fields_.size(), n = one_sided_.size();
+  std::vector<double> s(n * J);
+  for (std::size_t j = 0; j < J; ++j) {
+    one_sided_.s.resize(n);
+    config_.boundary->update(*term_fields_[j], t, one_sided_);
+    for (std::size_t i = 0; i < n; ++i) s[i * J + j] = one_sided_.s[i];
+  }
+  one_sided_.s = std::move(s);
+}
+
+template <int dim>
+void Solver<dim>::update_term_directions(double t) {
+  // (29) per term: s_j = V_j(x_kl, t)·n_kl, J of them per pair.  Global
+  // Lax–Friedrichs: α = max over pairs and one-sided terms of Σ_j |s_j| m_j,
+  // m_j = sup_{[data]} |f_j'| — a bound of sup |φ'| = sup |Σ_j s_j f_j'|
+  // (equal to it when the f_j' are proportional, as for F = (f, f)).
+  const std::size_t J = term_fields_.size();
+  std::vector<double> m(J);
+  for (std::size_t j = 0; j < J; ++j) m[j] = flux_->term_max_abs_df(j, data_lo_, data_hi_);
+  double alpha = 0.0;
+  const auto speed = [&](const double* s) {
+    double a = 0.0;
+    for (std::size_t j = 0; j < J; ++j) a += std::abs(s[j]) * m[j];
+    alpha = std::max(alpha, a);
+  };
+  if (geometry_.size() == terms_.size())
+    for (std::size_t p = 0; p < geometry_.size(); ++p) {
+      for (std::size_t j = 0; j < J; ++j)
+        terms_.s[p * J + j] = (*term_fields_[j])(geometry_.mid[p], t).dot(geometry_.n[p]);
+      speed(&terms_.s[p * J]);
+    }
+  if (config_.boundary) {
+    update_boundary(t);
+    for (std::size_t i = 0; i < one_sided_.size(); ++i) speed(&one_sided_.s[i * J]);
+  }
+  flux_->set_global_viscosity(alpha);
+}
+
+template <int dim>
 void Solver<dim>::update_directions(double t) {
+  if (!term_fields_.empty()) return update_term_directions(t);
   const VectorField<dim>& V = *config_.velocity;
   if (stored() && geometry_.size() == terms_.size()) {
     pair_s_max_ = 0.0;
@@ -212,8 +272,8 @@ StepReport Solver<dim>::step(double t_max) {
   auto& u = particles_.u;
   const auto& w = particles_.w;
   if (steps_ > 0) {
-    if (config_.velocity->depends_on_t()) update_directions(t_);
-    else if (config_.boundary) config_.boundary->update(*config_.velocity, t_, one_sided_);  // b(x̄, t)
+    if (velocity_depends_on_t()) update_directions(t_);
+    else if (config_.boundary) update_boundary(t_);  // b(x̄, t)
   }
 
   std::fill(mass_rate_.begin(), mass_rate_.end(), 0.0);

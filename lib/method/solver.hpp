@@ -43,6 +43,9 @@ struct SolverConfig {
   double tau = 0.0;          // a fixed time step instead, if > 0
   double t0 = 0.0;
   std::shared_ptr<const VectorField<dim>> velocity;   // V of F = V f(u); required
+  // F = Σ_j V_j f_j(u) with two or more terms (the flux kernel's terms()):
+  // V_j here, velocity unused but for being non-null.  Empty: one term, V.
+  std::vector<std::shared_ptr<const VectorField<dim>>> terms;
   std::shared_ptr<const VectorField<dim>> advection;  // a of (1); null: particles fixed
   std::shared_ptr<const Source<dim>> source;          // S of (1); null: none
   // Blow-up: a non-finite u, or |u_k| > blowup_factor × M^n, M^n the bound on
@@ -166,6 +169,11 @@ class Solver {
   PairGeometry<dim> geometry_;
   bool keep_geometry_ = false;
   double pair_s_max_ = 0.0;  // max |s_kl| over the pairs (global Lax–Friedrichs)
+  // Several flux terms: the fields V_j.
+  std::vector<const VectorField<dim>*> term_fields_;
+  bool velocity_depends_on_t() const;
+  void update_boundary(double t);  // the one-sided terms' s (all terms) and b at time t
+  void update_term_directions(double t);
   PairTerms terms_;
   OneSidedTerms one_sided_;
   std::vector<double> gamma_;  // Σ_l Γ_kl + θ_k

@@ -28,11 +28,25 @@ Vec<dim> RotationField<dim>::operator()(const Vec<dim>& x, double) const {
   return a;
 }
 
+template <int dim>
+Vec<dim> RotatingField<dim>::operator()(const Vec<dim>&, double t) const {
+  Vec<dim> v = v0_;
+  if constexpr (dim >= 2) {
+    const double c = std::cos(omega_ * t), s = std::sin(omega_ * t);
+    v[0] = c * v0_[0] - s * v0_[1];
+    v[1] = s * v0_[0] + c * v0_[1];
+  }
+  return v;
+}
+
 template class SineField<1>;
 template class SineField<2>;
 template class SineField<3>;
 template class RotationField<1>;
 template class RotationField<2>;
 template class RotationField<3>;
+template class RotatingField<1>;
+template class RotatingField<2>;
+template class RotatingField<3>;
 
 }  // namespace sphconv

@@ -63,4 +63,21 @@ class RotationField final : public VectorField<dim> {
   Vec<dim> center_;
 };
 
+// V(t) = R(ωt) V₀: a constant vector turning at angular velocity ω (2D; in
+// 3D about the z axis, V₀'s z part kept).  The rotating frame of a flux
+// F = R(ωt) G(u) = Σ_j R(ωt) e_j g_j(u), one such field per term.
+template <int dim>
+class RotatingField final : public VectorField<dim> {
+ public:
+  RotatingField(double omega, const Vec<dim>& v0) : omega_(omega), v0_(v0) {}
+  Vec<dim> operator()(const Vec<dim>&, double t) const override;
+  double divergence(const Vec<dim>&, double) const override { return 0.0; }
+  bool depends_on_x() const override { return false; }
+  bool depends_on_t() const override { return true; }
+
+ private:
+  double omega_;
+  Vec<dim> v0_;
+};
+
 }  // namespace sphconv

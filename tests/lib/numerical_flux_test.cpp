@@ -7,6 +7,7 @@
 #include <random>
 
 #include "lib/method/numerical_flux.hpp"
+#include "lib/method/term_sum_flux.hpp"
 
 namespace sphconv {
 namespace {
@@ -79,6 +80,21 @@ TEST(EFlux, PolynomialFlatMinimum) {
 }
 TEST(EFlux, Sine) { check_all(Case<SineFlux>{{}, -7.0, 7.0}); }
 TEST(EFlux, Cosine) { check_all(Case<CosineFlux>{{}, -7.0, 7.0}); }
+
+// Several terms along a direction, φ = Σ_j s_j f_j (lib/method/term_sum_flux.hpp),
+// each numerical flux with s scaling the whole φ: polynomial terms
+// (0.7 u²/2 − 1.3 u³ + 0.4 u), the KPP pair (0.6 sin u − 0.8 cos u), and
+// mixed (0.9 u²/2 + 1.5 sin u, its extrema found by the certified search).
+TermSumFlux terms_phi(std::initializer_list<std::pair<int, double>> p, double A, double B) {
+  TermSumFlux phi;
+  for (const auto& [i, c] : p) phi.p[i] += c;
+  phi.A = A, phi.B = B;
+  phi.normalise();
+  return phi;
+}
+TEST(EFlux, PolynomialTerms) { check_all(Case<TermSumFlux>{terms_phi({{2, 0.35}, {3, -1.3}, {1, 0.4}}, 0, 0), -1.5, 1.5}); }
+TEST(EFlux, SineCosineTerms) { check_all(Case<TermSumFlux>{terms_phi({}, 0.6, -0.8), -7.0, 7.0}); }
+TEST(EFlux, MixedTerms) { check_all(Case<TermSumFlux>{terms_phi({{2, 0.45}}, 1.5, 0.0), -5.0, 5.0}); }
 
 TEST(EFlux, GodunovOfTheCubicPolynomialIsTheExactRiemannFlux) {
   // f = u³ − 3u, s = 1: u = −2 ≤ v = 2 gives min f over [−2, 2] = f(1) = −2
