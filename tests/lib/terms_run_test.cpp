@@ -7,13 +7,15 @@
 //    walled box with both boundary models (the one-sided terms' stride-J directions);
 //  - the KPP flux F = (sin u, cos u) conserves mass to round-off on a periodic box;
 //  - the rotating frame, each V_j(t) = R(ωt) e_j, is refused on the fly and
-//    runs with stored pairs.
+//    runs with stored pairs; with linear terms it is a translation along a circle;
+//  - a scene with one [[model.terms]] entry is the flux + velocity scene, to the bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "lib/method/solver.hpp"
+#include "tests/lib/scene_runs.hpp"
 
 namespace sphconv {
 namespace {
@@ -163,6 +165,19 @@ TEST(Terms, RotatingLinearTermsTranslateAlongACircle) {
     previous = err;
   }
   EXPECT_LT(previous, 0.3);
+}
+
+TEST(Terms, OneTermSceneIsTheFluxAndVelocityScene) {
+  const std::string plain = test_scenes::periodic_sine_advection(0.3, 0.5);
+  std::string term = plain;
+  const std::string model = "[model]\nflux = \"linear\"\nvelocity = [1.0]\n";
+  ASSERT_NE(term.find(model), std::string::npos);
+  term.replace(term.find(model), model.size(), "[[model.terms]]\nflux = \"linear\"\nvelocity = [1.0]\n");
+  const RunResult a = test_scenes::run_scene_text(plain), b = test_scenes::run_scene_text(term);
+  ASSERT_TRUE(a.errors && b.errors);
+  EXPECT_EQ(a.errors->l1, b.errors->l1);
+  EXPECT_EQ(a.mass_final, b.mass_final);
+  EXPECT_EQ(a.steps, b.steps);
 }
 
 }  // namespace
