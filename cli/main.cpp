@@ -52,7 +52,9 @@ int cmd_list() {
   print_names("kernels (ε = support radius)", kernel_names());
   print_entries("fluxes f (F(u,x,t) = V(x,t) f(u); [model] flux, flux_parameters)", reference::flux_catalogue());
   print_names("numerical fluxes ([discretization] numerical_flux)", numerical_flux_names());
-  std::cout << "flux velocity: [model] velocity = [..] (constant V), or velocity_field = sine | rotation\n"
+  std::cout << "flux velocity: [model] velocity = [..] (constant V), or velocity_field = sine | rotation | rotating\n"
+               "  (rotating: V(t) = R(omega t) V0, velocity_field_parameters = { omega, velocity = V0 })\n"
+               "several terms: [[model.terms]] { flux, coefficients, velocity or velocity_field }, F = sum_j V_j f_j(u)\n"
                "advection fields ([model] advection, advection_parameters):\n"
                "  none\n"
                "  sine       a = amplitude sin(2π (x − lo)/L) e_1;  amplitude (required)\n"
