@@ -123,14 +123,10 @@ TEST(Provenance, ShellCommandLineQuotesWhatAShellWouldSplit) {
   EXPECT_EQ(echoed, "sphconv|sweep|s.toml|--set|initial.kind=\"step\"|--set|a b|it's|--quick|");
 }
 
-// A sweep through the command line: provenance.json records the command with
-// --set and --quick, the commit, and every point's resolved scene.
-TEST(Provenance, SweepProvenanceListsCommandCommitAndEveryPointsScene) {
-  const fs::path dir = fresh_dir("sweep");
-  const fs::path study = dir / "study.toml", out = dir / "out";
-  std::ofstream(study) << R"(dimension = 1
-t_end = 0.1
-[domain]
+// A fixed-neighbours study of periodic linear advection of sin 2πx, ending at
+// t_end with the spacings h_list; the caller appends the rest of [sweep].
+std::string sine_study(const std::string& t_end, const std::string& h_list) {
+  return "dimension = 1\nt_end = " + t_end + "\n" + R"([domain]
 shape = "interval"
 lo = [0.0]
 hi = [1.0]
@@ -146,8 +142,15 @@ eps = 0.08
 kind = "linear-advection"
 [sweep]
 regime = "fixed-neighbours"
-h = [0.04, 0.02, 0.01, 0.005]
-eps0 = 0.16
+)" + "h = " + h_list + "\n";
+}
+
+// A sweep through the command line: provenance.json records the command with
+// --set and --quick, the commit, and every point's resolved scene.
+TEST(Provenance, SweepProvenanceListsCommandCommitAndEveryPointsScene) {
+  const fs::path dir = fresh_dir("sweep");
+  const fs::path study = dir / "study.toml", out = dir / "out";
+  std::ofstream(study) << sine_study("0.1", "[0.04, 0.02, 0.01, 0.005]") << R"(eps0 = 0.16
 h0 = 0.04
 quick_points = 2
 )";
@@ -177,26 +180,7 @@ quick_points = 2
 TEST(Provenance, CollectedPointsKeepTheCommandThatComputedThem) {
   const fs::path dir = fresh_dir("collect");
   const fs::path study = dir / "study.toml", out = dir / "out";
-  std::ofstream(study) << R"(dimension = 1
-t_end = 0.05
-[domain]
-shape = "interval"
-lo = [0.0]
-hi = [1.0]
-periodic = true
-[model]
-flux = "linear"
-[initial]
-kind = "sine"
-[discretization]
-h = 0.02
-eps = 0.08
-[exact]
-kind = "linear-advection"
-[sweep]
-regime = "fixed-neighbours"
-h = [0.04, 0.02]
-eps0 = 0.16
+  std::ofstream(study) << sine_study("0.05", "[0.04, 0.02]") << R"(eps0 = 0.16
 h0 = 0.04
 )";
   const std::string binary = SPHCONV_BINARY;
