@@ -138,5 +138,33 @@ TEST(EFlux, EngquistOsherVariationIsExact) {
   EXPECT_NEAR(flux_variation(BurgersFlux{}, -1.0, 2.0), 2.5, 1e-15);
 }
 
+// States of subnormal size (diffusion towards u = 0 makes them: a quadrants
+// run with Godunov met u = −4.9e-316 next to +0): the hot loop's C's stay
+// finite and within [0, |s| max(|u|, |v|)], the bound of an E-flux for
+// Burgers.  Godunov's closed form once took 1/(b − a) = ∞ there (C = ∞, the
+// CFL-chosen τ zero, a stalled run) and decided the upwind side on
+// f(a) ≥ f(b), a tie when b² underflows (C = (a + b)/2 < 0).
+template <class G>
+void check_tiny_states(const G& g) {
+  const double tiny[] = {0.0, 4.9e-324, -4.9e-324, 4.86635e-316, -4.86635e-316, 1e-310, -1e-310, 1e-300, -1e-300};
+  for (double s : {1.0, -0.7, 1e-3})
+    for (double u : tiny)
+      for (double v : tiny) {
+        const PairFlux f = pair_flux(g, s, u, v);
+        const double bound = std::abs(s) * std::max(std::abs(u), std::abs(v));
+        for (double c : {f.c_kl, f.c_lk}) {
+          EXPECT_TRUE(std::isfinite(c)) << G::name << " s " << s << " u " << u << " v " << v;
+          EXPECT_GE(c, 0.0) << G::name << " s " << s << " u " << u << " v " << v;
+          EXPECT_LE(c, bound * (1.0 + 1e-15)) << G::name << " s " << s << " u " << u << " v " << v;
+        }
+      }
+}
+
+TEST(EFlux, SubnormalStatesKeepTheIncrementalCoefficientsFinite) {
+  check_tiny_states(Godunov<BurgersFlux>{});
+  check_tiny_states(Rusanov<BurgersFlux>{});
+  check_tiny_states(EngquistOsher<BurgersFlux>{});
+}
+
 }  // namespace
 }  // namespace sphconv
