@@ -16,6 +16,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,12 +41,40 @@ constexpr unsigned kMaxDepth = 8;
 // jump, say): Gauss–Kronrod on them would only chase the jump at their end.
 constexpr double kSliver = 1e-14;
 
+// The section x_0 = x0 of a 3D field as a 2D field of (x_1, x_2): what the
+// fixed rule of chebyshev_cell.hpp samples for a slice of a 3D cell.  Its
+// breaks are the 3D field's, along axes 1 and 2 at x_0 = x0.
+class SliceField final : public Field<2> {
+ public:
+  SliceField(const Field<3>& u, double x0, const Box<3>& cell) : u_(u), x0_(x0), cell_(cell) {}
+  double operator()(const Point<2>& q, double t) const override { return u_({x0_, q[0], q[1]}, t); }
+  std::vector<double> breaks(const Point<2>& q, int axis, double a, double b, double t) const override {
+    return u_.breaks({x0_, q[0], q[1]}, axis + 1, a, b, t);
+  }
+  std::vector<double> section_breaks(const Point<2>& q, int axis, const Box<2>& cell,
+                                     double t) const override {
+    if (axis == 1) return breaks(q, 1, cell.lo[1], cell.hi[1], t);
+    Box<3> c = cell_;
+    c.lo[1] = cell.lo[0], c.hi[1] = cell.hi[0], c.lo[2] = cell.lo[1], c.hi[2] = cell.hi[1];
+    return u_.section_breaks({x0_, q[0], q[1]}, 1, c, t);
+  }
+
+ private:
+  const Field<3>& u_;
+  double x0_;
+  const Box<3>& cell_;
+};
+
 template <int dim>
 class Integrator {
  public:
+  // p: the exponent of ∫|c − u|^p (level = &c), 0 for ∫u.  slices: whether a
+  // 3D cell's sections x_0 = const take the 2D fixed rule where it applies
+  // (chebyshev_cell.hpp) instead of the nested Gauss–Kronrod below; the
+  // outer axis stays adaptive, split as before.
   Integrator(const Field<dim>& u, const Box<dim>& cell, double t,
-             std::function<double(double)> g, const double* level)
-      : u_(u), cell_(cell), t_(t), g_(std::move(g)), level_(level) {}
+             std::function<double(double)> g, const double* level, double p = 0.0, bool slices = false)
+      : u_(u), cell_(cell), t_(t), g_(std::move(g)), level_(level), p_(p), slices_(slices) {}
 
   double run(double* error) {
     Point<dim> x = cell_.lo;
@@ -136,7 +165,28 @@ class Integrator {
     return s;
   }
 
+  // The 2D fixed rule on the section at x[0] of a 3D cell, or nullopt where
+  // it does not apply (a break listed on the section, coefficients not
+  // converged, or |c − P| with a level curve the rule cannot split).  1D and
+  // 2D cells never get here: their whole cell had the fixed rule first
+  // (quadrature.hpp), and these are the cells it did not take.
+  std::optional<double> slice_rule(const Point<dim>& x) const {
+    if constexpr (dim != 3) {
+      (void)x;
+      return std::nullopt;
+    } else {
+      const SliceField slice(u_, x[0], cell_);
+      const Box<2> b{{cell_.lo[1], cell_.lo[2]}, {cell_.hi[1], cell_.hi[2]}};
+      const ChebyshevCell<2> fixed(slice, b, t_);
+      if (!fixed.ok()) return std::nullopt;
+      if (!level_) return fixed.integral();
+      return fixed.deviation(*level_, p_);
+    }
+  }
+
   double integrate_axis(int axis, Point<dim>& x) {
+    if (slices_ && dim == 3 && axis == 1)
+      if (const auto v = slice_rule(x)) return *v;
     const auto s = splits(x, axis);
     double sum = 0.0;
     const double width = cell_.hi[axis] - cell_.lo[axis];
@@ -171,6 +221,8 @@ class Integrator {
   double t_;
   std::function<double(double)> g_;
   const double* level_;
+  double p_;
+  bool slices_;
   double error_ = 0.0;
 };
 
@@ -218,12 +270,43 @@ PlaneWaveCells<dim>* plane_wave_cells(const Field<dim>& u, double t) {
 
 }  // namespace
 
+namespace {
+
+// The nested Gauss–Kronrod of Integrator; `slices` as there.
 template <int dim>
-double cell_integral_adaptive(const Field<dim>& u, const Box<dim>& cell, double t) {
-  Integrator<dim> in(u, cell, t, [](double v) { return v; }, nullptr);
+double nested_integral(const Field<dim>& u, const Box<dim>& cell, double t, bool slices) {
+  Integrator<dim> in(u, cell, t, [](double v) { return v; }, nullptr, 0.0, slices);
   double err = 0.0;
   const double v = in.run(&err);
   return checked(v, err, std::abs(v), cell);
+}
+
+template <int dim>
+double nested_deviation(const Field<dim>& u, const Box<dim>& cell, double t, double c, double p,
+                        bool slices) {
+  if (!(p >= 1.0)) throw std::invalid_argument("cell_deviation: p >= 1");
+  std::function<double(double)> g;
+  if (p == 1.0)
+    g = [c](double v) { return std::abs(c - v); };
+  else if (p == 2.0)
+    g = [c](double v) { return (c - v) * (c - v); };
+  else
+    g = [c, p](double v) { return std::pow(std::abs(c - v), p); };
+  Integrator<dim> in(u, cell, t, g, &c, p, slices);
+  double err = 0.0;
+  const double v = in.run(&err);
+  return checked(v, err, v, cell);
+}
+
+// 3D cells take the fixed rule section by section (Integrator::slice_rule).
+template <int dim>
+constexpr bool kSlices = dim == 3;
+
+}  // namespace
+
+template <int dim>
+double cell_integral_adaptive(const Field<dim>& u, const Box<dim>& cell, double t) {
+  return nested_integral(u, cell, t, false);
 }
 
 template <int dim>
@@ -231,7 +314,7 @@ double cell_integral(const Field<dim>& u, const Box<dim>& cell, double t) {
   if (auto* plane = plane_wave_cells(u, t))
     if (const auto v = plane->integral(cell)) return *v;
   const ChebyshevCell<dim> fixed(u, cell, t);
-  return fixed.ok() ? fixed.integral() : cell_integral_adaptive(u, cell, t);
+  return fixed.ok() ? fixed.integral() : nested_integral(u, cell, t, kSlices<dim>);
 }
 
 template <int dim>
@@ -242,18 +325,7 @@ double cell_average(const Field<dim>& u, const Box<dim>& cell, double t) {
 template <int dim>
 double cell_deviation_adaptive(const Field<dim>& u, const Box<dim>& cell, double t,
                                double c, double p) {
-  if (!(p >= 1.0)) throw std::invalid_argument("cell_deviation: p >= 1");
-  std::function<double(double)> g;
-  if (p == 1.0)
-    g = [c](double v) { return std::abs(c - v); };
-  else if (p == 2.0)
-    g = [c](double v) { return (c - v) * (c - v); };
-  else
-    g = [c, p](double v) { return std::pow(std::abs(c - v), p); };
-  Integrator<dim> in(u, cell, t, g, &c);
-  double err = 0.0;
-  const double v = in.run(&err);
-  return checked(v, err, v, cell);
+  return nested_deviation(u, cell, t, c, p, false);
 }
 
 template <int dim>
@@ -267,7 +339,7 @@ std::vector<double> cell_deviations(const Field<dim>& u, const Box<dim>& cell, d
   std::vector<double> out;
   for (double p : ps) {
     const auto v = fixed.deviation(c, p);
-    out.push_back(v ? *v : cell_deviation_adaptive(u, cell, t, c, p));
+    out.push_back(v ? *v : nested_deviation(u, cell, t, c, p, kSlices<dim>));
   }
   return out;
 }

@@ -14,7 +14,9 @@ inline constexpr double kCellTolerance = 1e-12;
 // Box cells of a plane wave in 2D and 3D take the 1D rule of
 // plane_wave_cell.hpp.  Other cells take a fixed Chebyshev rule where the
 // field has no break on it and the rule converges (chebyshev_cell.hpp), the
-// adaptive path below otherwise.
+// adaptive path below otherwise; in 3D (no whole-cell rule) the adaptive
+// path's sections x_0 = const take the 2D fixed rule where it applies, and
+// only the outer axis is Gauss–Kronrod.
 //
 // ∫_B u(x, t) dx.
 template <int dim>
@@ -37,8 +39,8 @@ std::vector<double> cell_deviations(const Field<dim>& u, const Box<dim>& cell, d
                                     double c, const std::vector<double>& ps);
 
 // The adaptive path alone (every cell split at its breaks and level
-// crossings, iterated Gauss–Kronrod): what the functions above fall back to
-// where the fixed rule does not apply, and what tests compare it with.
+// crossings, iterated Gauss–Kronrod on every axis, no fixed rule on any
+// section): what tests compare the functions above with.
 template <int dim>
 double cell_integral_adaptive(const Field<dim>& u, const Box<dim>& cell, double t);
 template <int dim>
