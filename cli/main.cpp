@@ -53,7 +53,9 @@ int cmd_list() {
   print_entries("fluxes f (F(u,x,t) = V(x,t) f(u); [model] flux, flux_parameters)", reference::flux_catalogue());
   print_names("numerical fluxes ([discretization] numerical_flux)", numerical_flux_names());
   std::cout << "flux velocity: [model] velocity = [..] (constant V), or velocity_field = sine | rotation | rotating\n"
+               "  | radial | radial-linear\n"
                "  (rotating: V(t) = R(omega t) V0, velocity_field_parameters = { omega, velocity = V0 })\n"
+               "  (radial: V = scale (x - c)/|x - c|, radial-linear: V = scale (x - c); { center = c, scale })\n"
                "several terms: [[model.terms]] { flux, coefficients, velocity or velocity_field }, F = sum_j V_j f_j(u)\n"
                "advection fields ([model] advection, advection_parameters):\n"
                "  none\n"

@@ -54,6 +54,17 @@ struct Problem {
   Spec boundary;                 // [boundary] data: kind "problem", "exact-trace", ...
   Spec domain;                   // [domain] shape and its parameters (lo, hi, center, radius, vertices)
   bool periodic = false;
+  // [[model.terms]] when there are two or more (F = Σ_j V_j f_j(u)); empty
+  // for one term, which is flux, velocity and velocity_field above.
+  struct Term {
+    Spec flux;
+    std::vector<double> velocity;  // constant V_j
+    Spec velocity_field;           // V_j(x, t), kind "" if constant
+  };
+  std::vector<Term> terms;
+  // The scene's t_end (0: not known).  Solutions exact only up to some time
+  // refuse a scene that runs past it when they are built.
+  double t_end = 0.0;
 };
 
 struct ParameterDoc {

@@ -30,6 +30,12 @@ std::unique_ptr<Field<dim>> make_exact(const Spec& exact,
     out = make_manufactured_exact<dim>(r, problem);
   else if (exact.kind == "diagonal")
     out = make_diagonal_exact<dim>(r, problem);
+  else if (exact.kind == "radial-linear")
+    out = make_radial_linear_exact<dim>(r, problem);
+  else if (exact.kind == "rotating-translation")
+    out = make_rotating_translation_exact<dim>(r, problem);
+  else if (exact.kind == "rotating-plane-wave")
+    out = make_rotating_plane_wave_exact<dim>(r, problem);
   else
     throw ParameterError("kind", "one of the exact solutions of `sphconv list`, not '" +
                                      exact.kind + "'");

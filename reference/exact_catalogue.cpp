@@ -69,6 +69,28 @@ std::vector<CatalogueEntry> exact_catalogue() {
        "of the interaction (other fluxes throw there); posed on all of R² (on a box use "
        "boundary data \"exact-trace\")",
        {}},
+      {"radial-linear",
+       {1, 2, 3},
+       "F = V f(u) with velocity_field \"radial-linear\" V = s (x − c). Flux linear: u = e^{−s d t} u0(c + (x − c) e^{−s t}) "
+       "for any [initial] data; s > 0 (outflow at every wall of a domain star-shaped about c): the datum is lost; "
+       "s < 0 (inflow, an interval or a disc with c inside, b constant): where the foot has left the domain "
+       "u = b (R/|x − c|)^d, R the distance from c to the wall along x − c (the datum is attained). Flux burgers, "
+       "[initial] constant u0 with s u0 > 0: u = u0/(1 + s d u0 t/2), outflow everywhere, b lost while "
+       "sgn(u0) b >= −|u(t)| (checked up to t_end)",
+       {{"b", "the [boundary] value", "the inflow datum b (constant); needed for s < 0 unless [boundary] data = \"constant\""}}},
+      {"rotating-translation",
+       {2, 3},
+       "the rotating frame with G linear: every term flux linear with velocity_field \"rotating\" (V_j = R(ω_j t) V_j⁰) "
+       "or a constant velocity ([[model.terms]] or one term): u = u0(x − X(t)), X(t) = Σ_j ∫_0^t R(ω_j s) V_j⁰ ds, any "
+       "[initial] data",
+       {}},
+      {"rotating-plane-wave",
+       {2, 3},
+       "the rotating frame for one flux f in every term (rotating or constant velocities, one ω) and plane-wave "
+       "[initial] data P(w·x − shift): u = W(w·x, ∫_0^t c), c(t) = w·Σ_j V_j(t), W the one-term solution (riemann for "
+       "riemann data, else lax-oleinik; linear-advection for flux linear); for a nonlinear f only while c keeps one "
+       "sign (a t_end past its first sign change is refused)",
+       {}},
   };
 }
 

@@ -20,6 +20,9 @@ SPHCONV_DECLARE_MAKER(make_burgers_linear_profile)
 SPHCONV_DECLARE_MAKER(make_rotation_exact)
 SPHCONV_DECLARE_MAKER(make_manufactured_exact)
 SPHCONV_DECLARE_MAKER(make_diagonal_exact)
+SPHCONV_DECLARE_MAKER(make_radial_linear_exact)
+SPHCONV_DECLARE_MAKER(make_rotating_translation_exact)
+SPHCONV_DECLARE_MAKER(make_rotating_plane_wave_exact)
 #undef SPHCONV_DECLARE_MAKER
 
 #define SPHCONV_INSTANTIATE_MAKER(name)                                 \

@@ -15,7 +15,8 @@ Vec<dim> to_vec(const std::vector<double>& v) {
 }
 
 // sine: a = amplitude sin(2π (x_0 − lo_0) / L_0) e_0 over the domain's first
-// axis; rotation: a = ω (−(y − c_y), x − c_x).
+// axis; rotation: a = ω (−(y − c_y), x − c_x); radial, radial-linear:
+// V = s (x − c)/|x − c|, s (x − c).
 template <int dim>
 std::shared_ptr<const VectorField<dim>> make_field(const reference::Spec& spec, const Scene& scene) {
   reference::ParamReader r(spec.params);
@@ -29,6 +30,15 @@ std::shared_ptr<const VectorField<dim>> make_field(const reference::Spec& spec, 
     const auto cv = r.vector("center", dim, std::vector<double>(dim, 0.0));
     c = to_vec<dim>(cv);
     f = std::make_shared<RotationField<dim>>(r.number("omega", 1.0), c);
+  } else if (spec.kind == "radial" || spec.kind == "radial-linear") {
+    // V = s (x − c)/|x − c| or s (x − c); the scene reader has checked
+    // center (dim numbers) and scale (a nonzero number).
+    const Vec<dim> c = to_vec<dim>(r.vector("center", dim));
+    const double scale = r.number("scale", 1.0);
+    if (spec.kind == "radial")
+      f = std::make_shared<RadialField<dim>>(scale, c);
+    else
+      f = std::make_shared<RadialLinearField<dim>>(scale, c);
   } else if (spec.kind == "rotating") {
     const double omega = r.number("omega");
     f = std::make_shared<RotatingField<dim>>(omega, to_vec<dim>(r.vector("velocity", dim, std::vector<double>(dim, 1.0))));

@@ -248,12 +248,31 @@ void with_reference_checks(Section& s, F&& build) {
 // A flux velocity field V(x, t) of [model] or of a [[model.terms]] entry:
 // sine | rotation (as advection), or rotating, V(t) = R(ωt) V₀ (2D; in 3D
 // about the z axis), with velocity_field_parameters = { omega = ω, velocity = V₀ }.
+// radial, radial-linear: V = s (x − c)/|x − c| or s (x − c) (any
+// dimension) with velocity_field_parameters = { center = [c], scale = s }
+// (center required: a field about the wrong point would go unnoticed; s
+// nonzero, default 1; s < 0 points inward).
 void check_velocity_field(Section& s, const reference::Spec& field, const std::string& key, std::size_t D) {
   const auto& k = field.kind;
-  if (!(k.empty() || k == "sine" || ((k == "rotation" || k == "rotating") && D >= 2)))
-    s.fail(key, D >= 2 ? "sine | rotation | rotating" : "sine", '"' + k + '"');
+  const bool radial = k == "radial" || k == "radial-linear";
+  if (!(k.empty() || k == "sine" || radial || ((k == "rotation" || k == "rotating") && D >= 2)))
+    s.fail(key, D >= 2 ? "sine | rotation | rotating | radial | radial-linear" : "sine | radial | radial-linear",
+           '"' + k + '"');
   if (k == "rotating" && !field.params.count("omega"))
     s.fail(key + "_parameters", "{ omega = number, velocity = [V₀] } for velocity_field \"rotating\"");
+  if (radial) {
+    const std::string want = "{ center = [" + std::to_string(D) + " numbers], scale = nonzero number } for velocity_field \"" + k + '"';
+    const auto c = field.params.find("center");
+    const auto* cv = c == field.params.end() ? nullptr : std::get_if<std::vector<double>>(&c->second);
+    if (!cv || cv->size() != D || !std::all_of(cv->begin(), cv->end(), [](double v) { return std::isfinite(v); }))
+      s.fail(key + "_parameters", want + " (center missing or not " + std::to_string(D) + " finite numbers)");
+    if (const auto sc = field.params.find("scale"); sc != field.params.end()) {
+      const auto* v = std::get_if<double>(&sc->second);
+      if (!v || !(*v != 0.0) || !std::isfinite(*v)) s.fail(key + "_parameters", want + " (scale must be a nonzero number)");
+    }
+    for (const auto& [name, value] : field.params)
+      if (name != "center" && name != "scale") s.fail(key + "_parameters", want + " (no key " + name + ")");
+  }
 }
 
 // [[model.terms]]: an array of tables, each { flux, its parameters, velocity
@@ -293,7 +312,7 @@ void read_terms(Section& model, Scene& s, const std::string& file) {
     }
     std::vector<double> axis(D, 0.0);
     if (j < D) axis[j] = 1.0;
-    term.velocity_field = named_with_parameters(t, "velocity_field", "", "sine | rotation | rotating", file);
+    term.velocity_field = named_with_parameters(t, "velocity_field", "", "sine | rotation | rotating | radial | radial-linear", file);
     check_velocity_field(t, term.velocity_field, "velocity_field", D);
     if (t.has("velocity") && !term.velocity_field.kind.empty())
       t.fail("velocity", "either velocity (a constant V_j) or velocity_field, not both (a rotating V₀ is velocity_field_parameters.velocity)");
@@ -373,6 +392,8 @@ reference::Problem problem_of(const Scene& scene) {
   problem.initial = scene.initial;
   problem.boundary = scene.boundary.data;
   problem.periodic = scene.domain.periodic;
+  for (const auto& t : scene.model.terms) problem.terms.push_back({t.flux, t.velocity, t.velocity_field});
+  problem.t_end = scene.t_end;
   problem.domain.kind = scene.domain.shape;
   auto& p = problem.domain.params;
   if (!scene.domain.lo.empty()) p["lo"] = scene.domain.lo;
@@ -517,7 +538,7 @@ Scene parse_scene(toml::table table, const std::string& file) {
     model.fail("coefficients", "no coefficients for flux " + s.model.flux.kind + " (they belong to flux = \"polynomial\")");
   }
   s.model.velocity = model.vector("velocity", D, std::vector<double>(D, 1.0), "an array of " + dims);
-  s.model.velocity_field = named_with_parameters(model, "velocity_field", "", "sine | rotation | rotating", file);
+  s.model.velocity_field = named_with_parameters(model, "velocity_field", "", "sine | rotation | rotating | radial | radial-linear", file);
   // The scheme would use the field and the exact solution the constant.
   if (model.has("velocity") && model.has("velocity_field"))
     model.fail("velocity", "either velocity (a constant V) or velocity_field, not both");
@@ -684,11 +705,11 @@ Scene parse_scene(toml::table table, const std::string& file) {
   }
 
   if (s.model.terms.size() >= 2) {
-    // What several terms do not have yet: an exact solution in reference/,
-    // the finite-volume kernel, pairs on the fly.
-    if (s.exact)
-      exact.fail("kind", "no [exact] with several [[model.terms]] (reference/ has no solution of F = Σ_j V_j f_j(u))",
-                 '"' + s.exact->kind + '"');
+    // What several terms do not have: exact solutions in reference/ other
+    // than the rotating frame's two, the finite-volume kernel, pairs on the fly.
+    if (s.exact && s.exact->kind != "rotating-translation" && s.exact->kind != "rotating-plane-wave")
+      exact.fail("kind", "rotating-translation | rotating-plane-wave with several [[model.terms]] (reference/ solves "
+                 "F = Σ_j V_j f_j(u) only for the rotating frame)", '"' + s.exact->kind + '"');
     if (fv) scheme.fail("method", "sph with several [[model.terms]] (the finite-volume kernel takes one term)", "\"fv\"");
     if (z.pairs == "on-the-fly")
       disc.fail("pairs", "auto | stored with several [[model.terms]] (their kernel takes stored pairs)", "\"on-the-fly\"");

@@ -29,6 +29,19 @@ Vec<dim> RotationField<dim>::operator()(const Vec<dim>& x, double) const {
 }
 
 template <int dim>
+Vec<dim> RadialField<dim>::operator()(const Vec<dim>& x, double) const {
+  const Vec<dim> r = x - center_;
+  const double n = r.norm();
+  return n > 0.0 ? Vec<dim>((scale_ / n) * r) : Vec<dim>(Vec<dim>::Zero());
+}
+
+template <int dim>
+double RadialField<dim>::divergence(const Vec<dim>& x, double) const {
+  const double n = (x - center_).norm();
+  return n > 0.0 ? scale_ * (dim - 1) / n : 0.0;
+}
+
+template <int dim>
 Vec<dim> RotatingField<dim>::operator()(const Vec<dim>&, double t) const {
   Vec<dim> v = v0_;
   if constexpr (dim >= 2) {
@@ -45,6 +58,12 @@ template class SineField<3>;
 template class RotationField<1>;
 template class RotationField<2>;
 template class RotationField<3>;
+template class RadialField<1>;
+template class RadialField<2>;
+template class RadialField<3>;
+template class RadialLinearField<1>;
+template class RadialLinearField<2>;
+template class RadialLinearField<3>;
 template class RotatingField<1>;
 template class RotatingField<2>;
 template class RotatingField<3>;

@@ -63,6 +63,36 @@ class RotationField final : public VectorField<dim> {
   Vec<dim> center_;
 };
 
+// V = s (x − c)/|x − c| (0 at c): a unit field along the radius about c,
+// outward for s > 0 and inward for s < 0, so that on a ball about c the
+// wall is outflow (s > 0) or inflow (s < 0) everywhere.  div V =
+// s (d − 1)/|x − c| away from c (singular at c, where 0 is returned).
+template <int dim>
+class RadialField final : public VectorField<dim> {
+ public:
+  RadialField(double scale, const Vec<dim>& center) : scale_(scale), center_(center) {}
+  Vec<dim> operator()(const Vec<dim>& x, double) const override;
+  double divergence(const Vec<dim>& x, double) const override;
+
+ private:
+  double scale_;
+  Vec<dim> center_;
+};
+
+// V = s (x − c): the linear radial field (a uniform dilation for s > 0, a
+// contraction for s < 0), div V = s d.
+template <int dim>
+class RadialLinearField final : public VectorField<dim> {
+ public:
+  RadialLinearField(double scale, const Vec<dim>& center) : scale_(scale), center_(center) {}
+  Vec<dim> operator()(const Vec<dim>& x, double) const override { return scale_ * (x - center_); }
+  double divergence(const Vec<dim>&, double) const override { return scale_ * dim; }
+
+ private:
+  double scale_;
+  Vec<dim> center_;
+};
+
 // V(t) = R(ωt) V₀: a constant vector turning at angular velocity ω (2D; in
 // 3D about the z axis, V₀'s z part kept).  The rotating frame of a flux
 // F = R(ωt) G(u) = Σ_j R(ωt) e_j g_j(u), one such field per term.
