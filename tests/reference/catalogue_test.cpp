@@ -66,6 +66,17 @@ Problem problem_for(const std::string& kind, int dim = 1) {
   if (kind == "diagonal")
     p.initial = {"quadrants", {{"ne", 0.0}, {"nw", -0.5}, {"sw", 1.0}, {"se", 0.5},
                                {"center", std::vector<double>{0.5, 0.5}}}};
+  if (kind == "radial-linear") {  // outflow: any domain, any dimension
+    p.flux = {"linear", {}};
+    p.velocity_field = {"radial-linear", {{"center", std::vector<double>(dim, 0.5)}, {"scale", 1.0}}};
+  }
+  if (kind == "rotating-translation" || kind == "rotating-plane-wave") {
+    const std::string f = kind == "rotating-translation" ? "linear" : "burgers";
+    std::vector<double> e0(dim, 0.0), e1(dim, 0.0);
+    e0[0] = 1.0, e1[1 % dim] = 1.0;
+    p.terms = {{{f, {}}, {}, {"rotating", {{"omega", 0.5}, {"velocity", e0}}}},
+               {{f, {}}, {}, {"rotating", {{"omega", 0.5}, {"velocity", e1}}}}};
+  }
   if (kind == "rotation") {
     p.velocity = {0.0, 0.0};
     p.advection = {"rotation", {}};
