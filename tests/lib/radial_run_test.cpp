@@ -143,6 +143,28 @@ TEST(RadialRun, InflowConvergesToTheAttainedDatum) {
   }
 }
 
+// A radial field as the velocity_field of [[model.terms]]: two terms
+// (x − c)/2 u²/2 are the one-term run with V = x − c, to round-off (the
+// pair sums are taken in another order), with both boundary models.
+TEST(RadialRun, RadialTermsAreTheOneTermRun) {
+  for (const std::string method : {"forces", "ghost"}) {
+    const std::string one = disc_scene(1.0, method, "burgers", gaussian, 0.0, "", "tau = 0.01");
+    std::string two = one;
+    const std::string model = "[model]\nflux = \"burgers\"\nvelocity_field = \"radial-linear\"\n"
+                              "velocity_field_parameters = { center = [0.1, -0.05], scale = 1.000000 }\n";
+    ASSERT_NE(two.find(model), std::string::npos);
+    std::string term = "[[model.terms]]\nflux = \"burgers\"\nvelocity_field = \"radial-linear\"\n"
+                       "velocity_field_parameters = { center = [0.1, -0.05], scale = 0.5 }\n";
+    two.replace(two.find(model), model.size(), "[model]\n" + term + term);
+    const auto a = test_scenes::run_scene_text(one), b = test_scenes::run_scene_text(two);
+    ASSERT_EQ(a.u.size(), b.u.size());
+    double diff = 0.0;
+    for (std::size_t k = 0; k < a.u.size(); ++k) diff = std::max(diff, std::abs(a.u[k] - b.u[k]));
+    EXPECT_LT(diff, 1e-12) << method;
+    EXPECT_EQ(a.steps, b.steps);
+  }
+}
+
 std::string rotating_frame(const std::string& flux, const std::string& initial, const std::string& exact, double h) {
   return R"(dimension = 2
 t_end = 0.6
