@@ -32,6 +32,8 @@ std::unique_ptr<Field<dim>> make_exact(const Spec& exact,
     out = make_diagonal_exact<dim>(r, problem);
   else if (exact.kind == "radial-linear")
     out = make_radial_linear_exact<dim>(r, problem);
+  else if (exact.kind == "radial")
+    out = make_radial_exact<dim>(r, problem);
   else if (exact.kind == "rotating-translation")
     out = make_rotating_translation_exact<dim>(r, problem);
   else if (exact.kind == "rotating-plane-wave")

@@ -78,6 +78,12 @@ std::vector<CatalogueEntry> exact_catalogue() {
        "[initial] constant u0 with s u0 > 0: u = u0/(1 + s d u0 t/2), outflow everywhere, b lost while "
        "sgn(u0) b >= −|u(t)| (checked up to t_end)",
        {{"b", "the [boundary] value", "the inflow datum b (constant); needed for s < 0 unless [boundary] data = \"constant\""}}},
+      {"radial",
+       {2},
+       "F = V u with velocity_field \"radial\" V = s (x − c)/|x − c|, s > 0 (outflow at every wall of a domain "
+       "star-shaped about c; the datum is lost): u = (ρ/r) u0(c + ρ (x − c)/r), r = |x − c|, ρ = r − s t, where ρ > 0, "
+       "and 0 on the disc r < s t; smooth [initial] data (gaussian, constant, affine)",
+       {}},
       {"rotating-translation",
        {2, 3},
        "the rotating frame with G linear: every term flux linear with velocity_field \"rotating\" (V_j = R(ω_j t) V_j⁰) "

@@ -21,6 +21,7 @@ SPHCONV_DECLARE_MAKER(make_rotation_exact)
 SPHCONV_DECLARE_MAKER(make_manufactured_exact)
 SPHCONV_DECLARE_MAKER(make_diagonal_exact)
 SPHCONV_DECLARE_MAKER(make_radial_linear_exact)
+SPHCONV_DECLARE_MAKER(make_radial_exact)
 SPHCONV_DECLARE_MAKER(make_rotating_translation_exact)
 SPHCONV_DECLARE_MAKER(make_rotating_plane_wave_exact)
 #undef SPHCONV_DECLARE_MAKER

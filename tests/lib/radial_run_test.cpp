@@ -143,6 +143,26 @@ TEST(RadialRun, InflowConvergesToTheAttainedDatum) {
   }
 }
 
+// The unit radial field V = (x − c)/|x − c| (outflow, b = 5 lost) against
+// reference/'s radial solution, which empties the disc r < t about c: L¹
+// 0.193 → 0.152 (forces) and 0.108 → 0.089 (ghosts) from h = 0.08 to 0.04
+// (the field's jump at c and the kink r = t slow it).
+TEST(RadialRun, UnitRadialOutflowConverges) {
+  for (const std::string method : {"forces", "ghost"}) {
+    double previous = 1e300;
+    for (double h : {0.08, 0.04}) {
+      const double eps = 0.24 * std::pow(h / 0.08, 0.4);
+      std::string scene = disc_scene(1.0, method, "linear", gaussian, 5.0, "[exact]\nkind = \"radial\"");
+      scene.replace(scene.find("\"radial-linear\""), 15, "\"radial\"");
+      const auto r = test_scenes::run_scene_text(scene, {"discretization.h=" + std::to_string(h), "discretization.eps=" + std::to_string(eps),
+                                                         "discretization.kappa_prime=" + std::to_string(eps)});
+      ASSERT_TRUE(r.errors);
+      EXPECT_LT(r.errors->l1, 0.9 * previous) << method << " h = " << h;
+      previous = r.errors->l1;
+    }
+  }
+}
+
 // A radial field as the velocity_field of [[model.terms]]: two terms
 // (x − c)/2 u²/2 are the one-term run with V = x − c, to round-off (the
 // pair sums are taken in another order), with both boundary models.

@@ -1,4 +1,6 @@
-// Exact kind "radial-linear": F = V f(u) with the linear radial field
+// Exact kinds "radial-linear" and "radial": F = V f(u) with a radial field.
+//
+// radial-linear: the linear radial field
 // V = s (x − c) ([model] velocity_field = "radial-linear", parameters
 // center = c, scale = s), div V = s d.
 //
@@ -24,12 +26,24 @@
 // BLN ignores b as long as sgn(u0) b ≥ −|u(t)| (the boundary Riemann problem
 // (u, b) sends no wave in: a shock of speed (V·n)(u + b)/2 ≥ 0 or a fan
 // leaving), which is checked for a constant b up to t_end.
+//
+// radial (2D): the unit field V = s (x − c)/|x − c|, flux linear, s > 0.
+// With r = |x − c|, u_t + s u_r + s u/r = 0, i.e. (r u)_t + s (r u)_r = 0:
+// r u is carried outward at speed s, so u(x, t) = (ρ/r) u0(c + ρ x̂) with
+// ρ = r − s t where ρ > 0, and u = 0 in the disc r < s t that the
+// characteristics leaving c sweep (a bounded solution has no mass coming
+// out of c).  u is continuous with a kink on the circle r = s t.  Smooth
+// [initial] data only (gaussian, constant, affine: a jump of u0 would move
+// along curves that are not images of u0's under one map).  s < 0 is
+// refused: the characteristics meet at c and u ~ |s| t u0(c)/r there.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
 
+#include "reference/circle_front.hpp"
 #include "reference/domain.hpp"
 #include "reference/exact_kinds.hpp"
 #include "reference/flux.hpp"
@@ -63,28 +77,16 @@ struct Wall {
       return -pe + std::sqrt(pe * pe - pp + radius * radius);
     }
   }
-  // The front at scale k: circle centre and radius (2D).
-  Point<dim> front_center(double k) const {
-    Point<dim> f{};
-    for (int i = 0; i < dim; ++i) f[i] = c[i] + (cd[i] - c[i]) * k;
+  // The front, the wall's image under x ↦ c + (x − c) m (2D: a circle).
+  CircleFront front(double m) const {
+    CircleFront f;
+    if constexpr (dim == 2) {
+      for (int i = 0; i < 2; ++i) f.q[i] = c[i] + (cd[i] - c[i]) * m;
+      f.rho = radius * m;
+    }
     return f;
   }
 };
-
-// Crossings s of the line p + s d (|d| = 1) with the circle (q, rho), in (a, b).
-inline std::vector<double> circle_line(const Point<2>& q, double rho, const Point<2>& p,
-                                       const Point<2>& d, double a, double b) {
-  const double px = p[0] - q[0], py = p[1] - q[1];
-  const double B = px * d[0] + py * d[1], C = px * px + py * py - rho * rho;
-  const double disc = B * B - C;
-  std::vector<double> out;
-  if (disc > 0) {
-    const double r = std::sqrt(disc);
-    for (double s : {-B - r, -B + r})
-      if (s > a && s < b) out.push_back(s);
-  }
-  return out;
-}
 
 template <int dim>
 class RadialLinear final : public Field<dim> {
@@ -113,9 +115,7 @@ class RadialLinear final : public Field<dim> {
         for (double v : {ca + (wall_->lo - ca) / k, ca + (wall_->hi - ca) / k})
           if (v > a && v < b) out.push_back(v);
       } else if constexpr (dim == 2) {
-        Point<dim> p = x0, d{};
-        p[axis] = 0.0, d[axis] = 1.0;
-        for (double v : circle_line(wall_->front_center(1 / k), wall_->radius / k, p, d, a, b)) out.push_back(v);
+        wall_->front(1 / k).axis_line(x0, axis, a, b, out);
       }
     }
     return clip_sorted(out, a, b);
@@ -132,13 +132,7 @@ class RadialLinear final : public Field<dim> {
     if (wall_) {
       const auto own = Field<dim>::section_breaks(x0, axis, cell, t);
       out.insert(out.end(), own.begin(), own.end());
-      if constexpr (dim == 2) {
-        if (axis == 0) {
-          const double q = wall_->front_center(1 / k)[0], rho = wall_->radius / k;
-          for (double v : {q - rho, q + rho})
-            if (v > cell.lo[0] && v < cell.hi[0]) out.push_back(v);
-        }
-      }
+      if constexpr (dim == 2) wall_->front(1 / k).tangencies(axis, cell.lo[0], cell.hi[0], out);
     }
     return out;
   }
@@ -152,7 +146,7 @@ class RadialLinear final : public Field<dim> {
         const auto own = Field<1>::line_breaks(p, d, a, b, t);
         out.insert(out.end(), own.begin(), own.end());
       } else if constexpr (dim == 2) {
-        for (double v : circle_line(wall_->front_center(1 / k), wall_->radius / k, p, d, a, b)) out.push_back(v);
+        wall_->front(1 / k).line(p, d, a, b, out);
       }
     }
     return clip_sorted(out, a, b);
@@ -161,22 +155,8 @@ class RadialLinear final : public Field<dim> {
   std::vector<double> arc_breaks(const Point<dim>& q, double r, double a, double b, double t) const override {
     const double k = std::exp(-s_ * t);
     auto out = u0_->arc_breaks(foot(q, k), r * k, a, b, 0.0);
-    if constexpr (dim == 2) {
-      if (wall_) {
-        // Circle (q, r) against the front (f, rho): the angles θ about q.
-        const auto f = wall_->front_center(1 / k);
-        const double rho = wall_->radius / k, dx = f[0] - q[0], dy = f[1] - q[1], D = std::hypot(dx, dy);
-        if (D > 0) {
-          const double cosv = (r * r + D * D - rho * rho) / (2 * r * D);
-          if (cosv > -1 && cosv < 1) {
-            const double phi = std::atan2(dy, dx), w = std::acos(cosv), two_pi = 2 * std::numbers::pi;
-            for (double th : {phi - w, phi + w})
-              for (double m = -2; m <= 2; m += 1)
-                if (th + m * two_pi > a && th + m * two_pi < b) out.push_back(th + m * two_pi);
-          }
-        }
-      }
-    }
+    if constexpr (dim == 2)
+      if (wall_) wall_->front(1 / k).arc(q, r, a, b, out);
     std::sort(out.begin(), out.end());
     return out;
   }
@@ -185,14 +165,8 @@ class RadialLinear final : public Field<dim> {
     const double k = std::exp(-s_ * t);
     std::vector<double> out;
     for (double v : u0_->radial_breaks(foot(q, k), r0 * k, r1 * k, 0.0)) out.push_back(v / k);
-    if constexpr (dim == 2) {
-      if (wall_) {
-        const auto f = wall_->front_center(1 / k);
-        const double rho = wall_->radius / k, D = std::hypot(f[0] - q[0], f[1] - q[1]);
-        for (double v : {std::abs(D - rho), D + rho})
-          if (v > r0 && v < r1) out.push_back(v);
-      }
-    }
+    if constexpr (dim == 2)
+      if (wall_) wall_->front(1 / k).radial(q, r0, r1, out);
     std::sort(out.begin(), out.end());
     return out;
   }
@@ -217,6 +191,50 @@ class RadialLinear final : public Field<dim> {
   double s_;
   std::optional<Wall<dim>> wall_;
   double b_;
+};
+
+// The unit radial field's outflow solution (2D).
+class RadialUnit final : public Field<2> {
+ public:
+  RadialUnit(std::shared_ptr<const Field<2>> u0, Point<2> c, double s) : u0_(std::move(u0)), c_(c), s_(s) {}
+  double operator()(const Point<2>& x, double t) const override {
+    const double dx = x[0] - c_[0], dy = x[1] - c_[1], r = std::hypot(dx, dy), rho = r - s_ * t;
+    if (!(rho > 0)) return 0.0;
+    return rho / r * (*u0_)({c_[0] + rho * dx / r, c_[1] + rho * dy / r}, 0.0);
+  }
+  std::vector<double> breaks(const Point<2>& x0, int axis, double a, double b, double t) const override {
+    std::vector<double> out;
+    front(t).axis_line(x0, axis, a, b, out);
+    return clip_sorted(out, a, b);
+  }
+  std::vector<double> section_breaks(const Point<2>& x0, int axis, const Box<2>& cell, double t) const override {
+    auto out = Field<2>::section_breaks(x0, axis, cell, t);
+    front(t).tangencies(axis, cell.lo[0], cell.hi[0], out);
+    return out;
+  }
+  std::vector<double> line_breaks(const Point<2>& p, const Point<2>& d, double a, double b, double t) const override {
+    std::vector<double> out;
+    front(t).line(p, d, a, b, out);
+    return clip_sorted(out, a, b);
+  }
+  std::vector<double> arc_breaks(const Point<2>& q, double r, double a, double b, double t) const override {
+    std::vector<double> out;
+    front(t).arc(q, r, a, b, out);
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+  std::vector<double> radial_breaks(const Point<2>& q, double r0, double r1, double t) const override {
+    std::vector<double> out;
+    front(t).radial(q, r0, r1, out);
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+ private:
+  CircleFront front(double t) const { return {c_, s_ * t}; }
+  std::shared_ptr<const Field<2>> u0_;
+  Point<2> c_;
+  double s_;
 };
 
 // Burgers with constant data: u(t) = u0/(1 + s d u0 t/2), s u0 >= 0.
@@ -311,6 +329,29 @@ std::unique_ptr<Field<dim>> make_radial_linear_exact(const ParamReader& r, const
   return std::make_unique<RadialLinear<dim>>(make_initial<dim>(problem.initial), c, s, wall, b.value_or(0.0));
 }
 
+template <int dim>
+std::unique_ptr<Field<dim>> make_radial_exact(const ParamReader&, const Problem& problem) {
+  if constexpr (dim != 2) {
+    throw ParameterError("kind", "radial is 2D only");
+  } else {
+    if (problem.velocity_field.kind != "radial" || !problem.terms.empty())
+      throw ParameterError("velocity_field", "\"radial\" (one term) for exact kind radial");
+    if (problem.flux.kind != "linear") throw ParameterError("flux", "\"linear\" for exact kind radial");
+    if (problem.periodic) throw ParameterError("periodic", "false for radial");
+    ParamReader q(problem.velocity_field.params);
+    const auto c = q.point<2>("center", Point<2>{});
+    const double s = q.number("scale", 1.0);
+    q.finish();
+    if (!(s > 0))
+      throw ParameterError("scale", "> 0 for exact kind radial (inflow gathers the data at the centre, where u ~ 1/|x − c|)");
+    const auto& k = problem.initial.kind;
+    if (k != "gaussian" && k != "constant" && k != "affine")
+      throw ParameterError("kind", "smooth [initial] data (gaussian, constant, affine) for exact kind radial");
+    return std::make_unique<RadialUnit>(make_initial<2>(problem.initial), c, s);
+  }
+}
+
 SPHCONV_INSTANTIATE_MAKER(make_radial_linear_exact)
+SPHCONV_INSTANTIATE_MAKER(make_radial_exact)
 
 }  // namespace sphconv::reference

@@ -1,9 +1,10 @@
-// Exact kind radial-linear (V = s (x − c)), checked independently of its
-// closed forms: the PDE residual u_t + div(V f(u)) by central differences,
+// Exact kinds radial-linear (V = s (x − c)) and radial (V = s (x − c)/|x − c|),
+// checked independently of their closed forms: the PDE residual u_t + div(V f(u)) by central differences,
 // the characteristics integrated backwards by RK4 (to the wall or to t = 0),
 // and mass balance d/dt ∫_Ω u = −∫_∂Ω b V·n = −s d |Ω| b for inflow (the
 // total through reference/'s cell quadrature, which must split at the
-// front where the wall's characteristics meet those of u0).
+// front where the wall's characteristics meet those of u0); for radial, the
+// residual and the mass still inside: ∫_{B(c, R)} u(t) = ∫_{B(c, R − st)} u0.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -183,6 +184,78 @@ TEST(RadialLinear, BurgersConstantDecays) {
   // s u0 < 0: inflow, u not constant in space: refused.
   Problem q = radial_problem(2, -1.0, {0.0, 0.0}, {"constant", {{"value", u0}}}, unit_disc(), "burgers");
   EXPECT_THROW(make_exact<2>({"radial-linear", {}}, q), ParameterError);
+}
+
+Problem unit_radial(double scale, std::vector<double> center) {
+  Problem p = radial_problem(2, scale, std::move(center), gaussian2(0.3), unit_disc());
+  p.velocity_field.kind = "radial";
+  return p;
+}
+
+TEST(Radial, OutflowSolvesThePdeAndEmptiesTheCentre) {
+  const double s = 0.8, t = 0.3;
+  const Point<2> c{0.1, -0.2};
+  auto u = make_exact<2>({"radial", {}}, unit_radial(s, {c[0], c[1]}));
+  // u_t + div(s x̂ u) by central differences, away from c and the kink r = s t.
+  const auto F = [&](Point<2> y, int i, double tt) {
+    const double r = std::hypot(y[0] - c[0], y[1] - c[1]);
+    return s * (y[i] - c[i]) / r * (*u)(y, tt);
+  };
+  std::mt19937 g(9);
+  std::uniform_real_distribution<double> U(-0.7, 0.7);
+  int outside = 0;
+  for (int k = 0; k < 80; ++k) {
+    const Point<2> x{U(g), U(g)};
+    const double r = std::hypot(x[0] - c[0], x[1] - c[1]);
+    if (std::abs(r - s * t) < 0.02) continue;
+    const double d = 1e-5;
+    double res = ((*u)(x, t + d) - (*u)(x, t - d)) / (2 * d);
+    for (int i = 0; i < 2; ++i) {
+      Point<2> a = x, b = x;
+      a[i] -= d, b[i] += d;
+      res += (F(b, i, t) - F(a, i, t)) / (2 * d);
+    }
+    EXPECT_NEAR(res, 0.0, 1e-5) << x[0] << " " << x[1];
+    if (r < s * t) EXPECT_EQ((*u)(x, t), 0.0);
+    else ++outside;
+  }
+  EXPECT_GT(outside, 40);
+  // Inflow (s < 0) and discontinuous data are refused.
+  EXPECT_THROW(make_exact<2>({"radial", {}}, unit_radial(-1.0, {0.0, 0.0})), ParameterError);
+  Problem q = unit_radial(1.0, {0.0, 0.0});
+  q.initial = {"riemann", {{"u_left", 1.0}, {"u_right", 0.0}}};
+  EXPECT_THROW(make_exact<2>({"radial", {}}, q), ParameterError);
+}
+
+// Along a ray, r u is carried at speed s: the mass inside B(c, R) at t is
+// that of u0 inside B(c, R − s t), both through polar cells (at t the kink
+// circle r = s t crosses the rings).
+TEST(Radial, MassLeftIsTheDataInsideTheShrunkenDisc) {
+  const double s = 1.0;
+  auto u = make_exact<2>({"radial", {}}, unit_radial(s, {0.0, 0.0}));
+  auto u0 = make_initial<2>(gaussian2(0.3));
+  const auto mass = [](const Field<2>& f, double R, double t) {
+    double m = 0.0;
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 10; ++j)
+        m += cell_integral_polar(f, PolarCell{{0.0, 0.0}, R * i / 7, R * (i + 1) / 7, 2 * pi * j / 10, 2 * pi * (j + 1) / 10}, t);
+    return m;
+  };
+  for (double t : {0.25, 0.6}) EXPECT_NEAR(mass(*u, 1.0, t), mass(*u0, 1.0 - s * t, 0.0), 1e-10) << t;
+  // The kink is listed where it is (a kink costs the adaptive rule time, not
+  // accuracy, so the masses above do not see a missing one): along a ray from
+  // c at r = s t, on the axis line y = 0.1 at x = ±√((s t)² − 0.01), on the
+  // arc of radius 0.5 about (0.5, 0) where it crosses r = s t.
+  const double t = 0.4;
+  const auto ray = u->line_breaks({0.0, 0.0}, {0.6, 0.8}, 0.0, 1.0, t);
+  ASSERT_EQ(ray.size(), 1u);
+  EXPECT_NEAR(ray[0], s * t, 1e-15);
+  const auto line = u->breaks({0.0, 0.1}, 0, -1.0, 1.0, t);
+  ASSERT_EQ(line.size(), 2u);
+  EXPECT_NEAR(line[1], std::sqrt(s * t * s * t - 0.01), 1e-15);
+  for (double th : u->arc_breaks({0.5, 0.0}, 0.5, -pi, pi, t))
+    EXPECT_NEAR(std::hypot(0.5 + 0.5 * std::cos(th), 0.5 * std::sin(th)), s * t, 1e-14);
+  EXPECT_EQ(u->arc_breaks({0.5, 0.0}, 0.5, -pi, pi, t).size(), 2u);
 }
 
 }  // namespace
