@@ -293,13 +293,15 @@ std::unique_ptr<Field<dim>> make_radial_linear_exact(const ParamReader& r, const
       const double sb = u0 > 0 ? *b : -*b;
       if (sb < 0) {
         if (-sb > std::abs(u0))
-          throw ParameterError("b", "sgn(u0) b >= −|u0| (else the datum enters at once and u is not constant in space)");
+          throw ParameterError("kind", "a boundary datum with sgn(u0) b >= −|u0| for radial-linear with flux burgers (b = " +
+                                           std::to_string(*b) + " enters at once, and u is not constant in space)");
         until = (std::abs(u0) / -sb - 1) * 2 / (s * dim * u0);
       }
     }
     if (problem.t_end > until)
-      throw ParameterError("b", "a datum that stays lost up to t_end (sgn(u0) b >= −|u(t)| holds only up to t = " +
-                                    std::to_string(until) + ")");
+      throw ParameterError("kind", "a boundary datum that stays lost up to t_end for radial-linear with flux burgers (b = " +
+                                       std::to_string(*b) + ": sgn(u0) b >= −|u(t)| holds only up to t = " +
+                                       std::to_string(until) + ")");
     return std::make_unique<RadialBurgersConstant<dim>>(u0, s, until);
   }
   if (problem.flux.kind != "linear")
