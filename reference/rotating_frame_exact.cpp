@@ -212,7 +212,6 @@ std::unique_ptr<Field<dim>> make_rotating_plane_wave_exact(const ParamReader&, c
   const auto plane = make_plane_initial<dim>(problem.initial);
   if (!plane) throw ParameterError("kind", "plane-wave [initial] data (sine, square, riemann, piecewise-constant, constant) "
                                            "for rotating-plane-wave");
-  if (problem.periodic) throw ParameterError("periodic", "false for rotating-plane-wave");
   const auto w = plane->w();
   double ww = 0.0;
   for (double v : w) ww += v * v;
@@ -250,6 +249,7 @@ std::unique_ptr<Field<dim>> make_rotating_plane_wave_exact(const ParamReader&, c
   one.initial = problem.initial;
   one.domain = problem.domain;
   one.boundary = problem.boundary;
+  one.periodic = problem.periodic;  // the one-term kind decides (lax-oleinik: periodic data)
   for (int i = 0; i < dim; ++i) one.velocity.push_back(sigma * w[i] / ww);
   const Params none;
   const char* base = linear ? "linear-advection" : problem.initial.kind == "riemann" ? "riemann" : "lax-oleinik";
