@@ -35,8 +35,17 @@ ScalarFlux scaled(const ScalarFlux& f, double c);
 std::vector<CatalogueEntry> flux_catalogue();
 
 // V of F = V f(u) from Problem::velocity: length dim, or all ones if empty.
+// A problem whose flux velocity is a field or a sum of terms has no such V:
+// refused, so that a kind solving F = V f(u) with V constant is never
+// measured against a scene whose flux it does not solve (a velocity_field
+// "radial" with [exact] riemann would otherwise be compared with V = 1).
 template <int dim>
 std::array<double, dim> flux_velocity(const Problem& p) {
+  if (!p.velocity_field.kind.empty() && p.velocity_field.kind != "none")
+    throw ParameterError("kind", "an exact kind that solves the scene's flux: this one takes F = V f(u) with a constant [model] "
+                                 "velocity V, not velocity_field \"" + p.velocity_field.kind + "\"");
+  if (!p.terms.empty())
+    throw ParameterError("kind", "an exact kind that solves the scene's flux: this one takes one term F = V f(u), V constant");
   std::array<double, dim> v;
   v.fill(1.0);
   if (p.velocity.empty()) return v;
