@@ -9,6 +9,8 @@
 //    boundary layer only (the two tests below say which sets and why);
 //  - inflow everywhere (V = −(x − c)): the datum is attained and the error
 //    against reference/'s radial-linear solution falls with h;
+//  - the unit radial field, a box, and radial terms: errors fall with h, and
+//    two terms V/2 are the one-term run;
 //  - the rotating frame F = R(ωt)(f, f): errors against rotating-translation
 //    (f = u) and rotating-plane-wave (Burgers Riemann data) fall with h.
 #include <gtest/gtest.h>
@@ -158,6 +160,46 @@ TEST(RadialRun, UnitRadialOutflowConverges) {
                                                          "discretization.kappa_prime=" + std::to_string(eps)});
       ASSERT_TRUE(r.errors);
       EXPECT_LT(r.errors->l1, 0.9 * previous) << method << " h = " << h;
+      previous = r.errors->l1;
+    }
+  }
+}
+
+// On a box: Burgers with constant data u0 = 0.7 under V = x − c, c = (0.2, 0.1)
+// inside [−1, 1]², outflow at every wall with the lost datum b = −0.3:
+// u = 0.7/(1 + 0.7 t) everywhere.  L¹ 0.0053 → 0.0021 (ghosts) and
+// 0.148 → 0.067 (forces) from h = 0.1 to 0.05 (ε = κ' = 3h).
+TEST(RadialRun, BurgersOnABoxConverges) {
+  const std::string box = R"(dimension = 2
+t_end = 0.3
+[domain]
+shape = "box"
+lo = [-1.0, -1.0]
+hi = [1.0, 1.0]
+[model]
+flux = "burgers"
+velocity_field = "radial-linear"
+velocity_field_parameters = { center = [0.2, 0.1], scale = 1.0 }
+[initial]
+kind = "constant"
+value = 0.7
+[boundary]
+data = "constant"
+value = -0.3
+[discretization]
+cfl = 0.5
+h = 0.1
+[exact]
+kind = "radial-linear"
+)";
+  for (const std::string method : {"forces", "ghost"}) {
+    double previous = 1e300;
+    for (double h : {0.1, 0.05}) {
+      const auto r = test_scenes::run_scene_text(box, {"boundary.method=\"" + method + "\"", "discretization.h=" + std::to_string(h),
+                                                       "discretization.eps=" + std::to_string(3 * h),
+                                                       "discretization.kappa_prime=" + std::to_string(3 * h)});
+      ASSERT_TRUE(r.errors);
+      EXPECT_LT(r.errors->l1, 0.6 * previous) << method << " h = " << h;
       previous = r.errors->l1;
     }
   }
