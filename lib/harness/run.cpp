@@ -300,6 +300,13 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
                                            : "no boundary model (data away from the boundary)");
   }
 
+  c.smoothing = smoothing_from_name(z.smoothing);
+  if (c.smoothing != Smoothing::fixed) {
+    c.n_sph = *z.n_sph;
+    c.smoothing_bound = z.smoothing_bound;
+    c.smoothing_rule = smoothing_rule_from_name(z.smoothing_rule);
+    r.modelled.push_back("variable smoothing length (" + z.smoothing + ", rule " + z.smoothing_rule + ")");
+  }
   c.pair_storage = pair_storage_of(s, estimate_work(s));
   c.rebuild_every_step = options.rebuild_every_step;
   r.pairs = pair_storage_name(c.pair_storage);
@@ -318,6 +325,10 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
       [](const Solver<dim>& v) -> const std::vector<double>& { return v.boundary_terms().b; },
       [&](const Solver<dim>& v) { return cells_at_final_time(v.particles(), w0, x0, moving); });
   r.eps = z.eps;
+  if (c.smoothing != Smoothing::fixed) {
+    const SmoothingStats& e = solver->smoothing_stats();
+    r.eps_min = e.min, r.eps_mean = e.mean, r.eps_max = e.max, r.eps_clamped = e.clamped;
+  }
   const auto ns = solver->neighbour_stats();
   r.mean_neighbours = ns.mean;
   r.min_neighbours = ns.min;
@@ -440,6 +451,14 @@ std::string summary_json(const Scene& s, const RunResult& r, const std::string& 
   params["h"] = z.h;
   params["spacing"] = r.spacing;
   params["eps"] = fv ? kNaN : z.eps;
+  const bool variable = !fv && z.smoothing != "fixed";
+  if (variable) {
+    // ε is then the nominal h (n_sph/ω_d)^{1/d}; the regime uses min_k ε_k.
+    params["smoothing"] = z.smoothing;
+    params["n_sph"] = *z.n_sph;
+    params["smoothing_bound"] = z.smoothing_bound;
+    params["smoothing_rule"] = z.smoothing_rule;
+  }
   params["kappa_prime"] = fv ? kNaN : z.kappa_prime;
   params["cfl"] = z.tau > 0.0 ? kNaN : z.cfl;
   params["tau_fixed"] = z.tau > 0.0 ? z.tau : kNaN;
@@ -447,7 +466,8 @@ std::string summary_json(const Scene& s, const RunResult& r, const std::string& 
   params["exact"] = s.exact ? s.exact->kind : "";
   if (fv) params["order"] = s.scheme_order, params["limiter"] = s.scheme_limiter;
   Json regime;
-  regime["h_over_eps2"] = fv ? kNaN : z.h / (z.eps * z.eps);
+  regime["h_over_eps2"] = fv ? kNaN : variable ? z.h / (r.eps_min * r.eps_min) : z.h / (z.eps * z.eps);
+  if (variable) regime["h_over_eps_mean2"] = z.h / (r.eps_mean * r.eps_mean);
   regime["eps_over_sqrt_tau_min"] = fv ? kNaN : z.eps / std::sqrt(r.tau_min);
   regime["kappa_prime_over_eps"] = fv ? kNaN : z.kappa_prime / z.eps;
   regime["eps_over_h"] = fv ? kNaN : z.eps / z.h;
@@ -458,6 +478,12 @@ std::string summary_json(const Scene& s, const RunResult& r, const std::string& 
   o["regime"] = regime;
   o["modelled"] = r.modelled;
   o["N"] = r.particles;
+  if (variable) {
+    o["eps_min"] = r.eps_min;
+    o["eps_mean"] = r.eps_mean;
+    o["eps_max"] = r.eps_max;
+    o["eps_clamped"] = r.eps_clamped;
+  }
   o["mean_neighbours"] = r.mean_neighbours;
   o["min_neighbours"] = r.min_neighbours;
   o["max_neighbours"] = r.max_neighbours;

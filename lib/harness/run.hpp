@@ -21,6 +21,12 @@ struct RunResult {
   std::size_t particles = 0;
   std::vector<double> spacing;  // the lattice spacing actually used, per axis
   double eps = 0.0;
+  // A variable smoothing length (lib/method/smoothing.hpp): the extremes of
+  // ε_k over the run's geometries and their mean at the end; NaN if fixed.
+  double eps_min = std::numeric_limits<double>::quiet_NaN();
+  double eps_mean = std::numeric_limits<double>::quiet_NaN();
+  double eps_max = std::numeric_limits<double>::quiet_NaN();
+  long eps_clamped = 0;  // ε_k clamped by smoothing_bound, summed over the geometries
   double mean_neighbours = 0.0;
   long min_neighbours = 0, max_neighbours = 0;
   long steps = 0;

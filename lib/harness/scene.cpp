@@ -387,11 +387,6 @@ reference::Problem problem_of(const Scene& scene) {
   return problem;
 }
 
-double unit_ball_volume(int dim) {
-  constexpr double pi = std::numbers::pi;
-  return dim == 1 ? 2.0 : dim == 2 ? pi : 4.0 * pi / 3.0;
-}
-
 void apply_override(toml::table& table, const std::string& assignment, const std::string& name) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -605,7 +600,8 @@ Scene parse_scene(toml::table table, const std::string& file) {
   if (!(z.h > 0.0)) disc.fail("h", "a number > 0", std::to_string(z.h));
   // The SPH scheme's own keys mean nothing to the finite-volume scheme: refused, not ignored.
   if (fv)
-    for (const char* k : {"eps", "n_sph", "kappa_prime", "kernel", "pairs"})
+    for (const char* k : {"eps", "n_sph", "kappa_prime", "kernel", "pairs", "smoothing", "smoothing_bound",
+                          "smoothing_rule"})
       if (disc.has(k))
         disc.fail(k, std::string("no ") + k + " with [scheme] method = \"fv\" (it is a key of the SPH scheme)");
   if (disc.has("eps") && disc.has("n_sph")) disc.fail("n_sph", "either eps or n_sph, not both");
@@ -667,6 +663,43 @@ Scene parse_scene(toml::table table, const std::string& file) {
   z.pairs = disc.string("pairs", "auto", "auto | stored | on-the-fly");
   if (z.pairs != "auto" && z.pairs != "stored" && z.pairs != "on-the-fly")
     disc.fail("pairs", "auto | stored | on-the-fly", '"' + z.pairs + '"');
+  // Variable smoothing length (lib/method/smoothing.hpp): ε_k from n_sph and
+  // w_k, so eps (one ε for all) contradicts it; what it does not support yet
+  // is refused, not ignored.
+  z.smoothing = disc.string("smoothing", "fixed", "fixed | symmetric | gather | scatter");
+  try {
+    smoothing_from_name(z.smoothing);
+  } catch (const std::invalid_argument&) {
+    disc.fail("smoothing", "fixed | symmetric | gather | scatter", '"' + z.smoothing + '"');
+  }
+  if (z.smoothing == "fixed") {
+    for (const char* k : {"smoothing_bound", "smoothing_rule"})
+      if (disc.has(k))
+        disc.fail(k, std::string("no ") + k + " with smoothing = \"fixed\" (a key of a variable ε_k)");
+  } else {
+    const std::string variable = "with smoothing = \"" + z.smoothing + "\"";
+    if (disc.has("eps"))
+      disc.fail("eps", "no eps " + variable + " (ε_k comes from n_sph and the weights: give n_sph)");
+    if (!disc.has("n_sph")) disc.fail("n_sph", "n_sph " + variable + " (the target neighbour count)");
+    if (z.pairs == "on-the-fly")
+      disc.fail("pairs", "auto | stored " + variable + " (its pair coefficients are built with stored pairs)",
+                "\"on-the-fly\"");
+    if (s.boundary.method != "none")
+      disc.fail("smoothing", "fixed with [boundary] method = \"" + s.boundary.method +
+                                 "\" (the boundary models assume one ε)", '"' + z.smoothing + '"');
+    z.smoothing_bound = disc.number("smoothing_bound", 2.0, "a number >= 1 (ε_k within [ε_0/b, b ε_0])");
+    if (!(z.smoothing_bound >= 1.0))
+      disc.fail("smoothing_bound", "a number >= 1 (ε_k within [ε_0/b, b ε_0])", std::to_string(z.smoothing_bound));
+    z.smoothing_rule = disc.string("smoothing_rule", "neighbours", "neighbours | weights");
+    if (z.smoothing_rule != "neighbours" && z.smoothing_rule != "weights")
+      disc.fail("smoothing_rule", "neighbours | weights", '"' + z.smoothing_rule + '"');
+    // ε_k ≤ b ε_0 (and the neighbours rule searches within b ε_0): within half the period.
+    if (s.domain.periodic)
+      for (std::size_t i = 0; i < D; ++i)
+        if (!(s.domain.hi[i] - s.domain.lo[i] > 2.0 * z.smoothing_bound * z.eps))
+          disc.fail("smoothing_bound", "smoothing_bound × eps < half the period on every periodic axis (minimum image)",
+                    std::to_string(z.smoothing_bound) + " × " + std::to_string(z.eps));
+  }
   z.jitter = disc.number("jitter", 0.5, "a number in [0, 1]");
   if (!(z.jitter >= 0.0 && z.jitter <= 1.0)) disc.fail("jitter", "a number in [0, 1]");
   // The seed is read as the integer it is (all of int64's range is a valid seed).

@@ -12,6 +12,7 @@
 
 #include <toml++/toml.h>
 
+#include "lib/method/smoothing.hpp"  // unit_ball_volume
 #include "reference/catalogue.hpp"
 
 namespace sphconv {
@@ -86,6 +87,11 @@ struct Scene {
     double jitter = 0.5;
     std::uint64_t seed = 1;
     std::string pairs = "auto";        // auto | stored | on-the-fly (lib/method/pair_storage.hpp)
+    // fixed | symmetric | gather | scatter (lib/method/smoothing.hpp); with a
+    // variable one, eps is the nominal h (n_sph/ω_d)^{1/d} and ε_k ∈ [ε_0/b, b ε_0].
+    std::string smoothing = "fixed";
+    std::string smoothing_rule = "neighbours";  // neighbours | weights
+    double smoothing_bound = 2.0;
   } discretization;
 
   std::optional<reference::Spec> exact;
@@ -146,7 +152,5 @@ std::string scheme_label(const Scene& scene);
 // What reference/ needs to know of the scene's problem.
 reference::Problem problem_of(const Scene& scene);
 
-// ω_d, the volume of the unit ball in d dimensions (for n_sph).
-double unit_ball_volume(int dim);
 
 }  // namespace sphconv

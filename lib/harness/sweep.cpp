@@ -113,6 +113,12 @@ toml::table point_record(const SweepPoint& pt, const PointOutcome& o) {
   if (o.result) {
     const auto& r = *o.result;
     t.insert("N", static_cast<int64_t>(r.particles));
+    if (std::isfinite(r.eps_min)) {
+      t.insert("eps_min", r.eps_min);
+      t.insert("eps_mean", r.eps_mean);
+      t.insert("eps_max", r.eps_max);
+      t.insert("eps_clamped", static_cast<int64_t>(r.eps_clamped));
+    }
     t.insert("mean_neighbours", r.mean_neighbours);
     t.insert("min_neighbours", static_cast<int64_t>(r.min_neighbours));
     t.insert("max_neighbours", static_cast<int64_t>(r.max_neighbours));
@@ -190,6 +196,10 @@ std::optional<PointOutcome> read_point_record(const std::filesystem::path& file,
   if (t.contains("N")) {
     RunResult r;
     r.particles = static_cast<std::size_t>(t["N"].value_or(int64_t{0}));
+    r.eps_min = t["eps_min"].value_or(kNaN);  // absent: a fixed ε
+    r.eps_mean = t["eps_mean"].value_or(kNaN);
+    r.eps_max = t["eps_max"].value_or(kNaN);
+    r.eps_clamped = static_cast<long>(t["eps_clamped"].value_or(int64_t{0}));
     r.mean_neighbours = t["mean_neighbours"].value_or(kNaN);
     r.min_neighbours = static_cast<long>(t["min_neighbours"].value_or(int64_t{0}));
     r.max_neighbours = static_cast<long>(t["max_neighbours"].value_or(int64_t{0}));
@@ -297,6 +307,8 @@ double PointOutcome::axis(const std::string& name) const {
   if (name == "cfl") return cfl;
   return kNaN;
 }
+
+double PointOutcome::regime_eps() const { return variable_smoothing() ? result->eps_min : eps; }
 
 double PointOutcome::tau() const {
   if (std::isfinite(tau_fixed) && tau_fixed > 0.0) return tau_fixed;
@@ -527,13 +539,19 @@ std::vector<SweepPoint> sweep_points(const Study& s) {
       if (eps_over_sqrt_tau) tau = (eps / *eps_over_sqrt_tau) * (eps / *eps_over_sqrt_tau);
     }
     p.sets = {"discretization.h=" + exact_number(h)};
+    // A variable smoothing length takes n_sph, not eps: the ε of the regime
+    // as the lattice's n_sph = ω_d (ε/h)^d, ε_k = (n_sph w_k/ω_d)^{1/d}.
+    const bool variable = base.discretization.smoothing != "fixed";
     if (!h_only)
-      p.sets.insert(p.sets.end(), {"discretization.eps=" + exact_number(eps),
-                                   "discretization.kappa_prime=" + exact_number(ratio * eps)});
+      p.sets.insert(p.sets.end(),
+                    {variable ? "discretization.n_sph=" +
+                                    exact_number(unit_ball_volume(base.dimension) * std::pow(eps / h, base.dimension))
+                              : "discretization.eps=" + exact_number(eps),
+                     "discretization.kappa_prime=" + exact_number(ratio * eps)});
     p.sets.insert(p.sets.end(), keys_set.begin(), keys_set.end());
     toml::table t = s.scene_table;
     if (auto* d = t["discretization"].as_table()) {
-      if (!h_only) d->erase("n_sph");
+      if (!h_only) d->erase(base.discretization.smoothing != "fixed" ? "eps" : "n_sph");
       if (s.schedule || cfl || tau) d->erase("tau"), d->erase("cfl");
     }
     if (tau) p.sets.push_back("discretization.tau=" + exact_number(*tau));

@@ -122,6 +122,9 @@ struct PointOutcome {
   double axis(const std::string& name) const;
   // The time step of the table's τ column: the fixed τ, or the smallest CFL step.
   double tau() const;
+  // The ε of the regime h/ε²: ε, or min_k ε_k with a variable smoothing length.
+  double regime_eps() const;
+  bool variable_smoothing() const { return result && std::isfinite(result->eps_min); }
 };
 
 // An error at round-off level: below kRoundOffError in absolute value, or

@@ -120,7 +120,7 @@ std::string sweep_table_tex(const Study& s, const SweepOutcome& o, bool wide) {
     run_columns.push_back({"class", [](const PointOutcome& p, std::size_t) { return stability_class(p); }});
     run_columns.push_back({"excess", [](const PointOutcome& p, std::size_t) { return fmt(class_excess(*p.result), 2); }});
   }
-  point_columns.push_back({"$h/\\varepsilon^2$", [](const PointOutcome& p, std::size_t) { return fmt(p.h / (p.eps * p.eps), 3); }});
+  point_columns.push_back({"$h/\\varepsilon^2$", [](const PointOutcome& p, std::size_t) { return fmt(p.h / (p.regime_eps() * p.regime_eps()), 3); }});
   if (wide) {
     point_columns.push_back({"$\\tau$", [](const PointOutcome& p, std::size_t) { return fmt(p.tau(), 3); }});
     point_columns.push_back({"$\\varepsilon/\\sqrt{\\tau}$", [](const PointOutcome& p, std::size_t) { return fmt(p.eps / std::sqrt(p.tau()), 3); }});
@@ -230,11 +230,16 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
     fixed_tau = fixed_tau || (s.is_map() && std::isfinite(p.tau_fixed));
     moving = moving || (s.is_map() && p.result && std::isfinite(p.result->convex_step_violation));
   }
-  const std::size_t extra = (fixed_tau ? 1 : 0) + (moving ? 3 : 0);
+  // A variable smoothing length: ε_k's min / mean / max and the neighbour
+  // counts' min / max (h/ε² is then h/min ε_k²).
+  bool variable = false;
+  for (const auto& p : o.points) variable = variable || p.variable_smoothing();
+  const std::size_t extra = (fixed_tau ? 1 : 0) + (moving ? 3 : 0) + (variable ? 5 : 0);
   m << "| scheme | h | ε | κ' | cfl | τ | h/ε² | ε/√τ | κ'/ε | N | neighbours | steps | wall s | CPU s | L¹ | L² | L¹_loc |";
   if (st) m << " L¹_loc(K_δ×[t0,T]) |";
   if (fixed_tau) m << " CFL reached |";
   if (moving) m << " min w(t)/w(0) | max w(t)/w(0) | excess of ũ |";
+  if (variable) m << " min ε_k | mean ε_k | max ε_k | min neighbours | max neighbours |";
   for (const auto& a : axes) m << " rate " << headline << "(" << axis_symbol(a) << ") |";
   m << "\n|";
   for (std::size_t c = 0; c < 17 + axes.size() + st + extra; ++c) m << "---|";
@@ -243,7 +248,7 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
     const auto& p = o.points[i];
     const double tau = p.tau();
     m << "| " << p.scheme << " | " << fmt(p.h) << " | " << fmt(p.eps) << " | " << fmt(p.kappa_prime) << " | " << fmt(p.cfl) << " | "
-      << fmt(tau) << " | " << fmt(p.h / (p.eps * p.eps)) << " | " << fmt(p.eps / std::sqrt(tau)) << " | "
+      << fmt(tau) << " | " << fmt(p.h / (p.regime_eps() * p.regime_eps())) << " | " << fmt(p.eps / std::sqrt(tau)) << " | "
       << fmt(p.kappa_prime / p.eps) << " | ";
     if (!p.stable || !p.result) {
       if (p.failed) m << "**failed**: " << markdown_cell(p.reason) << " |";
@@ -260,9 +265,15 @@ std::string sweep_table_markdown(const Study& s, const SweepOutcome& o) {
     if (fixed_tau) m << " " << fmt(r.cfl_max, 3) << " |";
     if (moving)
       m << " " << fmt(r.w_ratio_min, 3) << " | " << fmt(r.w_ratio_max, 3) << " | " << fmt(r.convex_step_violation, 2) << " |";
+    if (variable)
+      m << " " << fmt(r.eps_min, 4) << " | " << fmt(r.eps_mean, 4) << " | " << fmt(r.eps_max, 4) << " | " << r.min_neighbours
+        << " | " << r.max_neighbours << " |";
     for (const auto& a : axes) m << " " << fmt(find_rate(o, s.norm, a)->successive[i], 3) << " |";
     m << "\n";
   }
+  if (variable)
+    m << "\nvariable smoothing length: ε is the nominal h (n_sph/ω_d)^{1/d}; h/ε² uses min ε_k (the smallest over the run), "
+         "the mean ε_k is that of the final particles; neighbours: pairs within their support, final particles.\n";
   if (axes.empty()) {
     m << "\nno rate: a " << (s.is_map() ? "stability map" : "one-parameter sweep")
       << " is not a refinement path, and its error need not be a power of the swept parameter.\n";
@@ -341,8 +352,20 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
   // A point without a run leaves the run's columns empty.
   const std::string empty_run_columns(std::count(run_columns.begin(), run_columns.end(), ',') + 1, ',');
   std::ostringstream csv;
+  // A variable smoothing length: ε_k's extremes and mean, the clamped count
+  // and h/mean ε_k² end its rows (h_over_eps2 is then h/min ε_k²).
+  bool variable = false;
+  for (const auto& p : o.points) variable = variable || p.variable_smoothing();
+  auto variable_columns = [&](const PointOutcome& p) {
+    if (!variable) return std::string();
+    if (!p.variable_smoothing()) return std::string(",,,,,");
+    const RunResult& r = *p.result;
+    return "," + csv_number(r.eps_min) + "," + csv_number(r.eps_mean) + "," + csv_number(r.eps_max) + "," +
+           std::to_string(r.eps_clamped) + "," + csv_number(p.h / (r.eps_mean * r.eps_mean));
+  };
   csv << point_columns << "," << run_columns << ",status,unstable_step,reason"
-      << (s.is_map() ? ",map_x,map_y,class,class_excess" : "") << "\n";
+      << (s.is_map() ? ",map_x,map_y,class,class_excess" : "")
+      << (variable ? ",eps_min,eps_mean,eps_max,eps_clamped,h_over_eps_mean2" : "") << "\n";
   // A map's axis values, the point's class (stability_class) and the excess
   // it was judged on (class_excess: of ũ for moving particles) end its rows.
   auto map_columns = [&](const PointOutcome& p) {
@@ -358,11 +381,11 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
     const bool ok = p.stable && p.result;
     const RunResult r = ok ? *p.result : RunResult{};
     csv << (ok ? csv_number(r.tau_min) : "") << "," << (ok ? csv_number(r.tau_max) : "") << ","
-        << csv_number(p.h / (p.eps * p.eps)) << "," << csv_number(p.eps / std::sqrt(tau)) << ","
+        << csv_number(p.h / (p.regime_eps() * p.regime_eps())) << "," << csv_number(p.eps / std::sqrt(tau)) << ","
         << csv_number(p.kappa_prime / p.eps) << "," << p.scheme << ",";
     if (!ok) {
       csv << empty_run_columns << (p.failed ? "failed," : "unstable,") << (p.failed ? "" : std::to_string(p.unstable_step))
-          << ",\"" << one_line(p.reason) << "\"" << map_columns(p) << "\n";
+          << ",\"" << one_line(p.reason) << "\"" << map_columns(p) << variable_columns(p) << "\n";
       continue;
     }
     csv << r.particles << "," << csv_number(r.mean_neighbours) << "," << r.min_neighbours << "," << r.max_neighbours
@@ -375,7 +398,7 @@ void write_sweep_outputs(const Study& s, const SweepOutcome& o, const std::strin
         << "," << csv_number(r.max_principle_violation) << "," << csv_number(r.max_principle_step_violation) << ","
         << csv_number(r.mass_final - r.mass_initial + r.boundary_outflow) << "," << csv_number(r.equilibrium_defect)
         << "," << r.boundary_terms << "," << csv_number(r.quadrature_loss) << "," << csv_number(r.w_ratio_min) << ","
-        << csv_number(r.w_ratio_max) << ",ok,," << map_columns(p) << "\n";
+        << csv_number(r.w_ratio_max) << ",ok,," << map_columns(p) << variable_columns(p) << "\n";
   }
   write_file_atomically(dir / "errors.csv", csv.str());
 

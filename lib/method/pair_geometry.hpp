@@ -7,6 +7,7 @@
 
 #include "lib/method/kernel.hpp"
 #include "lib/method/neighbours.hpp"
+#include "lib/method/smoothing.hpp"
 
 namespace sphconv {
 
@@ -31,6 +32,14 @@ struct PairGeometry {
 template <int dim>
 void build_pair_geometry(const CellList<dim>& cells, const Kernel<dim>& kernel,
                          const std::vector<Vec<dim>>& x, PairGeometry<dim>& out);
+
+// The same with a support radius per particle (lib/method/smoothing.hpp): the
+// cells' radius must be ≥ max_k ε_k; the pairs beyond their support
+// pair_support(s, ε_k, ε_l) are dropped (slab grouping kept), |A_kl| is
+// pair_gradient_norm.  With ε_k ≡ cells.radius() the fixed geometry, bitwise.
+template <int dim>
+void build_pair_geometry(const CellList<dim>& cells, KernelKind kind, Smoothing smoothing,
+                         const std::vector<double>& eps, const std::vector<Vec<dim>>& x, PairGeometry<dim>& out);
 
 // D_ε 1 (7) at every particle: Σ_l w_l A_kl, summed over the half list with
 // A_lk = −A_kl.  Zero to round-off on a regular periodic lattice.

@@ -10,6 +10,17 @@
 namespace sphconv {
 
 namespace {
+// The cells' radius: ε, or the largest ε_k of the initial weights.
+template <int dim>
+double cell_radius(const SolverConfig<dim>& c, const ParticleSet<dim>& particles) {
+  if (c.smoothing == Smoothing::fixed) return c.eps;
+  if (!(c.n_sph > 0.0)) throw std::invalid_argument("smoothing " + smoothing_name(c.smoothing) + " needs n_sph > 0");
+  if (!(c.smoothing_bound >= 1.0)) throw std::invalid_argument("smoothing_bound must be >= 1");
+  std::vector<double> eps;
+  smoothing_lengths<dim>(c.smoothing_rule, c.box, particles.x, particles.w, c.n_sph, c.smoothing_bound, eps);
+  return eps.empty() ? c.eps : *std::max_element(eps.begin(), eps.end());
+}
+
 std::string number(double v) {
   char s[32];
   std::snprintf(s, sizeof s, "%.6g", v);
@@ -44,7 +55,7 @@ Solver<dim>::Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::u
       particles_(std::move(particles)),
       flux_(std::move(flux)),
       kernel_(config_.kernel, config_.eps),
-      cells_(config_.box, config_.eps),
+      cells_(config_.box, cell_radius(config_, particles_)),
       t_(config_.t0) {
   if (!config_.velocity) throw std::invalid_argument("solver: the flux velocity V is required");
   if (config_.terms.size() != (flux_->terms() == 1 ? 0 : flux_->terms()))
@@ -60,6 +71,12 @@ Solver<dim>::Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::u
     throw std::invalid_argument("solver: cfl must be > 0 (or tau given)");
   if (!stored() && config_.boundary)
     throw std::invalid_argument("pairs on the fly do not support a boundary model yet (use stored pairs)");
+  if (variable() && !stored())
+    throw std::invalid_argument("smoothing " + smoothing_name(config_.smoothing) +
+                                " needs stored pairs (its pair coefficients are built with the pairs)");
+  if (variable() && config_.boundary)
+    throw std::invalid_argument("smoothing " + smoothing_name(config_.smoothing) +
+                                " does not support a boundary model yet (θ_k and the ghosts assume one ε)");
   bool periodic_last = config_.box.periodic[dim - 1];
   passes_ = slab_passes(cells_.slabs(), periodic_last);
   keep_geometry_ = velocity_depends_on_t() || config_.advection;
@@ -107,7 +124,12 @@ void Solver<dim>::rebuild_geometry() {
     update_directions(t_);
     return;
   }
-  build_pair_geometry(cells_, kernel_, particles_.x, geometry_);
+  if (variable()) {
+    update_smoothing_lengths();
+    build_pair_geometry(cells_, kernel_.kind(), config_.smoothing, eps_, particles_.x, geometry_);
+  } else {
+    build_pair_geometry(cells_, kernel_, particles_.x, geometry_);
+  }
   const std::size_t np = geometry_.size();
   terms_.k.assign(geometry_.list.k.begin(), geometry_.list.k.end());
   terms_.l.assign(geometry_.list.l.begin(), geometry_.list.l.end());
@@ -124,6 +146,26 @@ void Solver<dim>::rebuild_geometry() {
   for (std::size_t i = 0; i < one_sided_.size(); ++i) gamma_[one_sided_.k[i]] += one_sided_.coef[i];
   update_directions(t_);
   if (!keep_geometry_) geometry_ = PairGeometry<dim>{};  // the terms are all the loop needs
+}
+
+template <int dim>
+void Solver<dim>::update_smoothing_lengths() {
+  // ε_k from the current weights (moved particles: (38)); the cells must be
+  // at least max_k ε_k wide, so that every pair within its support is found.
+  eps_stats_.clamped += static_cast<long>(sphconv::smoothing_lengths<dim>(
+      config_.smoothing_rule, config_.box, particles_.x, particles_.w, config_.n_sph, config_.smoothing_bound, eps_));
+  if (eps_.empty()) return;
+  const auto [lo, hi] = std::minmax_element(eps_.begin(), eps_.end());
+  double sum = 0.0;
+  for (double e : eps_) sum += e;
+  eps_stats_.mean = sum / static_cast<double>(eps_.size());
+  const bool first = eps_stats_.max == 0.0;
+  eps_stats_.min = first ? *lo : std::min(eps_stats_.min, *lo);
+  eps_stats_.max = std::max(eps_stats_.max, *hi);
+  if (*hi != cells_.radius()) {
+    cells_ = CellList<dim>(config_.box, *hi);
+    passes_ = slab_passes(cells_.slabs(), config_.box.periodic[dim - 1]);
+  }
 }
 
 namespace {

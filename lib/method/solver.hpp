@@ -58,6 +58,14 @@ struct SolverConfig {
   // domains, or data that stays away from the boundary).
   std::shared_ptr<BoundaryModel<dim>> boundary;
   PairStorage pair_storage = PairStorage::stored;
+  // Variable smoothing length (lib/method/smoothing.hpp, Remark 3.1): ε_k by
+  // smoothing_rule with n_sph, clamped to [ε_0/b, b ε_0], b = smoothing_bound,
+  // recomputed whenever the pairs are rebuilt.  eps is then the nominal ε
+  // (the substep length of moving particles).  Stored pairs, no boundary model.
+  Smoothing smoothing = Smoothing::fixed;
+  SmoothingRule smoothing_rule = SmoothingRule::neighbours;
+  double n_sph = 0.0;
+  double smoothing_bound = 2.0;
   // A measurement, not a model: rebuild the cell list, the pairs, their
   // coefficients and the boundary terms after every step as moving particles
   // would, with the particles left where they are.  The results are bitwise
@@ -85,6 +93,14 @@ struct StepReport {
 struct NeighbourStats {
   double mean = 0.0;
   long min = 0, max = 0;
+};
+
+// The support radii ε_k of a variable smoothing length: min / max over every
+// geometry of the run (each rebuild), the mean of the last one, and how many
+// ε_k the bound clamped (in total over the rebuilds).
+struct SmoothingStats {
+  double min = 0.0, mean = 0.0, max = 0.0;
+  long clamped = 0;
 };
 
 // A numerical blow-up: which step, which particle (its creation id), where,
@@ -144,6 +160,9 @@ class Solver {
   double time() const { return t_; }
   long steps() const { return steps_; }
   NeighbourStats neighbour_stats() const;
+  // ε_k of the current geometry, in the particles' order (empty if fixed).
+  const std::vector<double>& smoothing_lengths() const { return eps_; }
+  const SmoothingStats& smoothing_stats() const { return eps_stats_; }
   // The state interval [lo, hi] of the data (initial values), the bounds of (75 i).
   double data_lo() const { return data_lo_; }
   double data_hi() const { return data_hi_; }
@@ -159,6 +178,8 @@ class Solver {
   bool stored() const { return config_.pair_storage == PairStorage::stored; }
   void move_particles(double t, double tau);
   void check_quadrature();
+  bool variable() const { return config_.smoothing != Smoothing::fixed; }
+  void update_smoothing_lengths();
 
   SolverConfig<dim> config_;
   ParticleSet<dim> particles_;
@@ -181,6 +202,8 @@ class Solver {
   double data_lo_ = 0.0, data_hi_ = 0.0;
   double bound_ = 0.0;
   WeightStats weights_;
+  std::vector<double> eps_;  // ε_k (variable smoothing only)
+  SmoothingStats eps_stats_;
   double t_ = 0.0;
   long steps_ = 0;
 };
