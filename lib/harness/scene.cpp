@@ -605,6 +605,20 @@ Scene parse_scene(toml::table table, const std::string& file) {
       if (disc.has(k))
         disc.fail(k, std::string("no ") + k + " with [scheme] method = \"fv\" (it is a key of the SPH scheme)");
   if (disc.has("eps") && disc.has("n_sph")) disc.fail("n_sph", "either eps or n_sph, not both");
+  // Variable smoothing length (lib/method/smoothing.hpp): ε_k from n_sph and
+  // the particles, so eps (one ε for all) contradicts it.
+  z.smoothing = fv ? "fixed" : disc.string("smoothing", "fixed", "fixed | symmetric | gather | scatter");
+  try {
+    smoothing_from_name(z.smoothing);
+  } catch (const std::invalid_argument&) {
+    disc.fail("smoothing", "fixed | symmetric | gather | scatter", '"' + z.smoothing + '"');
+  }
+  if (z.smoothing != "fixed") {
+    const std::string variable = "with smoothing = \"" + z.smoothing + "\"";
+    if (disc.has("eps"))
+      disc.fail("eps", "no eps " + variable + " (ε_k comes from n_sph and the particles: give n_sph)");
+    if (!disc.has("n_sph")) disc.fail("n_sph", "n_sph " + variable + " (the target neighbour count + 1)");
+  }
   if (fv) {
     z.eps = 0.0;
   } else if (disc.has("n_sph")) {
@@ -663,24 +677,14 @@ Scene parse_scene(toml::table table, const std::string& file) {
   z.pairs = disc.string("pairs", "auto", "auto | stored | on-the-fly");
   if (z.pairs != "auto" && z.pairs != "stored" && z.pairs != "on-the-fly")
     disc.fail("pairs", "auto | stored | on-the-fly", '"' + z.pairs + '"');
-  // Variable smoothing length (lib/method/smoothing.hpp): ε_k from n_sph and
-  // w_k, so eps (one ε for all) contradicts it; what it does not support yet
-  // is refused, not ignored.
-  z.smoothing = disc.string("smoothing", "fixed", "fixed | symmetric | gather | scatter");
-  try {
-    smoothing_from_name(z.smoothing);
-  } catch (const std::invalid_argument&) {
-    disc.fail("smoothing", "fixed | symmetric | gather | scatter", '"' + z.smoothing + '"');
-  }
+  // Variable smoothing length (read with eps and n_sph, below): what it does
+  // not support yet is refused, not ignored.
   if (z.smoothing == "fixed") {
     for (const char* k : {"smoothing_bound", "smoothing_rule"})
       if (disc.has(k))
         disc.fail(k, std::string("no ") + k + " with smoothing = \"fixed\" (a key of a variable ε_k)");
   } else {
     const std::string variable = "with smoothing = \"" + z.smoothing + "\"";
-    if (disc.has("eps"))
-      disc.fail("eps", "no eps " + variable + " (ε_k comes from n_sph and the weights: give n_sph)");
-    if (!disc.has("n_sph")) disc.fail("n_sph", "n_sph " + variable + " (the target neighbour count)");
     if (z.pairs == "on-the-fly")
       disc.fail("pairs", "auto | stored " + variable + " (its pair coefficients are built with stored pairs)",
                 "\"on-the-fly\"");
