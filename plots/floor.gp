@@ -17,7 +17,8 @@ h_lo = extent_lo; h_hi = extent_hi
 call plots_dir."/extent.gp" files 'column("h_over_eps2")'
 q_lo = extent_lo; q_hi = extent_hi
 set key below center horizontal maxrows 2 font ",9" spacing 1.1 samplen 3
-set bmargin 10
+# One key line per study below the panels (8 studies since the variable-ε ones).
+set bmargin 4 + words(dirs)
 set ylabel "L¹ error at t_{end}"
 do for [term in "png pdf"] {
   if (term eq "png") { set terminal pngcairo size 1200,640 font "sans,10"; set output out.".png" }
