@@ -276,8 +276,9 @@ TEST(VariableSmoothing, MaximumPrincipleUnderTheCflBoundWithPerPairEps) {
 TEST(VariableSmoothing, NeighbourTargetIsMet) {
   // The neighbours rule: every jittered particle has exactly N = n_sph − 1
   // neighbours in its open ball of radius ε_k (random positions: no ties).
-  // The pairs the scheme uses (r < ε_kl) average N to within 10% (ε_kl is
-  // the mean of two radii, some pairs in, some out).
+  // The pairs the scheme uses (r < ε_kl) average N to within 2% (ε_kl is
+  // the mean of two radii, some pairs in, some out; measured 8.98 of 9 and
+  // 23.97 of 24).
   auto p = make_jittered_lattice(unit_periodic_box<2>(), 1.0 / 30, 1.0, 5);
   for (double n_sph : {10.0, 25.0}) {
     Solver<2> s(variable_config<2>(Smoothing::symmetric, SmoothingRule::neighbours, n_sph, 0.9, Vec<2>(1.0, 0.0)), p,
@@ -290,7 +291,7 @@ TEST(VariableSmoothing, NeighbourTargetIsMet) {
         if (l != k && min_image<2>(q.x[k], q.x[l]).norm() < e[k]) ++count;
       EXPECT_EQ(count, std::lround(n_sph - 1.0)) << k;
     }
-    EXPECT_NEAR(s.neighbour_stats().mean, n_sph - 1.0, 0.1 * (n_sph - 1.0));
+    EXPECT_NEAR(s.neighbour_stats().mean, n_sph - 1.0, 0.02 * (n_sph - 1.0));
   }
 }
 
@@ -322,17 +323,17 @@ TEST(VariableSmoothing, TheBoundBites) {
 }
 
 TEST(VariableSmoothing, CompressiveAdvectionRecomputesEps) {
-  // Moving particles (1D, a = A sin 2πx, which compresses them towards
-  // x = 1/2): ε_k follows the particles, the weights rule's extremes over the
+  // Moving particles (1D, a = 0.6 sin 2πx to t = 0.25, which compresses
+  // them towards x = 1/2, w(t)/w(0) within about e^{±0.94}): ε_k follows the particles, the weights rule's extremes over the
   // run spread, and the cells stay wide enough (conservation of Σ w u holds
   // with the rebuilt pairs, (27) with (36 iii) Σ w^{n+1} u^{n+1} = Σ w^n ũ).
-  auto p = random_state(make_lattice(unit_periodic_box<1>(), 1.0 / 200), 0.5, 1.5, 21);
+  auto p = random_state(make_lattice(unit_periodic_box<1>(), 1.0 / 100), 0.5, 1.5, 21);
   SolverConfig<1> c = variable_config<1>(Smoothing::symmetric, SmoothingRule::weights, 8.0, 0.5, Vec<1>(1.0), 4.0);
   c.eps = reference_smoothing_length<1>(p.w, 8.0);
-  c.advection = std::make_shared<SineField<1>>(0.3, 0.0, 1.0);
+  c.advection = std::make_shared<SineField<1>>(0.6, 0.0, 1.0);
   Solver<1> s(c, std::move(p), make_flux_kernel({FluxKind::linear, 1.0, NumericalFluxKind::godunov}));
   const double m0 = s.particles().mass();
-  s.run(0.5);
+  s.run(0.25);
   const auto& st = s.smoothing_stats();
   EXPECT_GT(st.max / st.min, 2.0);
   EXPECT_NEAR(s.particles().mass(), m0, 1e-12 * m0);
