@@ -10,7 +10,7 @@
 namespace sphconv {
 
 namespace {
-// The cells' radius: ε, or the largest ε_k of the initial weights.
+// The cells' radius: ε, or the largest ε_k of the initial particles.
 template <int dim>
 double cell_radius(const SolverConfig<dim>& c, const ParticleSet<dim>& particles) {
   if (c.smoothing == Smoothing::fixed) return c.eps;
@@ -150,7 +150,7 @@ void Solver<dim>::rebuild_geometry() {
 
 template <int dim>
 void Solver<dim>::update_smoothing_lengths() {
-  // ε_k from the current weights (moved particles: (38)); the cells must be
+  // ε_k from the current positions and weights (moved: (37)/(38)); the cells must be
   // at least max_k ε_k wide, so that every pair within its support is found.
   eps_stats_.clamped += static_cast<long>(sphconv::smoothing_lengths<dim>(
       config_.smoothing_rule, config_.box, particles_.x, particles_.w, config_.n_sph, config_.smoothing_bound, eps_));
