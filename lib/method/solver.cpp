@@ -351,8 +351,9 @@ StepReport Solver<dim>::step(double t_max) {
   //                                  × max_k w_k^n/w_k^{n+1},
   // with M^0 = max |u⁰, b⁰|.  The sources are affine in u with a constant
   // slope (lib/method/source.hpp): sup_{|u| ≤ M} |S| = |S(u_k) − slope u_k| + |slope| M
-  // from the evaluation the step makes anyway.  Without a source and
-  // advection, M is max(|data_lo|, |data_hi|) of (75 i).
+  // from the evaluation the step makes anyway; a compressive flux velocity
+  // adds its term below.  Without a source, advection or div V, M is
+  // max(|data_lo|, |data_hi|) of (75 i).
   for (double b : one_sided_.b) bound_ = std::max(bound_, std::abs(b));
   double growth = 0.0;
 
@@ -365,6 +366,18 @@ StepReport Solver<dim>::step(double t_max) {
       mass_rate_[k] -= w[k] * s_k;
       growth = std::max(growth, std::abs(s_k - slope * u[k]) + std::abs(slope) * bound_);
     }
+  }
+  // A flux velocity with div V ≠ 0 acts as a source: u_t + V·∇f(u) =
+  // −(div V) f(u), so u may grow by τ sup_k |div V(x_k)| sup_{|u| ≤ M} |f(u)|
+  // a step (the exact solution of a compressive V = −(x − c) grows as e^{d t}),
+  // with sup |f| ≤ |f(0)| + M sup_{|u| ≤ M} |f'|.  (Several terms: not added;
+  // their fields are constant, rotating or the user's risk.)
+  if (term_fields_.empty() && config_.velocity->depends_on_x()) {
+    double div = 0.0;
+    for (std::size_t k = 0; k < n; ++k)
+      div = std::max(div, std::abs(config_.velocity->divergence(particles_.x[k], t_)));
+    if (div > 0.0)
+      growth += div * (std::abs(flux_->physical(1.0, 0.0)) + bound_ * flux_->max_abs_df(-bound_, bound_));
   }
   bound_ += tau * growth;
   for (std::size_t k = 0; k < n; ++k) u[k] -= tau * mass_rate_[k] / w[k];

@@ -145,6 +145,21 @@ TEST(RadialRun, InflowConvergesToTheAttainedDatum) {
   }
 }
 
+// Inflow grows u as e^{d t} (the wall's datum b = 0.5 amplified by
+// (R/|x − c|)^d): a correct run to t = 1.5 reaches u ≈ 19 from data of size
+// 1.5.  The blow-up bound counts the growth div V f(u) allows (solver.cpp);
+// without that term both models were stopped at t ≈ 1.35 as blow-ups
+// (u = 15.0 > 10 × 1.49).
+TEST(RadialRun, CompressiveInflowGrowsWithoutBeingTakenForABlowUp) {
+  for (const std::string method : {"forces", "ghost"}) {
+    const auto r = test_scenes::run_scene_text(disc_scene(-1.0, method, "linear", gaussian, 0.5, ""),
+                                               {"t_end=1.5", "discretization.h=0.04", "discretization.eps=0.12",
+                                                "discretization.kappa_prime=0.12"});
+    EXPECT_GT(r.u_max, 15.0) << method;
+    EXPECT_GE(r.admissible_bound, r.u_max) << method;
+  }
+}
+
 // The unit radial field V = (x − c)/|x − c| (outflow, b = 5 lost) against
 // reference/'s radial solution, which empties the disc r < t about c: L¹
 // 0.193 → 0.152 (forces) and 0.108 → 0.089 (ghosts) from h = 0.08 to 0.04
