@@ -11,17 +11,14 @@
 
 #include "lib/harness/cell_quadrature.hpp"
 #include "lib/method/solver.hpp"
+#include "tests/lib/periodic_cloud.hpp"
 #include "reference/catalogue.hpp"
 
 namespace sphconv {
 namespace {
 
-template <int dim>
-PeriodicBox<dim> unit_periodic_box() {
-  PeriodicBox<dim> box;
-  box.periodic.fill(true);
-  return box;
-}
+using test_clouds::unit_periodic_box;
+using test_clouds::random_state;
 
 template <int dim>
 Solver<dim> make_solver(ParticleSet<dim> p, const Vec<dim>& velocity, FluxChoice flux, double eps,
@@ -33,14 +30,6 @@ Solver<dim> make_solver(ParticleSet<dim> p, const Vec<dim>& velocity, FluxChoice
   c.tau = tau;
   c.velocity = std::make_shared<ConstantField<dim>>(velocity);
   return Solver<dim>(c, std::move(p), make_flux_kernel(flux));
-}
-
-template <int dim>
-ParticleSet<dim> random_state(ParticleSet<dim> p, double lo, double hi, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> U(lo, hi);
-  for (double& u : p.u) u = U(rng);
-  return p;
 }
 
 const FluxChoice kAllChoices[] = {

@@ -12,16 +12,13 @@
 
 #include "lib/harness/scene.hpp"
 #include "lib/method/solver.hpp"
+#include "tests/lib/periodic_cloud.hpp"
 
 namespace sphconv {
 namespace {
 
-template <int dim>
-PeriodicBox<dim> unit_periodic_box() {
-  PeriodicBox<dim> box;
-  box.periodic.fill(true);
-  return box;
-}
+using test_clouds::unit_periodic_box;
+using test_clouds::random_state;
 
 template <int dim>
 SolverConfig<dim> variable_config(Smoothing smoothing, SmoothingRule rule, double n_sph, double cfl,
@@ -35,14 +32,6 @@ SolverConfig<dim> variable_config(Smoothing smoothing, SmoothingRule rule, doubl
   c.n_sph = n_sph;
   c.smoothing_bound = bound;
   return c;
-}
-
-template <int dim>
-ParticleSet<dim> random_state(ParticleSet<dim> p, double lo, double hi, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> U(lo, hi);
-  for (double& u : p.u) u = U(rng);
-  return p;
 }
 
 // x_l − x_k by the minimum image on the unit periodic box.
