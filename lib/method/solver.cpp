@@ -373,9 +373,12 @@ StepReport Solver<dim>::step(double t_max) {
   // with sup |f| ≤ |f(0)| + M sup_{|u| ≤ M} |f'|.  (Several terms: not added;
   // their fields are constant, rotating or the user's risk.)
   if (term_fields_.empty() && config_.velocity->depends_on_x()) {
-    double div = 0.0;
-    for (std::size_t k = 0; k < n; ++k)
-      div = std::max(div, std::abs(config_.velocity->divergence(particles_.x[k], t_)));
+    if (max_div_velocity_ < 0.0 || config_.advection || config_.velocity->depends_on_t()) {
+      max_div_velocity_ = 0.0;
+      for (std::size_t k = 0; k < n; ++k)
+        max_div_velocity_ = std::max(max_div_velocity_, std::abs(config_.velocity->divergence(particles_.x[k], t_)));
+    }
+    const double div = max_div_velocity_;
     if (div > 0.0)
       growth += div * (std::abs(flux_->physical(1.0, 0.0)) + bound_ * flux_->max_abs_df(-bound_, bound_));
   }

@@ -201,6 +201,9 @@ class Solver {
   std::vector<double> mass_rate_, c_max_, w_old_, w_initial_;
   double data_lo_ = 0.0, data_hi_ = 0.0;
   double bound_ = 0.0;
+  // max_k |div V(x_k, t)| for the bound's growth (solver.cpp); < 0 until
+  // computed, and kept while neither the particles nor V change.
+  double max_div_velocity_ = -1.0;
   WeightStats weights_;
   std::vector<double> eps_;  // ε_k (variable smoothing only)
   SmoothingStats eps_stats_;
