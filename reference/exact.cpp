@@ -30,6 +30,8 @@ std::unique_ptr<Field<dim>> make_exact(const Spec& exact,
     out = make_manufactured_exact<dim>(r, problem);
   else if (exact.kind == "diagonal")
     out = make_diagonal_exact<dim>(r, problem);
+  else if (exact.kind == "diagonal-lax-oleinik")
+    out = make_diagonal_lax_oleinik_exact<dim>(r, problem);
   else if (exact.kind == "radial-linear")
     out = make_radial_linear_exact<dim>(r, problem);
   else if (exact.kind == "radial")

@@ -69,6 +69,14 @@ std::vector<CatalogueEntry> exact_catalogue() {
        "of the interaction (other fluxes throw there); posed on all of R² (on a box use "
        "boundary data \"exact-trace\")",
        {}},
+      {"diagonal-lax-oleinik",
+       {2},
+       "F = (f(u), f(u)) (velocity [1, 1], or two terms of one flux with velocities [1, 0] and [0, 1]) for a flux "
+       "strictly convex on the data's range and ANY [initial] data: on each line x − y = c Lax–Oleinik for "
+       "u_t + f(u)_s = 0 in s = (x + y)/2, before and after shocks form and interact; cells integrated in (s, c); "
+       "a periodic square box (the data wrapped into it), or a box with boundary data \"exact-trace\" "
+       "(the whole-plane solution)",
+       {}},
       {"radial-linear",
        {1, 2, 3},
        "F = V f(u) with velocity_field \"radial-linear\" V = s (x − c). Flux linear: u = e^{−s d t} u0(c + (x − c) e^{−s t}) "

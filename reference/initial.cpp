@@ -118,6 +118,15 @@ std::unique_ptr<Field<dim>> make_initial(const Spec& initial) {
     out = std::make_unique<AffineField<dim>>(r.point<dim>("slope", e),
                                              r.point<dim>("origin", Point<dim>{}),
                                              r.number("intercept", 0.0));
+  } else if (initial.kind == "sine-product") {
+    Point<dim> ones, zeros{};
+    ones.fill(1.0);
+    const Point<dim> L = r.point<dim>("period", ones);
+    for (int i = 0; i < dim; ++i)
+      if (!(L[i] > 0)) throw ParameterError("period", "numbers > 0");
+    out = std::make_unique<SineProductField<dim>>(r.number("amplitude", 1.0), r.number("offset", 0.0),
+                                                  r.point<dim>("wavenumber", ones), L,
+                                                  r.point<dim>("lo", zeros));
   } else if (initial.kind == "slotted-disc") {
     if constexpr (dim == 2) {
       out = make_slotted_disc(r);
@@ -174,6 +183,15 @@ std::vector<CatalogueEntry> initial_catalogue() {
        {{"points", "", "increasing positions of the jumps"},
         {"values", "", "the states, left to right"},
         {"normal", "[1, 0, ...]", "2D/3D only; normalised"}}},
+      {"sine-product",
+       {1, 2, 3},
+       "u0 = offset + amplitude Π_i sin(2π wavenumber_i (x_i − lo_i) / period_i): smooth, periodic, "
+       "not a plane wave (in 2D with the defaults, sin(2π x) sin(2π y))",
+       {{"amplitude", "1", ""},
+        {"offset", "0", ""},
+        {"wavenumber", "[1, ...]", "dim numbers"},
+        {"period", "[1, ...]", "period length per axis, > 0"},
+        {"lo", "[0, ...]", "phase origin"}}},
       {"gaussian",
        {1, 2, 3},
        "u0 = base + amplitude exp(−|x − center|² / width²)",

@@ -100,6 +100,28 @@ class GaussianField final : public Field<dim> {
   double w_, A_, b_;
 };
 
+// offset + amplitude Π_i sin(2π k_i (x_i − lo_i) / L_i): smooth, no breaks;
+// genuinely multi-dimensional (no plane wave), periodic on the box of the L_i
+// (for integer k_i).
+template <int dim>
+class SineProductField final : public Field<dim> {
+ public:
+  SineProductField(double amplitude, double offset, const Point<dim>& wavenumber,
+                   const Point<dim>& period, const Point<dim>& lo)
+      : A_(amplitude), c_(offset), k_(wavenumber), L_(period), lo_(lo) {}
+  double operator()(const Point<dim>& x, double) const override {
+    double v = A_;
+    for (int i = 0; i < dim; ++i) v *= std::sin(2.0 * std::numbers::pi * k_[i] * (x[i] - lo_[i]) / L_[i]);
+    return c_ + v;
+  }
+  double amplitude() const { return A_; }
+  double offset() const { return c_; }
+
+ private:
+  double A_, c_;
+  Point<dim> k_, L_, lo_;
+};
+
 // intercept + slope·(x − origin): smooth, no breaks.
 template <int dim>
 class AffineField final : public Field<dim> {

@@ -23,6 +23,7 @@
 
 #include "reference/chebyshev_cell.hpp"
 #include "reference/level_tangency.hpp"
+#include "reference/own_cells.hpp"
 #include "reference/piece_integral.hpp"
 #include "reference/plane_wave_cell.hpp"
 #include "reference/roots.hpp"
@@ -311,6 +312,7 @@ double cell_integral_adaptive(const Field<dim>& u, const Box<dim>& cell, double 
 
 template <int dim>
 double cell_integral(const Field<dim>& u, const Box<dim>& cell, double t) {
+  if (auto* own = dynamic_cast<const OwnCells<dim>*>(&u)) return own->own_cell_integral(cell, t);
   if (auto* plane = plane_wave_cells(u, t))
     if (const auto v = plane->integral(cell)) return *v;
   const ChebyshevCell<dim> fixed(u, cell, t);
@@ -333,6 +335,7 @@ std::vector<double> cell_deviations(const Field<dim>& u, const Box<dim>& cell, d
                                     double c, const std::vector<double>& ps) {
   for (double p : ps)
     if (!(p >= 1.0)) throw std::invalid_argument("cell_deviation: p >= 1");
+  if (auto* own = dynamic_cast<const OwnCells<dim>*>(&u)) return own->own_cell_deviations(cell, t, c, ps);
   if (auto* plane = plane_wave_cells(u, t))
     if (auto v = plane->deviations(cell, c, ps)) return std::move(*v);
   const ChebyshevCell<dim> fixed(u, cell, t);

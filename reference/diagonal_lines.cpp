@@ -1,0 +1,363 @@
+#include "reference/diagonal_lines.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "reference/level_tangency.hpp"
+#include "reference/piece_integral.hpp"
+#include "reference/profile.hpp"
+#include "reference/quadrature.hpp"
+
+namespace sphconv::reference {
+namespace {
+
+// As quadrature.cpp: each 1D integral one decade below the cell tolerance,
+// the same bisection depth and sliver rule.
+constexpr double kRelTol = 0.1 * kCellTolerance;
+constexpr PieceRule kRule{kRelTol, 8, 1e-14};
+// Samples of c per half diamond (or per segment) between which count changes
+// are bisected, and the bisection's resolution relative to the c-range: for
+// the outer splits 1e-8 (I(c) is continuous; a kink of I misplaced by δ
+// costs ~δ² |ΔI'|, 1e-16 of the cell), for crossings of a segment (breaks
+// reported as such) 1e-14.
+constexpr int kSamples = 8;
+constexpr double kOuterResolution = 1e-8, kCrossingResolution = 1e-14;
+
+// The c in (lo, hi) where count(c) changes, given count at both ends:
+// bisection until the bracket is below tol (a change of two at one c, a
+// tangency, is one point).
+template <class N>
+void count_changes(const N& count, double lo, std::size_t nlo, double hi, std::size_t nhi,
+                   double tol, std::vector<double>& out) {
+  if (nlo == nhi) return;
+  const double m = 0.5 * (lo + hi);
+  if (hi - lo <= tol || !(m > lo && m < hi)) {
+    out.push_back(m);
+    return;
+  }
+  const std::size_t nm = count(m);
+  count_changes(count, lo, nlo, m, nm, tol, out);
+  count_changes(count, m, nm, hi, nhi, tol, out);
+}
+
+template <class N>
+std::vector<double> sampled_changes(const N& count, double lo, double hi, int samples, double resolution) {
+  std::vector<double> out;
+  const double tol = resolution * (hi - lo);
+  double c0 = lo;
+  std::size_t n0 = count(lo);
+  for (int i = 1; i <= samples; ++i) {
+    const double c1 = i == samples ? hi : lo + (hi - lo) * i / samples;
+    const std::size_t n1 = count(c1);
+    count_changes(count, c0, n0, c1, n1, tol, out);
+    c0 = c1, n0 = n1;
+  }
+  return out;
+}
+
+}  // namespace
+
+// The data on the line x − y = c as a function of s.
+class DiagonalLines::LineData final : public Profile {
+ public:
+  LineData(const DiagonalLines& owner, double c) : o_(owner), c_(c) {}
+  double value(double s, double) const override { return o_.data(s + 0.5 * c_, s - 0.5 * c_); }
+  std::vector<double> breaks(double a, double b, double) const override {
+    return o_.data_breaks(c_, a, b);
+  }
+
+ private:
+  const DiagonalLines& o_;
+  double c_;
+};
+
+DiagonalLines::DiagonalLines(std::shared_ptr<const Field<2>> u0, ScalarFlux f, double umin,
+                             double umax, const Point<2>& lo, double period, bool periodic_data)
+    : u0_(std::move(u0)), f_(std::move(f)), umin_(umin), umax_(umax), lo_(lo), L_(period),
+      periodic_data_(periodic_data) {
+  line(0.0);  // checks f'' > 0 on [umin, umax] (throws std::invalid_argument)
+}
+
+double DiagonalLines::data(double x, double y) const {
+  if (L_ > 0 && !periodic_data_) {
+    const auto wrap = [&](double v, double o) {
+      double r = std::fmod(v - o, L_);
+      if (r < 0) r += L_;
+      return o + r;
+    };
+    x = wrap(x, lo_[0]), y = wrap(y, lo_[1]);
+  }
+  return (*u0_)({x, y}, 0.0);
+}
+
+std::vector<double> DiagonalLines::data_breaks(double c, double a, double b) const {
+  // The point (s + c/2, s − c/2) is (c/2, −c/2) + r d with d = (1, 1)/√2,
+  // r = √2 s.
+  const double r2 = std::sqrt(2.0), d = 1.0 / r2;
+  std::vector<double> out;
+  const auto along = [&](double px, double py, double sa, double sb) {
+    for (double r : u0_->line_breaks({px, py}, {d, d}, r2 * sa, r2 * sb, 0.0)) out.push_back(r / r2);
+  };
+  if (!(L_ > 0) || periodic_data_) {
+    along(0.5 * c, -0.5 * c, a, b);
+    return clip_sorted(out, a, b);
+  }
+  // Seams x = lo_x + kL (s = lo_x + kL − c/2) and y = lo_y + kL
+  // (s = lo_y + kL + c/2).
+  std::vector<double> seams;
+  for (double off : {lo_[0] - 0.5 * c, lo_[1] + 0.5 * c}) {
+    const double k0 = std::floor((a - off) / L_), k1 = std::floor((b - off) / L_);
+    check_period_budget(k0, k1, "the periodic data of a diagonal line (period " + std::to_string(L_) + ")");
+    for (double k = k0; k <= k1 + 1; k += 1.0) seams.push_back(k * L_ + off);
+  }
+  seams = clip_sorted(seams, a, b);
+  out = seams;
+  seams.insert(seams.begin(), a);
+  seams.push_back(b);
+  for (std::size_t i = 0; i + 1 < seams.size(); ++i) {
+    const double sm = 0.5 * (seams[i] + seams[i + 1]);
+    const double kx = std::floor((sm + 0.5 * c - lo_[0]) / L_), ky = std::floor((sm - 0.5 * c - lo_[1]) / L_);
+    along(0.5 * c - kx * L_, -0.5 * c - ky * L_, seams[i], seams[i + 1]);
+  }
+  return clip_sorted(out, a, b);
+}
+
+std::unique_ptr<LaxOleinikProfile> DiagonalLines::line(double c) const {
+  // Period 0 even on the periodic box: the engine then locates the shocks of
+  // each window it is asked about (32 samples of it), not of a whole period,
+  // and keeps no per-line cache; its feet are searched on the (periodic)
+  // data wherever they lie.
+  return std::make_unique<LaxOleinikProfile>(std::make_shared<LineData>(*this, c), f_, umin_,
+                                             umax_, 0.0, 0.0);
+}
+
+double DiagonalLines::operator()(const Point<2>& x, double t) const {
+  if (t <= 0.0) return data(x[0], x[1]);
+  return line(x[0] - x[1])->value(0.5 * (x[0] + x[1]), t);
+}
+
+std::vector<double> DiagonalLines::line_breaks(const Point<2>& p, const Point<2>& d, double a,
+                                               double b, double t) const {
+  // Along the segment: c(r) = c0 + rho r, s(r) = s0 + delta r.
+  const double c0 = p[0] - p[1], rho = d[0] - d[1];
+  const double s0 = 0.5 * (p[0] + p[1]), delta = 0.5 * (d[0] + d[1]);
+  if (!(b > a)) return {};
+  std::vector<double> out;
+  if (rho == 0.0) {
+    if (delta == 0.0) return {};
+    const auto L = line(c0);
+    const double sa = s0 + delta * a, sb = s0 + delta * b;
+    for (double s : L->breaks(std::min(sa, sb), std::max(sa, sb), t)) out.push_back((s - s0) / delta);
+    return clip_sorted(out, a, b);
+  }
+  // Across the lines: s_seg(c) = s0 + beta (c − c0).  A shock curve crosses
+  // the segment where the count of the line's breaks in the strip
+  // (s_seg − w, s_seg] changes; changes at the strip's far edge or inside it
+  // (a shock born, two merging) are dropped by checking that a break sits on
+  // the segment.
+  const double beta = delta / rho;
+  const double ca = c0 + rho * a, cb = c0 + rho * b;
+  const double lo = std::min(ca, cb), hi = std::max(ca, cb), w = 0.5 * (hi - lo);
+  const auto seg = [&](double c) { return s0 + beta * (c - c0); };
+  const auto count = [&](double c) {
+    const double s = seg(c);
+    return line(c)->breaks(s - w, s, t).size();  // open: a break at s counts as outside
+  };
+  const double tol_s = 1e-9 * w;
+  for (double c : sampled_changes(count, lo, hi, 2 * kSamples, kCrossingResolution)) {
+    const double s = seg(c);
+    if (!line(c)->breaks(s - tol_s, s + tol_s, t).empty()) out.push_back((c - c0) / rho);
+  }
+  return clip_sorted(out, a, b);
+}
+
+std::vector<double> DiagonalLines::breaks(const Point<2>& x0, int axis, double a, double b,
+                                          double t) const {
+  Point<2> p = x0, d{};
+  p[axis] = 0.0;
+  d[axis] = 1.0;
+  return line_breaks(p, d, a, b, t);
+}
+
+std::vector<double> DiagonalLines::arc_breaks(const Point<2>&, double, double, double,
+                                              double) const {
+  throw std::logic_error("exact kind diagonal-lax-oleinik: polar and disc cells are not supported (box cells only)");
+}
+
+std::vector<double> DiagonalLines::radial_breaks(const Point<2>&, double, double, double) const {
+  throw std::logic_error("exact kind diagonal-lax-oleinik: polar and disc cells are not supported (box cells only)");
+}
+
+// u on a piece (a, b) of a line that no shock and no image of a break of the
+// data crosses: the characteristics from the feet between y(a) and y(b) do
+// not cross before t, so φ(y) = y + t f'(u0(y)) − s increases there and its
+// one root in [y(a), y(b)] is the foot of s — a bracketed root (TOMS 748,
+// ~10 evaluations of u0) instead of the engine's global search over all
+// candidate feet.  The ends' feet are the engine's, taken 1e-12 inside the
+// piece (its ends may be shocks, where the foot jumps).  Where the bracket
+// fails (a fan: y(a) = y(b); a root on the bracket's end) the engine answers.
+class DiagonalLines::PieceValues {
+ public:
+  PieceValues(const LaxOleinikProfile& L, const Profile& data, const ScalarFlux& f, double a, double b,
+              double t)
+      : L_(L), data_(data), f_(f), t_(t) {
+    const double e = 1e-12 * (b - a);
+    ya_ = L.foot(a + e, t), yb_ = L.foot(b - e, t);
+  }
+  double operator()(double s) const {
+    if (yb_ > ya_) {
+      const auto phi = [&](double y) { return y + t_ * f_.df(data_.value(y, 0.0)) - s; };
+      const double pa = phi(ya_), pb = phi(yb_);
+      if (pa < 0.0 && pb > 0.0) return data_.value(bracketed_root(phi, ya_, yb_, pa, pb), 0.0);
+    }
+    return L_.value(s, t_);
+  }
+
+ private:
+  const LaxOleinikProfile& L_;
+  const Profile& data_;
+  const ScalarFlux& f_;
+  double t_, ya_ = 0.0, yb_ = 0.0;
+};
+
+std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile& L, const Profile& data,
+                                                        double a, double b, double t, const double* level,
+                                                        bool shock_free) const {
+  std::vector<double> s;
+  if (!shock_free) s = L.breaks(a, b, t);
+  s.insert(s.begin(), a);
+  s.push_back(b);
+  std::vector<Piece> out;
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    if (!(s[i + 1] > s[i])) continue;
+    auto u = std::make_shared<PieceValues>(L, data, f_, s[i], s[i + 1], t);
+    if (!level) {
+      out.push_back({s[i], s[i + 1], u});
+      continue;
+    }
+    // Roots of u = k: kinks of |k − u|^p (as quadrature.cpp).
+    const double k = *level;
+    const auto h = [&](double v) { return (*u)(v) - k; };
+    auto r = clip_sorted(extremum_roots(h, s[i], s[i + 1], kLevelSamples, kLevelNoise * std::abs(k)), s[i], s[i + 1]);
+    r.insert(r.begin(), s[i]);
+    r.push_back(s[i + 1]);
+    for (std::size_t j = 0; j + 1 < r.size(); ++j)
+      if (r[j + 1] > r[j]) out.push_back({r[j], r[j + 1], u});
+  }
+  return out;
+}
+
+std::vector<double> DiagonalLines::outer_splits(const Box<2>& cell, double t,
+                                                const double* level) const {
+  const double x0 = cell.lo[0], x1 = cell.hi[0], y0 = cell.lo[1], y1 = cell.hi[1];
+  const double cL = x0 - y1, cR = x1 - y0;
+  // The diamond's s-range on line c: x ∈ [max(x0, y0 + c), min(x1, y1 + c)],
+  // s = x − c/2.  Its ends are kinked in c at the corners c = x0 − y0,
+  // x1 − y1.
+  const auto count = [&](double c) { return split_count(cell, c, t, level); };
+  std::vector<double> out = clip_sorted({x0 - y0, x1 - y1}, cL, cR);
+  std::vector<double> edges = out;
+  edges.insert(edges.begin(), cL);
+  edges.push_back(cR);
+  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
+    const auto ch = sampled_changes(count, edges[i], edges[i + 1], kSamples, kOuterResolution);
+    out.insert(out.end(), ch.begin(), ch.end());
+  }
+  return clip_sorted(out, cL, cR);
+}
+
+std::size_t DiagonalLines::split_count(const Box<2>& cell, double c, double t, const double* level) const {
+  const double a = std::max(cell.lo[0], cell.lo[1] + c) - 0.5 * c;
+  const double b = std::min(cell.hi[0], cell.hi[1] + c) - 0.5 * c;
+  if (!(b > a)) return 0;
+  const LineData data(*this, c);
+  const auto L = line(c);
+  return pieces(*L, data, a, b, t, level, false).size() - 1;
+}
+
+double DiagonalLines::integrate(const Box<2>& cell, double t, const double* level, double p,
+                                std::vector<double> c) const {
+  const double x0 = cell.lo[0], x1 = cell.hi[0], y0 = cell.lo[1], y1 = cell.hi[1];
+  const double cL = x0 - y1, cR = x1 - y0;
+  const double k = level ? *level : 0.0;
+  const auto g = [&](double u) {
+    if (!level) return u;
+    const double e = std::abs(k - u);
+    return p == 1.0 ? e : p == 2.0 ? e * e : std::pow(e, p);
+  };
+  // The scale of |g|: what absolute tolerances are relative to.
+  const double scale = std::max(1e-300, level ? std::max(std::abs(k - umin_), std::abs(k - umax_))
+                                              : std::max(std::abs(umin_), std::abs(umax_)));
+  const double gscale = level ? std::pow(scale, p) : scale;
+  const double width_s = std::min(x1 - x0, y1 - y0);
+  bool shock_free = false;
+  const auto inner = [&](double c) {
+    const double a = std::max(x0, y0 + c) - 0.5 * c, b = std::min(x1, y1 + c) - 0.5 * c;
+    if (!(b > a)) return 0.0;
+    const LineData data(*this, c);
+    const auto L = line(c);
+    double sum = 0.0, err = 0.0;
+    for (const auto& q : pieces(*L, data, a, b, t, level, shock_free))
+      sum += piece_integral([&](double v) { return g((*q.u)(v)); }, q.lo, q.hi, b - a, kRule, &err,
+                            kRelTol * (q.hi - q.lo) * gscale);
+    return sum;
+  };
+  c.insert(c.begin(), cL);
+  c.push_back(cR);
+  double sum = 0.0, error = 0.0;
+  for (std::size_t i = 0; i + 1 < c.size(); ++i) {
+    // An outer piece whose middle line has no break in the diamond has none
+    // on any of its lines (its count is constant between the splits): its
+    // lines skip the engine's shock search.
+    shock_free = t > 0.0 && split_count(cell, 0.5 * (c[i] + c[i + 1]), t, nullptr) == 0;
+    double err = 0.0;
+    sum += piece_integral(inner, c[i], c[i + 1], cR - cL, kRule, &err,
+                          kRelTol * (c[i + 1] - c[i]) * width_s * gscale);
+    error += err;
+  }
+  // As quadrature.cpp: an error estimate a thousand times the requested
+  // accuracy is reported, not returned.
+  const double volume = (x1 - x0) * (y1 - y0);
+  const double bound = 1e3 * kCellTolerance * std::max(std::abs(sum), volume * gscale);
+  if (!(error <= bound)) {
+    char msg[400];
+    std::snprintf(msg, sizeof msg,
+                  "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g: quadrature in (s, c) "
+                  "did not converge (error estimate %g > bound %g)",
+                  x0, x1, y0, y1, t, error, bound);
+    throw std::runtime_error(msg);
+  }
+  return sum;
+}
+
+// At t = 0 the data themselves, by the engine of quadrature.hpp (their
+// breaks are lines and circles it knows), on cells inside the periodic box
+// (there the data need no wrapping).
+bool DiagonalLines::data_cell(const Box<2>& cell, double t) const {
+  if (t > 0.0) return false;
+  if (!(L_ > 0)) return true;
+  for (int i = 0; i < 2; ++i)
+    if (cell.lo[i] < lo_[i] || cell.hi[i] > lo_[i] + L_) return false;
+  return true;
+}
+
+double DiagonalLines::own_cell_integral(const Box<2>& cell, double t) const {
+  if (data_cell(cell, t)) return cell_integral(*u0_, cell, 0.0);
+  return integrate(cell, t, nullptr, 0.0, outer_splits(cell, t, nullptr));
+}
+
+std::vector<double> DiagonalLines::own_cell_deviations(const Box<2>& cell, double t, double k,
+                                                       const std::vector<double>& ps) const {
+  for (double p : ps)
+    if (!(p >= 1.0)) throw std::invalid_argument("cell_deviation: p >= 1");
+  if (data_cell(cell, t)) return cell_deviations(*u0_, cell, 0.0, k, ps);
+  // One set of outer splits (breaks and level crossings) for every p.
+  const auto splits = outer_splits(cell, t, &k);
+  std::vector<double> out;
+  for (double p : ps) out.push_back(integrate(cell, t, &k, p, splits));
+  return out;
+}
+
+}  // namespace sphconv::reference

@@ -1,0 +1,111 @@
+// The decoupling of F = (f(u), f(u)) for any initial data (issue 12), by
+// Lax–Oleinik on each line x − y = c.
+//
+// With s = (x + y)/2 and c = x − y, f(u)_x + f(u)_y = f(u)_s, so on each line
+// x − y = c the problem is the 1D law u_t + f(u)_s = 0 in s with the data
+// s ↦ u0(s + c/2, s − c/2), and the 2D entropy solution is the family of the
+// 1D entropy solutions, line by line (Kružkov's entropy inequalities are the
+// 1D ones on each line, the change of variables being linear with constant
+// Jacobian).  For f strictly convex on the data's range each line is solved
+// by LaxOleinikProfile (lax_oleinik.hpp), for any piecewise-smooth data and
+// past the formation and interaction of shocks.
+//
+// Periodic box [lo, lo + L]²: u0 is read wrapped into the box, so the line
+// x − y = c carries data of period L in s ((x, y) → (x + L, y + L) moves s by
+// L and keeps c); the seams, where the wrapped data may jump, are breaks.
+//
+// Cells: the shocks are curves in the plane that no closed form describes, so
+// box cells are integrated in (s, c) (own_cells.hpp), where the cell is a
+// diamond with Jacobian 1: for fixed c the s-range is an interval, split at
+// the line's breaks (the 1D engine's shocks, to full precision) and, for
+// ∫|k − u|^p, at the roots of u = k on each piece.  The outer integrand
+// I(c) = ∫ g(u(s, c)) ds is split at the diamond's corners and where the
+// number of inner splitting points changes (a shock or a level crossing
+// enters or leaves through an edge, a shock is born or two merge, a level
+// curve is tangent to a line): these c are found between 8 samples per half
+// diamond by bisection to 1e-8 of the cell (a kink of I misplaced by δ
+// costs ~δ² of the integral).  Two such events between two
+// samples whose counts cancel go unseen; the outer Gauss–Kronrod then meets
+// a kink, which costs accuracy (its error estimate is checked, as in
+// quadrature.cpp).  Measured accuracy: tests/reference/diagonal_lines_test.cpp.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "reference/field.hpp"
+#include "reference/flux.hpp"
+#include "reference/lax_oleinik.hpp"
+#include "reference/own_cells.hpp"
+
+namespace sphconv::reference {
+
+class DiagonalLines final : public Field<2>, public OwnCells<2> {
+ public:
+  // u0: the data (read at t = 0).  [umin, umax] bounds u0, f'' > 0 on it
+  // (std::invalid_argument otherwise).  period > 0: the periodic box
+  // lo + [0, period]² (u0 read wrapped into it); period == 0: the plane.
+  // periodic_data: u0 itself has that period in x and y, so the seams of
+  // the box are no breaks (listing them would make every line carry the
+  // images of its seams as kinks: splits that cost and hold nothing).
+  DiagonalLines(std::shared_ptr<const Field<2>> u0, ScalarFlux f, double umin, double umax,
+                const Point<2>& lo = {}, double period = 0.0, bool periodic_data = false);
+
+  double operator()(const Point<2>& x, double t) const override;
+  std::vector<double> breaks(const Point<2>& x0, int axis, double a, double b,
+                             double t) const override;
+  // Along the diagonal (d ∥ (1, 1)): the line's own breaks.  Any other
+  // direction: where the shock curves cross the segment, found as the c at
+  // which the count of a line's breaks in a strip beside the segment
+  // changes (bisection to 1e-14 of the segment), kept where a break sits on
+  // the segment.
+  std::vector<double> line_breaks(const Point<2>& p, const Point<2>& d, double a,
+                                  double b, double t) const override;
+  // Polar and disc cells are not supported (box cells only): these throw.
+  std::vector<double> arc_breaks(const Point<2>& c, double r, double a, double b,
+                                 double t) const override;
+  std::vector<double> radial_breaks(const Point<2>& c, double r0, double r1,
+                                    double t) const override;
+
+  double own_cell_integral(const Box<2>& cell, double t) const override;
+  std::vector<double> own_cell_deviations(const Box<2>& cell, double t, double k,
+                                          const std::vector<double>& ps) const override;
+
+  // The 1D solution on the line x − y = c, as a function of s (a new
+  // profile per call: it holds no more than the line's data).
+  std::unique_ptr<LaxOleinikProfile> line(double c) const;
+  // The c in (c0, c1) at which the outer integrand of the cell is split
+  // (corners and count changes), sorted; level: split at u = *level too.
+  // Exposed for tests.
+  std::vector<double> outer_splits(const Box<2>& cell, double t, const double* level) const;
+
+ private:
+  class LineData;
+  double data(double x, double y) const;  // u0, wrapped into the box if periodic
+  std::vector<double> data_breaks(double c, double a, double b) const;
+  class PieceValues;
+  // The pieces of the inner integral on a line over (a, b): between its
+  // breaks (none looked for if shock_free) and, for a level, the roots of
+  // u = *level; each with the solver of u on its break-free piece.
+  struct Piece {
+    double lo, hi;
+    std::shared_ptr<const PieceValues> u;
+  };
+  std::vector<Piece> pieces(const LaxOleinikProfile& line, const Profile& data, double a, double b,
+                            double t, const double* level, bool shock_free) const;
+  // The number of splitting points of the inner integral on line c.
+  std::size_t split_count(const Box<2>& cell, double c, double t, const double* level) const;
+  // ∫ g(u) over the cell in (s, c), the outer integral split at c.
+  double integrate(const Box<2>& cell, double t, const double* level, double p,
+                   std::vector<double> c) const;
+  bool data_cell(const Box<2>& cell, double t) const;
+
+  std::shared_ptr<const Field<2>> u0_;
+  ScalarFlux f_;
+  double umin_, umax_;
+  Point<2> lo_;
+  double L_;
+  bool periodic_data_;
+};
+
+}  // namespace sphconv::reference
