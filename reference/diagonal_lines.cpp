@@ -18,12 +18,14 @@ namespace {
 constexpr double kRelTol = 0.1 * kCellTolerance;
 constexpr PieceRule kRule{kRelTol, 8, 1e-14};
 // Samples of c per half diamond (or per segment) between which count changes
-// are bisected, and the bisection's resolution relative to the c-range: for
-// the outer splits 1e-8 (I(c) is continuous; a kink of I misplaced by δ
-// costs ~δ² |ΔI'|, 1e-16 of the cell), for crossings of a segment (breaks
-// reported as such) 1e-14.
+// are bisected, and the bisection's resolution relative to the c-range.
+// 1e-14 for the outer splits too: at 1e-8 (where a kink of I(c) misplaced
+// by δ would cost only ~δ²) the outer Gauss–Kronrod of a cell crossed by a
+// shock did not converge (error estimate 3e-10 on a cell of 0.01, Burgers
+// sine data at t = 0.3): near the split the inner pieces are slivers whose
+// ends' feet are ambiguous.
 constexpr int kSamples = 8;
-constexpr double kOuterResolution = 1e-8, kCrossingResolution = 1e-14;
+constexpr double kOuterResolution = 1e-14, kCrossingResolution = 1e-14;
 
 // The c in (lo, hi) where count(c) changes, given count at both ends:
 // bisection until the bracket is below tol (a change of two at one c, a

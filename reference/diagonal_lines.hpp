@@ -23,8 +23,7 @@
 // number of inner splitting points changes (a shock or a level crossing
 // enters or leaves through an edge, a shock is born or two merge, a level
 // curve is tangent to a line): these c are found between 8 samples per half
-// diamond by bisection to 1e-8 of the cell (a kink of I misplaced by δ
-// costs ~δ² of the integral).  Two such events between two
+// diamond by bisection to 1e-14 of the cell.  Two such events between two
 // samples whose counts cancel go unseen; the outer Gauss–Kronrod then meets
 // a kink, which costs accuracy (its error estimate is checked, as in
 // quadrature.cpp).  Measured accuracy: tests/reference/diagonal_lines_test.cpp.
