@@ -258,7 +258,17 @@ std::vector<double> DiagonalLines::outer_splits(const Box<2>& cell, double t,
   // The diamond's s-range on line c: x ∈ [max(x0, y0 + c), min(x1, y1 + c)],
   // s = x − c/2.  Its ends are kinked in c at the corners c = x0 − y0,
   // x1 − y1.
-  const auto count = [&](double c) { return split_count(cell, c, t, level); };
+  // A cell whose sampled lines (2 × 8 + 1 of them) hold no break in the
+  // diamond is taken as shock-free: the level crossings are then counted
+  // without the engine's shock search (a sixth of the cost).  The same
+  // sampling decides, as for the outer pieces of integrate().
+  bool shock_free = false;
+  if (level && t > 0.0) {
+    shock_free = true;
+    for (int i = 0; i <= 2 * kSamples && shock_free; ++i)
+      shock_free = split_count(cell, cL + (cR - cL) * i / (2 * kSamples), t, nullptr, false) == 0;
+  }
+  const auto count = [&](double c) { return split_count(cell, c, t, level, shock_free); };
   std::vector<double> out = clip_sorted({x0 - y0, x1 - y1}, cL, cR);
   std::vector<double> edges = out;
   edges.insert(edges.begin(), cL);
@@ -270,13 +280,14 @@ std::vector<double> DiagonalLines::outer_splits(const Box<2>& cell, double t,
   return clip_sorted(out, cL, cR);
 }
 
-std::size_t DiagonalLines::split_count(const Box<2>& cell, double c, double t, const double* level) const {
+std::size_t DiagonalLines::split_count(const Box<2>& cell, double c, double t, const double* level,
+                                       bool shock_free) const {
   const double a = std::max(cell.lo[0], cell.lo[1] + c) - 0.5 * c;
   const double b = std::min(cell.hi[0], cell.hi[1] + c) - 0.5 * c;
   if (!(b > a)) return 0;
   const LineData data(*this, c);
   const auto L = line(c);
-  return pieces(*L, data, a, b, t, level, false).size() - 1;
+  return pieces(*L, data, a, b, t, level, shock_free).size() - 1;
 }
 
 double DiagonalLines::integrate(const Box<2>& cell, double t, const double* level, double p,
@@ -313,7 +324,7 @@ double DiagonalLines::integrate(const Box<2>& cell, double t, const double* leve
     // An outer piece whose middle line has no break in the diamond has none
     // on any of its lines (its count is constant between the splits): its
     // lines skip the engine's shock search.
-    shock_free = t > 0.0 && split_count(cell, 0.5 * (c[i] + c[i + 1]), t, nullptr) == 0;
+    shock_free = t > 0.0 && split_count(cell, 0.5 * (c[i] + c[i + 1]), t, nullptr, false) == 0;
     double err = 0.0;
     sum += piece_integral(inner, c[i], c[i + 1], cR - cL, kRule, &err,
                           kRelTol * (c[i + 1] - c[i]) * width_s * gscale);

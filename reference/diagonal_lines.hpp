@@ -93,7 +93,8 @@ class DiagonalLines final : public Field<2>, public OwnCells<2> {
   std::vector<Piece> pieces(const LaxOleinikProfile& line, const Profile& data, double a, double b,
                             double t, const double* level, bool shock_free) const;
   // The number of splitting points of the inner integral on line c.
-  std::size_t split_count(const Box<2>& cell, double c, double t, const double* level) const;
+  std::size_t split_count(const Box<2>& cell, double c, double t, const double* level,
+                          bool shock_free) const;
   // ∫ g(u) over the cell in (s, c), the outer integral split at c.
   double integrate(const Box<2>& cell, double t, const double* level, double p,
                    std::vector<double> c) const;

@@ -11,7 +11,8 @@ namespace sphconv::reference {
 // Absolute accuracy requested from every cell integral, relative to |B|.
 inline constexpr double kCellTolerance = 1e-12;
 
-// Box cells of a plane wave in 2D and 3D take the 1D rule of
+// A field that integrates its own box cells (own_cells.hpp: the diagonal
+// decoupling, along its lines) is handed them.  Box cells of a plane wave in 2D and 3D take the 1D rule of
 // plane_wave_cell.hpp.  Other cells take a fixed Chebyshev rule where the
 // field has no break on it and the rule converges (chebyshev_cell.hpp), the
 // adaptive path below otherwise; in 3D (no whole-cell rule) the adaptive

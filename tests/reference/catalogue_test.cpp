@@ -66,6 +66,10 @@ Problem problem_for(const std::string& kind, int dim = 1) {
   if (kind == "diagonal")
     p.initial = {"quadrants", {{"ne", 0.0}, {"nw", -0.5}, {"sw", 1.0}, {"se", 0.5},
                                {"center", std::vector<double>{0.5, 0.5}}}};
+  if (kind == "diagonal-lax-oleinik") {  // the whole plane's solution: exact trace on the walls
+    p.initial = {"sine-product", {{"offset", 0.5}}};
+    p.boundary = {"exact-trace", {}};
+  }
   if (kind == "radial-linear" || kind == "radial") {  // outflow: any domain
     p.flux = {"linear", {}};
     p.velocity_field = {kind, {{"center", std::vector<double>(dim, 0.5)}, {"scale", 1.0}}};
