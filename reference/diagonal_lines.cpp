@@ -306,14 +306,29 @@ double DiagonalLines::integrate(const Box<2>& cell, double t, const double* leve
   const double gscale = level ? std::pow(scale, p) : scale;
   const double width_s = std::min(x1 - x0, y1 - y0);
   bool shock_free = false;
+  // A budget of line values per cell (~10 s): where a break is not split at
+  // (two shocks about to merge that the engine's window sampling sees as
+  // one, DISABLED_QuadrantCellAveragesAgreeWithTheClosedForms), both
+  // Gauss–Kronrod levels bisect to their depth and fall back to tanh–sinh,
+  // and a cell ran for hours; it is reported instead.
+  constexpr long kBudget = 5'000'000;
+  long evaluations = 0;
   const auto inner = [&](double c) {
+    if (evaluations > kBudget) {
+      char msg[300];
+      std::snprintf(msg, sizeof msg,
+                    "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g: more than %ld line "
+                    "values (a break of the solution not split at)",
+                    x0, x1, y0, y1, t, kBudget);
+      throw std::runtime_error(msg);
+    }
     const double a = std::max(x0, y0 + c) - 0.5 * c, b = std::min(x1, y1 + c) - 0.5 * c;
     if (!(b > a)) return 0.0;
     const LineData data(*this, c);
     const auto L = line(c);
     double sum = 0.0, err = 0.0;
     for (const auto& q : pieces(*L, data, a, b, t, level, shock_free))
-      sum += piece_integral([&](double v) { return g((*q.u)(v)); }, q.lo, q.hi, b - a, kRule, &err,
+      sum += piece_integral([&](double v) { return ++evaluations, g((*q.u)(v)); }, q.lo, q.hi, b - a, kRule, &err,
                             kRelTol * (q.hi - q.lo) * gscale);
     return sum;
   };

@@ -27,6 +27,10 @@
 // samples whose counts cancel go unseen; the outer Gauss–Kronrod then meets
 // a kink, which costs accuracy (its error estimate is checked, as in
 // quadrature.cpp).  Measured accuracy: tests/reference/diagonal_lines_test.cpp.
+// Known limitation: the engine lists one shock per 1/32 of the window it
+// searches, so two shocks about to merge can be one break; the jump left
+// inside a piece makes Gauss–Kronrod bisect to its depth, and a cell that
+// exceeds a budget of line values throws (reference/README.md).
 #pragma once
 
 #include <memory>

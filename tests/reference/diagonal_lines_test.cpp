@@ -79,12 +79,16 @@ TEST(DiagonalLines, AgreesWithTheClosedFormsOnQuadrants) {
 
 // Known failures on four-quadrant cells, kept as a record (run with
 // --gtest_also_run_disabled_tests): the cell [0.6, 0.7] × [0.5, 0.6] throws
-// "did not converge" (outer error estimate 9e-9 against a bound of 1e-11);
-// the cell [0.62, 0.7] × [0.52, 0.6] had not finished after 15 minutes (its
-// outer splits, 5 of them, take 50 ms and its line values 2 µs: the time is
-// in the inner and outer Gauss–Kronrod bisecting to their depth and falling
-// back to tanh–sinh, i.e. some kink of I(c) or of u on a line is not split
-// at).  Not understood yet.
+// "did not converge" (outer error estimate 9e-9 against a bound of 1e-11)
+// or, since the budget of line values per cell, "more than 5000000 line
+// values" after 2 s; the cell [0.62, 0.7] × [0.52, 0.6] ran for more than 15
+// minutes before the budget.  Its outer splits (5, in 50 ms) put the merge
+// of the two shocks 1 | 0.5 | 0 at c = 0.1256 instead of c = 0.125: for c
+// just past the merge the two shocks are closer than the engine's sampling
+// of the window ((b − a)/32) and are listed as one, so a jump sits unlisted
+// inside an inner piece.  Searching each break's neighbourhood again at
+// 1/32 of the scale (three levels) moved the split to 0.12509 and did not
+// make the cell finish in 5 minutes.  Not solved.
 TEST(DiagonalLines, DISABLED_QuadrantCellAveragesAgreeWithTheClosedForms) {
   const Spec q{"quadrants", {{"ne", 0.0}, {"nw", -0.5}, {"sw", 1.0}, {"se", 0.5},
                              {"center", std::vector<double>{0.5, 0.5}}}};
