@@ -197,16 +197,21 @@ std::vector<double> DiagonalLines::radial_breaks(const Point<2>&, double, double
 // not cross before t, so φ(y) = y + t f'(u0(y)) − s increases there and its
 // one root in [y(a), y(b)] is the foot of s — a bracketed root (TOMS 748,
 // ~10 evaluations of u0) instead of the engine's global search over all
-// candidate feet.  The ends' feet are the engine's, taken 1e-12 inside the
-// piece (its ends may be shocks, where the foot jumps).  Where the bracket
-// fails (a fan: y(a) = y(b); a root on the bracket's end) the engine answers.
+// candidate feet.  The ends' feet are the engine's, taken e = 1e-9 (b − a)
+// + 1e-12 inside the piece: its ends may be shocks, where the foot jumps, and
+// the engine's minimiser switches sides where two G values agree to their
+// rounding (~1e-14), not exactly at the shock it lists (at 4e-14 inside, on
+// a shock of Burgers sine-product data, the foot of the other side came
+// back, the bracket held three roots and a cell did not converge).  Where
+// the bracket fails (a fan: y(a) = y(b); s within e of an end, where φ has
+// one sign on it) the engine answers.
 class DiagonalLines::PieceValues {
  public:
   PieceValues(const LaxOleinikProfile& L, const Profile& data, const ScalarFlux& f, double a, double b,
               double t)
       : L_(L), data_(data), f_(f), t_(t) {
-    const double e = 1e-12 * (b - a);
-    ya_ = L.foot(a + e, t), yb_ = L.foot(b - e, t);
+    const double e = 1e-9 * (b - a) + 1e-12 * (1 + std::abs(a) + std::abs(b));
+    if (b - a > 4 * e) ya_ = L.foot(a + e, t), yb_ = L.foot(b - e, t);
   }
   double operator()(double s) const {
     if (yb_ > ya_) {
