@@ -349,7 +349,7 @@ int main(int argc, char** argv) {
   bench->add_option("--data", bench_config.data, "random | smooth");
   bench->add_flag("--moving", bench_config.moving, "advect the particles (pairs rebuilt every step)");
   bench->add_flag("--shuffled", bench_config.shuffled, "hand the particles over in random order");
-  bench->add_option("--pairs", bench_config.pairs, "stored | on-the-fly");
+  bench->add_option("--pairs", bench_config.pairs, "stored | on-the-fly | lattice (one stencil of offsets; static lattices only)");
   bench->add_option("--threads", bench_config.threads, "threads of the step")->check(CLI::PositiveNumber);
   bench->add_option("--repeats", bench_config.repeats, "steps timed (the median is reported)")->check(CLI::PositiveNumber);
   bench->add_flag("!--no-plain", bench_config.plain, "skip the plain loop");

@@ -14,6 +14,16 @@ file(GLOB SPHCONV_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/harness/provenance.cpp PROPERTIES COMPILE_DEFINITIONS
   "SPHCONV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";SPHCONV_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";SPHCONV_CXX_FLAGS=\"${SPHCONV_CXX_FLAGS}\";SPHCONV_COMPILE_OPTIONS=\"${SPHCONV_COMPILE_OPTIONS}\";SPHCONV_COMPILER=\"${SPHCONV_COMPILER}\"")
 
+# The pair loops: -fno-trapping-math lets g++ compute both sides of a
+# selection (the branch-free E-fluxes of numerical_flux.hpp) and so vectorise
+# the loops; without it, a multiplication or division under a condition, or a
+# condition on a loop-invariant s, keeps a branch and the loop stays scalar.
+# It changes no value (IEEE results are the same; only whether an operation
+# whose result is discarded may run), so the regression baselines and the
+# bitwise tests are untouched by it.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/method/flux_kernel.cpp PROPERTIES COMPILE_OPTIONS
+  -fno-trapping-math)
+
 # suffix "" is the library; "_faults" the same with the test-only defects of
 # lib/method/fault_injection.hpp compiled in (only tests/regression's
 # fault-injection test links it).

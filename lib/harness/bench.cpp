@@ -145,7 +145,8 @@ std::string bench_in(const BenchConfig& c) {
   config.velocity = std::make_shared<ConstantField<dim>>(Vec<dim>::Ones());
   if (c.moving) config.advection = std::make_shared<ConstantField<dim>>(Vec<dim>::Constant(0.3));
   if (c.pairs == "on-the-fly") config.pair_storage = PairStorage::on_the_fly;
-  else if (c.pairs != "stored") throw std::invalid_argument("bench: --pairs must be stored or on-the-fly");
+  else if (c.pairs == "lattice") config.pair_storage = PairStorage::lattice;
+  else if (c.pairs != "stored") throw std::invalid_argument("bench: --pairs must be stored, on-the-fly or lattice");
   FluxChoice choice;
   choice.flux = flux_from_name(c.flux);
   choice.polynomial_coefficients = kBenchPolynomial;

@@ -18,7 +18,7 @@ struct BenchConfig {
   std::string data = "random";  // random (u uniform in [0, 1]) | smooth (a sine wave)
   bool moving = false;          // advect the particles: pairs rebuilt every step
   bool shuffled = false;        // hand the particles over in random order
-  std::string pairs = "stored"; // stored | on-the-fly
+  std::string pairs = "stored"; // stored | on-the-fly | lattice
   int threads = 1;
   int repeats = 7;              // steps timed; the median is reported
   bool plain = true;            // also time the plain loop

@@ -310,7 +310,9 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   c.pair_storage = pair_storage_of(s, estimate_work(s));
   c.rebuild_every_step = options.rebuild_every_step;
   r.pairs = pair_storage_name(c.pair_storage);
-  r.modelled.push_back(c.pair_storage == PairStorage::stored ? "pairs stored" : "pairs computed on the fly");
+  r.modelled.push_back(c.pair_storage == PairStorage::stored    ? "pairs stored"
+                       : c.pair_storage == PairStorage::lattice ? "pairs as one lattice stencil"
+                                                                : "pairs computed on the fly");
   std::unique_ptr<Solver<dim>> solver;
   try {
     solver = std::make_unique<Solver<dim>>(c, std::move(init.p), make_flux_kernel(flux_choice(s)));

@@ -382,6 +382,19 @@ std::string scheme_label(const Scene& s) {
   return s.scheme_order == 1 ? "fv1" : "fv2-" + s.scheme_limiter;
 }
 
+std::string lattice_pairs_refusal(const Scene& s) {
+  if (s.scheme_method != "sph") return "the SPH scheme (the finite-volume scheme has no pairs)";
+  if ((s.domain.shape != "interval" && s.domain.shape != "box") || !s.domain.periodic)
+    return "a periodic interval or box";
+  if (s.discretization.particles != "lattice") return "particles = \"lattice\"";
+  if (s.discretization.smoothing != "fixed") return "smoothing = \"fixed\"";
+  if (s.boundary.method != "none") return "no boundary model";
+  if (s.model.advection.kind != "none") return "particles that do not move (no advection)";
+  if (!s.model.terms.empty()) return "one flux term";
+  if (!s.model.velocity_field.kind.empty()) return "a constant flux velocity (no velocity_field)";
+  return "";
+}
+
 reference::Problem problem_of(const Scene& scene) {
   reference::Problem problem;
   problem.flux = scene.model.flux;
@@ -695,9 +708,9 @@ Scene parse_scene(toml::table table, const std::string& file) {
   for (const char* k : {"jitter", "seed"})
     if (disc.has(k) && z.particles != "jittered")
       disc.fail(k, std::string("no ") + k + " unless particles = \"jittered\"", '"' + z.particles + '"');
-  z.pairs = disc.string("pairs", "auto", "auto | stored | on-the-fly");
-  if (z.pairs != "auto" && z.pairs != "stored" && z.pairs != "on-the-fly")
-    disc.fail("pairs", "auto | stored | on-the-fly", '"' + z.pairs + '"');
+  z.pairs = disc.string("pairs", "auto", "auto | stored | on-the-fly | lattice");
+  if (z.pairs != "auto" && z.pairs != "stored" && z.pairs != "on-the-fly" && z.pairs != "lattice")
+    disc.fail("pairs", "auto | stored | on-the-fly | lattice", '"' + z.pairs + '"');
   // Variable smoothing length (read with eps and n_sph, below): what it does
   // not support yet is refused, not ignored.
   if (z.smoothing == "fixed") {
@@ -839,6 +852,10 @@ Scene parse_scene(toml::table table, const std::string& file) {
   if (!(s.limits.max_particles > 0.0)) limits.fail("max_particles", "a number > 0");
   if (z.pairs == "on-the-fly" && s.boundary.method != "none")
     disc.fail("pairs", "stored or auto with a boundary model (pairs on the fly do not support one yet)", "\"on-the-fly\"");
+  if (z.pairs == "lattice") {
+    const std::string why = lattice_pairs_refusal(s);
+    if (!why.empty()) disc.fail("pairs", "auto | stored | on-the-fly here (\"lattice\" needs " + why + ")", "\"lattice\"");
+  }
   top.node("domain"), top.node("model"), top.node("initial"), top.node("scheme"), top.node("boundary"),
       top.node("discretization"), top.node("exact"), top.node("errors"), top.node("limits");
   for (Section* sec : {&top, &domain, &model, &initial, &scheme, &boundary, &disc, &exact, &errors, &limits}) sec->finish();

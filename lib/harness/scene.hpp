@@ -86,7 +86,7 @@ struct Scene {
     std::string particles = "lattice"; // lattice | jittered
     double jitter = 0.5;
     std::uint64_t seed = 1;
-    std::string pairs = "auto";        // auto | stored | on-the-fly (lib/method/pair_storage.hpp)
+    std::string pairs = "auto";        // auto | stored | on-the-fly | lattice (lib/method/pair_storage.hpp)
     // fixed | symmetric | gather | scatter (lib/method/smoothing.hpp); with a
     // variable one, eps is the nominal h (n_sph/ω_d)^{1/d} and ε_k ∈ [ε_0/b, b ε_0].
     std::string smoothing = "fixed";
@@ -148,6 +148,12 @@ std::string scene_key_error(const Scene& scene, const std::string& section, cons
 // The scheme as one word, for summary.json and the sweep tables: "sph",
 // "fv1", "fv2-minmod" or "fv2-mc".
 std::string scheme_label(const Scene& scene);
+
+// Why the scene's pairs cannot be one lattice stencil ([discretization]
+// pairs = "lattice", lib/method/lattice_stencil.hpp), or "" if they can: the
+// SPH scheme on a lattice of a periodic box, fixed ε, no boundary model, no
+// advection, one flux term with a constant V.
+std::string lattice_pairs_refusal(const Scene& scene);
 
 // What reference/ needs to know of the scene's problem.
 reference::Problem problem_of(const Scene& scene);

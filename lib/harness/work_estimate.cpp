@@ -199,6 +199,8 @@ WorkEstimate estimate_work(const Scene& s) {
 PairStorage pair_storage_of(const Scene& s, const WorkEstimate& w) {
   // A variable smoothing length builds its pair coefficients with stored pairs.
   if (s.discretization.smoothing != "fixed" && s.discretization.pairs == "auto") return PairStorage::stored;
+  // A lattice of a periodic box: one stencil, nothing per pair (lattice_stencil.hpp).
+  if (s.discretization.pairs == "auto" && lattice_pairs_refusal(s).empty()) return PairStorage::lattice;
   return choose_pair_storage(s.discretization.pairs, w.pairs, s.dimension, s.boundary.method != "none",
                              s.model.advection.kind != "none", s.limits.max_pair_memory);
 }

@@ -1,6 +1,7 @@
 #include "lib/method/flux_kernel.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "lib/method/fault_injection.hpp"
 #include "lib/method/pair_geometry.hpp"
@@ -18,7 +19,7 @@ struct PairContribution {
 };
 
 template <class G>
-inline PairContribution<G> contribution(const G& g, double wk, double wl, double coef, double s, double uk,
+[[gnu::always_inline]] inline PairContribution<G> contribution(const G& g, double wk, double wl, double coef, double s, double uk,
                                         double ul) {
   const PairFlux f = pair_flux(g, s, uk, ul);
   return {wk * wl * coef * f.g, f.c_kl, f.c_lk};
@@ -202,6 +203,11 @@ class FluxKernelOf final : public FluxKernel {
     on_the_fly(p, w, u, rate, c_max, gamma);
   }
 
+  void pairs(const LatticeStencil& p, const double* w, const double* u, double* rate,
+             double* c_max) const override {
+    lattice(p, w, u, rate, c_max);
+  }
+
   double one_sided(const OneSidedTerms& t, const double* w, const double* u, double* mass_rate,
                    double* c_max) const override {
     double total = 0.0;
@@ -249,6 +255,35 @@ class FluxKernelOf final : public FluxKernel {
     });
   }
 
+  // The gather over the stencil (lattice_stencil.hpp): rows along the last
+  // axis on the threads, in each row the offsets in their order, and for
+  // each offset the sites of the row in up to three runs of contiguous l
+  // (the periodic wrap of the last axis), each a vectorised map with k's
+  // sums in place.
+  void lattice(const LatticeStencil& st, const double* w, const double* u, double* rate, double* c_max) const {
+    const long m = st.n.back();
+    const long rows = static_cast<long>(st.sites()) / std::max(1L, m);
+    parallel_for_each(rows, [&](long row) {
+      const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(m);
+      double* __restrict rk = rate + base;
+      double* __restrict ck = c_max + base;
+      const double* __restrict uk = u + base;
+      const double* __restrict wk = w + base;
+      for_each_stencil_run(st, row, [&](std::size_t p, long j0, long j1, long shift) {
+        const double* __restrict ul = u + shift;
+        const double* __restrict wl = w + shift;
+        const double coef = st.coef[p], s = st.s[p];
+#pragma omp simd
+        for (long j = j0; j < j1; ++j) {
+          const auto c = contribution(g_, wk[j], wl[j], coef, s, uk[j], ul[j]);
+          const double c_old = ck[j];  // a local: std::max of two loads would not vectorise
+          rk[j] += c.flow;
+          ck[j] = std::max(c_old, c.c_kl);
+        }
+      });
+    });
+  }
+
   G g_;
 };
 
@@ -282,6 +317,13 @@ std::unique_ptr<FluxKernel> with_numerical_flux(NumericalFluxKind kind, Flux flu
 }
 
 }  // namespace
+
+namespace {
+[[noreturn]] void no_lattice() {
+  throw std::invalid_argument("this flux kernel has no lattice form (pairs = \"lattice\" takes one flux term)");
+}
+}  // namespace
+void FluxKernel::pairs(const LatticeStencil&, const double*, const double*, double*, double*) const { no_lattice(); }
 
 std::unique_ptr<FluxKernel> make_flux_kernel(const FluxChoice& c) {
   if (c.terms.size() >= 2) return make_terms_kernel(c.terms, c.numerical_flux);

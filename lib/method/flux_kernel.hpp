@@ -13,7 +13,8 @@
 //    counts beyond the memory budget.
 // Both visit the pairs in rows of equal k and slab after slab
 // (lib/method/slab_schedule.hpp): OpenMP threads, and results bitwise independent of
-// their number.
+// their number.  A third form, for a lattice on a periodic box, needs no
+// pairs at all: one stencil of offsets (lib/method/lattice_stencil.hpp).
 #pragma once
 
 #include <memory>
@@ -22,6 +23,7 @@
 
 #include "lib/method/flux_terms.hpp"
 #include "lib/method/kernel.hpp"
+#include "lib/method/lattice_stencil.hpp"
 #include "lib/method/neighbours.hpp"
 #include "lib/method/numerical_flux.hpp"
 #include "lib/method/scalar_flux.hpp"
@@ -74,6 +76,13 @@ class FluxKernel {
                      double* gamma) const = 0;
   virtual void pairs(const OnTheFlyPairs<3>& p, const double* w, const double* u, double* mass_rate, double* c_max,
                      double* gamma) const = 0;
+
+  // The lattice's pairs (lattice_stencil.hpp): for every site k, over the
+  // stencil's offsets in their order, mass_rate[k] += w_k w_l coef g(s, u_k,
+  // u_l) and c_max[k] = max(c_max[k], C(s, u_k, u_l)), l = k + o.  Sites in
+  // row-major order.  The CFL sums are fixed (the solver adds them once).
+  virtual void pairs(const LatticeStencil& p, const double* w, const double* u, double* mass_rate,
+                     double* c_max) const;
 
   // mass_rate[k] += w_k coef g(s, u_k, b); c_max[k] = max(c_max[k], C(s, u_k, b)).
   // Returns Σ w_k coef g, the total rate of mass the boundary terms remove.

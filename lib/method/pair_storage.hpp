@@ -3,13 +3,16 @@
 // 48 + 24 d while building), or found and measured on the fly every step
 // (nothing per pair in memory: per-particle memory independent of the
 // neighbour count).  Both give the same bits (tests/lib/pair_storage_test.cpp).
+// On a lattice of a periodic box there is a third way: no pairs at all, one
+// stencil of offsets (lib/method/lattice_stencil.hpp; equal to the others to
+// round-off, not bitwise).
 #pragma once
 
 #include <string>
 
 namespace sphconv {
 
-enum class PairStorage { stored, on_the_fly };
+enum class PairStorage { stored, on_the_fly, lattice };
 
 // Peak bytes per stored pair while the terms are built: the pair list
 // (k, l, d, r), |A|, n, x_kl and the terms (k, l, coef, s).
@@ -23,11 +26,14 @@ inline PairStorage choose_pair_storage(const std::string& requested, double pair
                                        bool moving, double budget) {
   if (requested == "stored") return PairStorage::stored;
   if (requested == "on-the-fly") return PairStorage::on_the_fly;
+  if (requested == "lattice") return PairStorage::lattice;
   if (boundary) return PairStorage::stored;
   if (moving || !(pairs * stored_pair_bytes(dim) <= budget)) return PairStorage::on_the_fly;
   return PairStorage::stored;
 }
 
-inline std::string pair_storage_name(PairStorage s) { return s == PairStorage::stored ? "stored" : "on-the-fly"; }
+inline std::string pair_storage_name(PairStorage s) {
+  return s == PairStorage::stored ? "stored" : s == PairStorage::lattice ? "lattice" : "on-the-fly";
+}
 
 }  // namespace sphconv

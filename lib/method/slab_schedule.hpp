@@ -44,30 +44,36 @@ inline double this_thread_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// f(i) for i = 0 .. n − 1 on the threads of the run (OpenMP; dynamic
+// schedule, so f must not depend on which thread runs it), the workers' CPU
+// time added to worker_cpu_seconds().
+template <class F>
+void parallel_for_each(long n, F&& f) {
+  if (n == 1 || omp_get_max_threads() == 1) {
+    for (long i = 0; i < n; ++i) f(i);
+    return;
+  }
+  double& sink = worker_cpu_seconds();
+#pragma omp parallel
+  {
+    const bool worker = omp_get_thread_num() != 0;
+    const double t0 = worker ? this_thread_cpu_seconds() : 0.0;
+#pragma omp for schedule(dynamic, 1) nowait
+    for (long i = 0; i < n; ++i) f(i);
+    if (worker) {
+      const double spent = this_thread_cpu_seconds() - t0;
+#pragma omp atomic
+      sink += spent;
+    }
+  }
+}
+
 // f(j) for every slab, pass after pass, the slabs of a pass on the threads of
 // the run (OpenMP; one thread runs them in the same order).
 template <class F>
 void for_each_slab(const SlabPasses& passes, F&& f) {
-  double& sink = worker_cpu_seconds();
-  for (const auto& pass : passes) {
-    const long n = static_cast<long>(pass.size());
-    if (n == 1 || omp_get_max_threads() == 1) {
-      for (long i = 0; i < n; ++i) f(pass[static_cast<std::size_t>(i)]);
-      continue;
-    }
-#pragma omp parallel
-    {
-      const bool worker = omp_get_thread_num() != 0;
-      const double t0 = worker ? this_thread_cpu_seconds() : 0.0;
-#pragma omp for schedule(dynamic, 1) nowait
-      for (long i = 0; i < n; ++i) f(pass[static_cast<std::size_t>(i)]);
-      if (worker) {
-        const double spent = this_thread_cpu_seconds() - t0;
-#pragma omp atomic
-        sink += spent;
-      }
-    }
-  }
+  for (const auto& pass : passes)
+    parallel_for_each(static_cast<long>(pass.size()), [&](long i) { f(pass[static_cast<std::size_t>(i)]); });
 }
 
 }  // namespace sphconv

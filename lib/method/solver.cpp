@@ -77,11 +77,33 @@ Solver<dim>::Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::u
   if (variable() && config_.boundary)
     throw std::invalid_argument("smoothing " + smoothing_name(config_.smoothing) +
                                 " does not support a boundary model yet (θ_k and the ghosts assume one ε)");
+  if (lattice()) {
+    // (lattice_stencil.hpp) One geometry for every pair: only what keeps it one.
+    const auto refuse = [](const std::string& why) {
+      throw std::invalid_argument("pairs = \"lattice\" needs " + why);
+    };
+    if (config_.boundary) refuse("no boundary model (a box periodic on every axis)");
+    if (config_.advection) refuse("particles that do not move (no [model] advection)");
+    if (!term_fields_.empty()) refuse("one flux term");
+    if (variable()) refuse("a fixed smoothing length");
+    if (config_.velocity->depends_on_x()) refuse("a flux velocity that does not depend on x");
+  }
   bool periodic_last = config_.box.periodic[dim - 1];
   passes_ = slab_passes(cells_.slabs(), periodic_last);
   keep_geometry_ = velocity_depends_on_t() || config_.advection;
-  // Cell order: neighbours in memory are neighbours in space.
-  particles_.permute(cells_.cell_order(particles_.x));
+  // Cell order: neighbours in memory are neighbours in space.  On a
+  // lattice: its row-major order, which the stencil's loop needs.
+  if (lattice()) {
+    std::vector<long> sites;
+    const std::vector<std::uint32_t> order = lattice_order<dim>(config_.box, particles_.x, sites);
+    if (order.empty())
+      throw std::invalid_argument("pairs = \"lattice\" needs the particles on a lattice of a box periodic on "
+                                  "every axis (one particle per site)");
+    particles_.permute(order);
+    stencil_.n = sites;
+  } else {
+    particles_.permute(cells_.cell_order(particles_.x));
+  }
   const auto [lo, hi] = std::minmax_element(particles_.u.begin(), particles_.u.end());
   data_lo_ = particles_.size() ? *lo : 0.0;
   data_hi_ = particles_.size() ? *hi : 0.0;
@@ -118,6 +140,21 @@ void Solver<dim>::rebuild_geometry() {
       for (std::size_t k = 0; k < order.size(); ++k) w0[k] = w_initial_[order[k]];
       w_initial_.swap(w0);
     }
+  }
+  if (lattice()) {
+    stencil_ = build_lattice_stencil<dim>(config_.box, stencil_.n, kernel_, (*config_.velocity)(Vec<dim>::Zero(), t_));
+    // (54): Σ_l Γ_kl = Σ_o 2 w_l |A|, fixed (the particles do not move).
+    const long m = stencil_.n.back();
+    const double* w = particles_.w.data();
+    std::fill(gamma_.begin(), gamma_.end(), 0.0);
+    for (long row = 0; row < static_cast<long>(particles_.size()) / m; ++row) {
+      double* g = gamma_.data() + row * m;
+      for_each_stencil_run(stencil_, row, [&](std::size_t p, long j0, long j1, long shift) {
+        for (long j = j0; j < j1; ++j) g[j] += w[shift + j] * stencil_.coef[p];
+      });
+    }
+    update_directions(t_);
+    return;
   }
   if (!stored()) {
     cells_.bin(particles_.x);
@@ -254,7 +291,11 @@ template <int dim>
 void Solver<dim>::update_directions(double t) {
   if (!term_fields_.empty()) return update_term_directions(t);
   const VectorField<dim>& V = *config_.velocity;
-  if (stored() && geometry_.size() == terms_.size()) {
+  if (lattice()) {
+    update_lattice_directions(stencil_, V(Vec<dim>::Zero(), t));
+    pair_s_max_ = 0.0;
+    for (double s : stencil_.s) pair_s_max_ = std::max(pair_s_max_, std::abs(s));
+  } else if (stored() && geometry_.size() == terms_.size()) {
     pair_s_max_ = 0.0;
     for (std::size_t p = 0; p < geometry_.size(); ++p) {
       // (29): the flux of a pair is evaluated at its midpoint x_kl.
@@ -322,6 +363,8 @@ StepReport Solver<dim>::step(double t_max) {
   std::fill(c_max_.begin(), c_max_.end(), 0.0);
   if (stored()) {
     flux_->pairs(terms_, w.data(), u.data(), mass_rate_.data(), c_max_.data());
+  } else if (lattice()) {
+    flux_->pairs(stencil_, w.data(), u.data(), mass_rate_.data(), c_max_.data());
   } else {
     std::fill(gamma_.begin(), gamma_.end(), 0.0);  // (54), summed by the same loop
     flux_->pairs(on_the_fly_pairs(t_), w.data(), u.data(), mass_rate_.data(), c_max_.data(), gamma_.data());
@@ -450,7 +493,9 @@ void Solver<dim>::run(double t_end, const std::function<void(const Solver&, cons
 template <int dim>
 NeighbourStats Solver<dim>::neighbour_stats() const {
   std::vector<long> count(particles_.size(), 0);
-  if (stored()) {
+  if (lattice()) {
+    std::fill(count.begin(), count.end(), static_cast<long>(stencil_.size()));
+  } else if (stored()) {
     for (std::size_t p = 0; p < terms_.size(); ++p) ++count[terms_.k[p]], ++count[terms_.l[p]];
   } else {
     CountNeighbours<dim> c{count};

@@ -25,6 +25,7 @@
 #include "lib/method/box.hpp"
 #include "lib/method/flux_kernel.hpp"
 #include "lib/method/kernel.hpp"
+#include "lib/method/lattice_stencil.hpp"
 #include "lib/method/neighbours.hpp"
 #include "lib/method/pair_geometry.hpp"
 #include "lib/method/pair_storage.hpp"
@@ -176,6 +177,7 @@ class Solver {
   void update_directions(double t);
   OnTheFlyPairs<dim> on_the_fly_pairs(double t) const;
   bool stored() const { return config_.pair_storage == PairStorage::stored; }
+  bool lattice() const { return config_.pair_storage == PairStorage::lattice; }
   void move_particles(double t, double tau);
   void check_quadrature();
   bool variable() const { return config_.smoothing != Smoothing::fixed; }
@@ -196,6 +198,7 @@ class Solver {
   void update_boundary(double t);  // the one-sided terms' s (all terms) and b at time t
   void update_term_directions(double t);
   PairTerms terms_;
+  LatticeStencil stencil_;  // pairs = lattice
   OneSidedTerms one_sided_;
   std::vector<double> gamma_;  // Σ_l Γ_kl + θ_k
   std::vector<double> mass_rate_, c_max_, w_old_, w_initial_;
