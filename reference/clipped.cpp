@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "reference/ball_cell.hpp"
 #include "reference/initial_fields.hpp"
 #include "reference/level_tangency.hpp"
 #include "reference/profile.hpp"
@@ -13,6 +14,11 @@
 
 namespace sphconv::reference {
 namespace {
+
+BallShape ball_of(const DomainShape& d) {
+  if (d.center.size() != 3) throw std::invalid_argument("clip: a ball's centre has 3 coordinates");
+  return {{d.center[0], d.center[1], d.center[2]}, d.radius};
+}
 
 // u inside a disc or polygon, 0 outside; the clip boundary adds breaks.
 class ClippedField final : public Field<2> {
@@ -284,8 +290,35 @@ namespace {
 template <int dim>
 bool inside(const Box<dim>& cell, const DomainShape& d) {
   if constexpr (dim == 2) return box_inside(cell, d);
+  if constexpr (dim == 3)
+    if (d.shape == "ball") return classify(cell, ball_of(d)) == BallCut::inside;
   (void)cell, (void)d;
   return false;
+}
+
+// A box cut by a ball's sphere (3D): ball_cell.hpp's rule, not the
+// clipped-field path (whose nested adaptive sections are ~10³ times the cost
+// there); a box missing the ball is empty.
+template <int dim>
+bool cut_by_ball(const Box<dim>& cell, const DomainShape& d) {
+  if constexpr (dim == 3) {
+    if (d.shape == "ball") return classify(cell, ball_of(d)) != BallCut::inside;
+  } else {
+    if (d.shape == "ball") throw std::invalid_argument("clip: a ball is 3D");
+  }
+  (void)cell;
+  return false;
+}
+
+template <int dim>
+const Box<3>& as3(const Box<dim>& cell) {
+  if constexpr (dim == 3) return cell;
+  throw std::logic_error("as3: not 3D");
+}
+template <int dim>
+const Field<3>& as3(const Field<dim>& u) {
+  if constexpr (dim == 3) return u;
+  throw std::logic_error("as3: not 3D");
 }
 }  // namespace
 
@@ -293,6 +326,8 @@ template <int dim>
 double cell_integral_clipped(const Field<dim>& u, const Box<dim>& cell,
                              const DomainShape& d, double t) {
   if (inside(cell, d)) return cell_integral(u, cell, t);
+  if (cut_by_ball(cell, d))
+    return classify(as3(cell), ball_of(d)) == BallCut::cut ? ball_cell_integral(as3(u), as3(cell), ball_of(d), t) : 0.0;
   return with_clip(u, cell, d, [t](const Field<dim>& f, const Box<dim>& b) {
     return cell_integral(f, b, t);
   });
@@ -305,6 +340,8 @@ double clipped_volume(const Box<dim>& cell, const DomainShape& d) {
     for (int i = 0; i < dim; ++i) v *= cell.hi[i] - cell.lo[i];
     return v;
   }
+  if (cut_by_ball(cell, d))
+    return classify(as3(cell), ball_of(d)) == BallCut::cut ? ball_cell_volume(as3(cell), ball_of(d)) : 0.0;
   const ConstantField<dim> one(1.0);
   return cell_integral_clipped(one, cell, d, 0.0);
 }
@@ -321,6 +358,7 @@ template <int dim>
 double cell_deviation_clipped(const Field<dim>& u, const Box<dim>& cell,
                               const DomainShape& d, double t, double c, double p) {
   if (inside(cell, d)) return cell_deviation(u, cell, t, c, p);
+  if (cut_by_ball(cell, d)) return cell_deviations_clipped(u, cell, d, t, c, {p}).front();
   // Outside Ω the clipped field is 0, so subtract the outside part |c|^p |B \ Ω|.
   double vol = 1.0;
   for (int i = 0; i < dim; ++i) vol *= cell.hi[i] - cell.lo[i];
@@ -339,6 +377,10 @@ std::vector<double> cell_deviations_clipped(const Field<dim>& u, const Box<dim>&
                                             const DomainShape& d, double t, double c,
                                             const std::vector<double>& ps) {
   if (inside(cell, d)) return cell_deviations(u, cell, t, c, ps);
+  if (cut_by_ball(cell, d)) {
+    if (classify(as3(cell), ball_of(d)) == BallCut::outside) return std::vector<double>(ps.size(), 0.0);
+    return ball_cell_deviations(as3(u), as3(cell), ball_of(d), t, c, ps);
+  }
   std::vector<double> out;
   for (double p : ps) out.push_back(cell_deviation_clipped(u, cell, d, t, c, p));
   return out;

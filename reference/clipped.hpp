@@ -1,5 +1,6 @@
 // Cell integrals over a box clipped by the domain: B ∩ Ω for Ω a disc or a
-// polygon (2D), or an interval/box (any dim).  The clip boundary is one more
+// polygon (2D), a ball (3D: the rule of ball_cell.hpp, for fields smooth in
+// the cell), or an interval/box (any dim).  The clip boundary is one more
 // set of known breaks, so the same split-and-Gauss–Kronrod engine applies:
 // the values near a curved wall keep the 1e-12 accuracy of (36 i).  Where
 // the field's own breaks (Field::line_breaks along polygon edges,

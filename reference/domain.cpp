@@ -23,13 +23,17 @@ DomainShape read_domain(const Spec& domain, int dim) {
     if (dim != 2) throw ParameterError("shape", "a disc only in 2D");
     d.center = q.vector("center", 2, {0.0, 0.0});
     d.radius = q.positive("radius", 1.0);
+  } else if (d.shape == "ball") {
+    if (dim != 3) throw ParameterError("shape", "a ball only in 3D");
+    d.center = q.vector("center", 3, {0.0, 0.0, 0.0});
+    d.radius = q.positive("radius", 1.0);
   } else if (d.shape == "polygon") {
     if (dim != 2) throw ParameterError("shape", "a polygon only in 2D");
     d.vertices = q.vector("vertices");
     if (d.vertices.size() < 6 || d.vertices.size() % 2)
       throw ParameterError("vertices", "at least 3 vertices x0, y0, x1, y1, ...");
   } else {
-    throw ParameterError("shape", "interval, box, disc or polygon; not '" +
+    throw ParameterError("shape", "interval, box, disc, ball or polygon; not '" +
                                       d.shape + "'");
   }
   q.finish();

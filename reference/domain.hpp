@@ -11,10 +11,10 @@
 namespace sphconv::reference {
 
 struct DomainShape {
-  std::string shape;                 // interval | box | disc | polygon
+  std::string shape;                 // interval | box | disc | ball | polygon
   std::vector<double> lo, hi;        // interval, box
-  std::vector<double> center;        // disc
-  double radius = 0.0;               // disc
+  std::vector<double> center;        // disc (2), ball (3)
+  double radius = 0.0;               // disc, ball
   std::vector<double> vertices;      // polygon: x0, y0, x1, y1, ...
 };
 
@@ -24,6 +24,14 @@ inline DomainShape disc_shape(double cx, double cy, double radius) {
   DomainShape d;
   d.shape = "disc";
   d.center = {cx, cy};
+  d.radius = radius;
+  return d;
+}
+// The ball of `radius` about (cx, cy, cz) (3D).
+inline DomainShape ball_shape(double cx, double cy, double cz, double radius) {
+  DomainShape d;
+  d.shape = "ball";
+  d.center = {cx, cy, cz};
   d.radius = radius;
   return d;
 }

@@ -40,7 +40,9 @@ struct Cell {
       if (!p.polar_cell.empty()) return reference::cell_average_polar(u, polar(p.polar_cell[k][1]), t);
     return reference::cell_average(u, to_reference_box(p.cell_lo[k], p.cell_hi[k]), t);
   }
+  // The disc (2D) or ball (3D) of `radius` about the lattice's centre.
   reference::DomainShape disc(double radius) const {
+    if constexpr (dim == 3) return reference::ball_shape(p.disc_center[0], p.disc_center[1], p.disc_center[2], radius);
     return reference::disc_shape(p.disc_center[0], p.disc_center[1], radius);
   }
   static reference::DomainShape polygon(const std::vector<double>& vertices) { return reference::polygon_shape(vertices); }
@@ -68,6 +70,13 @@ struct Cell {
         return true;
       }
     }
+    if constexpr (dim == 3)
+      if (p.clip_disc_radius > 0.0) {  // the ball r <= r_max holds the box if its farthest corner is in it
+        Vec<3> far;
+        for (int i = 0; i < 3; ++i)
+          far[i] = std::max(std::abs(p.cell_lo[k][i] - p.disc_center[i]), std::abs(p.cell_hi[k][i] - p.disc_center[i]));
+        return far.norm() <= r_max;
+      }
     for (int i = 0; i < dim; ++i)
       if (p.cell_lo[k][i] < klo[i] || p.cell_hi[k][i] > khi[i]) return false;
     return true;
@@ -94,14 +103,14 @@ struct Cell {
     }
   }
   // ∫_{B_k ∩ K} |c − u|^q for each q of qs, K = the box [klo, khi], the disc
-  // r ≤ r_max or (clipped cells) the polygon `clip`; 0 if the intersection
+  // (ball) r ≤ r_max or (clipped cells) the polygon `clip`; 0 if the intersection
   // is empty.  A cell the fixed rule takes is sampled once for all q
   // (reference::cell_deviations*).
   std::vector<double> deviations(const reference::Field<dim>& u, double t, double c, const std::vector<double>& qs,
                                  const Vec<dim>& klo, const Vec<dim>& khi, double r_max,
                                  const std::vector<double>& clip = {}) const {
     if (!p.polar_cell.empty()) return polar_deviations(u, t, c, qs, r_max);
-    if ((dim == 2 && p.clip_disc_radius > 0.0) || !p.clip_polygon.empty()) {
+    if (p.clip_disc_radius > 0.0 || !p.clip_polygon.empty()) {
       const auto box = to_reference_box(p.cell_lo[k], p.cell_hi[k]);
       const auto shape = p.clip_disc_radius > 0.0 ? disc(r_max) : polygon(clip.empty() ? p.clip_polygon : clip);
       if ((p.clip_disc_radius > 0.0 && !(r_max > 0.0)) || !(reference::clipped_volume(box, shape) > 0.0))

@@ -183,11 +183,6 @@ InitialState<dim> initial_state(const Scene& s, RunResult& r) {
   const double averages0 = thread_cpu_seconds();
   if (s.initial.kind == "exact") {
     set_cell_averages(st.p, *st.exact, 0.0);
-  } else if (s.domain.shape == "ball") {
-    // Constant data only (the scene reader refuses others on a ball): the
-    // average of a constant over B_k ∩ Ω is its value.
-    const auto u0 = reference::make_initial<dim>(s.initial);
-    for (std::size_t k = 0; k < st.p.size(); ++k) st.p.u[k] = (*u0)(to_reference_point(st.p.x[k]), 0.0);
   } else {
     set_cell_averages(st.p, *reference::make_initial<dim>(s.initial));
   }

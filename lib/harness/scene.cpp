@@ -793,18 +793,17 @@ Scene parse_scene(toml::table table, const std::string& file) {
   }
   if (s.domain.shape == "ball") {
     // Cells clipped to a ball have exact weights and centroids
-    // (lib/method/box_ball_intersection.hpp), but reference/ has no
-    // quadrature of a function over cube ∩ ball cells yet: without it there
-    // are no cell averages (36 i) of varying data and no error norms.
+    // (lib/method/box_ball_intersection.hpp); reference/ball_cell.hpp
+    // integrates fields smooth in each cell over cube ∩ ball (cell averages
+    // (36 i), error norms), and refuses fields with breaks there: data with
+    // jumps are refused here, with their file and line.
     if (z.particles != "lattice")
       disc.fail("particles", "lattice on a ball (lattice cells clipped to the ball)", '"' + z.particles + '"');
-    if (s.initial.kind != "constant")
-      throw SceneError(file + ":" + line_of(table.get("initial")) + ": [initial] kind: expected \"constant\" on a ball "
-                       "(the cell averages of varying data over cells clipped to a ball are not implemented), got \"" +
-                       s.initial.kind + "\"");
-    if (s.exact)
-      throw SceneError(file + ":" + line_of(table.get("exact")) + ": [exact]: not on a ball (the error norms over cells "
-                       "clipped to a ball are not implemented)");
+    static const std::set<std::string> smooth{"constant", "gaussian", "affine", "sine", "exact"};
+    if (!smooth.count(s.initial.kind))
+      throw SceneError(file + ":" + line_of(table.get("initial")) + ": [initial] kind: expected constant | gaussian | "
+                       "affine | sine | exact on a ball (the cell averages over cells clipped to a ball are for data "
+                       "smooth in each cell), got \"" + s.initial.kind + "\"");
   }
   if (s.domain.shape == "disc" && z.particles == "jittered")
     disc.fail("particles", "rings | lattice on a disc (lattice cells clipped to the disc)", "\"jittered\"");
