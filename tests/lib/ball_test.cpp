@@ -212,7 +212,7 @@ TEST(Ball, MassChangesByTheDiscreteBoundaryFluxOnly) {
   }
 }
 
-// A scene on a ball: shape, centre and radius read, constant data only.
+// A scene on a ball: shape, centre and radius read; data with jumps refused.
 TEST(Ball, SceneRunsWithForcesAndRefusesWhatIsNotImplemented) {
   const std::string scene = R"(dimension = 3
 t_end = 0.05
@@ -238,8 +238,53 @@ kappa_prime = 0.3
   const RunResult r = test_scenes::run_scene_text(scene);
   EXPECT_NEAR(r.weight_sum_initial, 4.0 / 3.0 * std::numbers::pi, 1e-14 * r.particles);
   EXPECT_LT(std::max(r.u_max - 0.7, 0.7 - r.u_min), 1e-13);
-  EXPECT_THROW(test_scenes::run_scene_text(scene, {"initial.kind=\"sine\""}), SceneError);
+  EXPECT_THROW(test_scenes::run_scene_text(scene, {"initial.kind=\"riemann\"", "initial.u_left=1.0", "initial.u_right=0.0"}),
+               SceneError);
   EXPECT_THROW(test_scenes::run_scene_text(scene, {"dimension=2"}), SceneError);
+}
+
+// Varying data on a ball: the initial cell averages of cells cut by the
+// sphere come from reference/ball_cell, so Σ w_k ū_k = ∫_ball u0.  For the
+// plane wave u0 = sin k·x on the ball of radius 1 about c that is
+// sin(k·c) 4π j₁(|k|)/|k|, j₁(z) = sin z/z² − cos z/z (the weights are
+// lib's, the averages reference's: their agreement to ~1e-13 of each cell is
+// what the sum checks; the value at the centroid, what a ball scene took
+// before, misses it by ~1e-3).  With [exact] radial-linear the norms over
+// cube ∩ ball are taken (the scene was refused before).
+TEST(Ball, VaryingDataAndNormsOnABall) {
+  const std::string scene = R"(dimension = 3
+t_end = 0.02
+[domain]
+shape = "ball"
+center = [0.1, 0.0, 0.0]
+radius = 1.0
+[model]
+flux = "linear"
+velocity_field = "radial-linear"
+velocity_field_parameters = { center = [0.1, 0.0, 0.0], scale = 1.0 }
+[initial]
+kind = "sine"
+wavenumber = [1.0, 0.5, 0.0]
+period = [2.0, 2.0, 2.0]
+[boundary]
+method = "forces"
+data = "constant"
+value = 5.0
+[discretization]
+h = 0.2
+eps = 0.4
+[exact]
+kind = "radial-linear"
+[errors]
+loc_distance = 0.1
+)";
+  const RunResult r = test_scenes::run_scene_text(scene);
+  const double pi = std::numbers::pi, k = pi * std::hypot(1.0, 0.5);
+  const double j1 = std::sin(k) / (k * k) - std::cos(k) / k;
+  EXPECT_NEAR(r.mass_initial, std::sin(pi * 0.1) * 4 * pi * j1 / k, 1e-12);
+  ASSERT_TRUE(r.errors);
+  EXPECT_GT(r.errors->l1, 0.0);
+  EXPECT_LE(r.errors->l1_loc, r.errors->l1);
 }
 
 }  // namespace
