@@ -282,6 +282,50 @@ TEST(BallCell, OrderConverged) {
   }
 }
 
+// A level surface tangent to a plane z = const inside a cut cell: the
+// Gaussian's level sphere through a point straight above its centre, in the
+// cell under the ball's wall there.  Only the nested search for the
+// critical value of u on the planes splits z at that height; without it
+// order 16 and 32 differ by up to 1e-6 of |B ∩ D| max|u| (measured).
+TEST(BallCell, LevelSurfaceTangentToAPlaneInsideTheCell) {
+  const Point<3> g{0.2, 0.1, 0.6};
+  const GaussianField<3> u(g, 0.3, 1.0, 0.5);
+  const BallShape b{{0, 0, 0}, 1.0};
+  const Box<3> c{{0.15, 0.05, 0.9}, {0.25, 0.15, 1.0}};
+  ASSERT_EQ(classify(c, b), BallCut::cut);
+  for (double z : {0.93, 0.95}) {
+    const double C = u({g[0], g[1], z}, 0.0);
+    const double d1 = ball_cell_deviations(u, c, b, 0.0, C, {1.0}, kBallOrder)[0];
+    const double d2 = ball_cell_deviations(u, c, b, 0.0, C, {1.0}, 2 * kBallOrder)[0];
+    EXPECT_NEAR(d1, d2, 1e-12 * ball_cell_volume(c, b) * 1.5) << z;
+  }
+}
+
+// clipped.hpp with a "ball" DomainShape: whole cells by the box path, cut
+// cells by ball_cell, cells outside 0 — the ball's volume over a lattice
+// that also holds cells outside it, and a cell's average of u = x − c_x.
+TEST(BallCell, ClippedDispatchesBalls) {
+  const DomainShape ball = ball_shape(kBall.center[0], kBall.center[1], kBall.center[2], kBall.radius);
+  long double sum = 0.0;
+  const double h = 0.25;
+  int outside = 0;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 10; ++k) {
+        const Box<3> c{{-1.25 + h * i, -1.25 + h * j, -1.25 + h * k}, {-1.0 + h * i, -1.0 + h * j, -1.0 + h * k}};
+        if (classify(c, kBall) == BallCut::outside) ++outside;
+        sum += clipped_volume<3>(c, ball);
+      }
+  EXPECT_GT(outside, 0);
+  EXPECT_NEAR(static_cast<double>(sum), 4.0 / 3 * pi, 2e-14 * 4.0 / 3 * pi);
+  const Monomial x(1, 0, 0, kBall.center);
+  const Box<3> cut{{0.75, 0.0, 0.0}, {1.0, 0.25, 0.25}};
+  ASSERT_EQ(classify(cut, kBall), BallCut::cut);
+  EXPECT_NEAR(cell_average_clipped<3>(x, cut, ball, 0.0),
+              ball_cell_integral(x, cut, kBall, 0.0) / ball_cell_volume(cut, kBall), 1e-15);
+  EXPECT_THROW(clipped_volume<2>({{0, 0}, {1, 1}}, ball), std::invalid_argument);
+}
+
 // A field with a break in the cell is refused, not integrated wrongly.
 TEST(BallCell, RefusesFieldsWithBreaks) {
   struct Step final : Field<3> {
