@@ -295,10 +295,37 @@ TEST(BallCell, LevelSurfaceTangentToAPlaneInsideTheCell) {
   ASSERT_EQ(classify(c, b), BallCut::cut);
   for (double z : {0.93, 0.95}) {
     const double C = u({g[0], g[1], z}, 0.0);
+    const long searches = ball_cell_interior_searches();
     const double d1 = ball_cell_deviations(u, c, b, 0.0, C, {1.0}, kBallOrder)[0];
     const double d2 = ball_cell_deviations(u, c, b, 0.0, C, {1.0}, 2 * kBallOrder)[0];
     EXPECT_NEAR(d1, d2, 1e-12 * ball_cell_volume(c, b) * 1.5) << z;
+    EXPECT_GT(ball_cell_interior_searches(), searches) << z;
   }
+}
+
+// What the fixed rule is for: the cost per cut cell stays that of a fixed
+// rule (measured at h = 0.05, Gaussian data, every 61st cut cell: 1.27e4
+// evaluations for ∫u, 1.15e5 for ∫|c − u| and ∫(c − u)² through a level
+// crossing), not the nested adaptive path's (> 1e6 per cell, over a
+// second).  Bounds: twice the measured means.
+TEST(BallCell, CostPerCutCell) {
+  const GaussianField<3> u({0.2, 0.1, -0.3}, 0.3, 1.0, 0.5);
+  const auto cut = lattice(0.05, BallCut::cut);
+  double smooth = 0.0, level = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < cut.size(); i += 61, ++n) {
+    const auto& c = cut[i];
+    Point<3> m;
+    for (int a = 0; a < 3; ++a) m[a] = 0.5 * (c.lo[a] + c.hi[a]);
+    ball_cell_integral(u, c, kBall, 0.0);
+    smooth += ball_cell_evaluations();
+    ball_cell_deviations(u, c, kBall, 0.0, u(m, 0.0), {1.0, 2.0});
+    level += ball_cell_evaluations();
+  }
+  EXPECT_LT(smooth / n, 2.5e4);
+  EXPECT_LT(level / n, 2.3e5);
+  std::printf("evaluations per cut cell (h = 0.05, %d cells): integral %.3g, deviations with a level crossing %.3g\n", n,
+              smooth / n, level / n);
 }
 
 // clipped.hpp with a "ball" DomainShape: whole cells by the box path, cut
