@@ -160,19 +160,14 @@ template <class G>
     const double m = 0.5 * sigma * (a + b);
     // k upwind when a ≥ 0 and f(a) ≥ f(b⁻), i.e. a + b ≥ 0: decided on a + b,
     // not on fa ≥ fb, which ties when b² underflows and would give C_lk = m < 0.
-    const double sum = a + b, gap = b - a;
-    const bool upwind_a = (a >= 0.0) & (sum >= 0.0), transonic = (a < 0.0) & (b > 0.0);
+    const bool upwind_a = a >= 0.0 && a + b >= 0.0, transonic = a < 0.0 && b > 0.0;
     // In the rarefaction r = a/(b − a) ∈ (−1, 0) and b/(b − a) = 1 + r: the
     // quotient of two numbers of one size, so that states of subnormal size
     // (which diffusion towards u = 0 makes) cannot overflow 1/(b − a) into
     // C = ∞ and a zero time step.
-    // Every operation is done unconditionally and only the results selected
-    // (r is 0/1 outside the rarefaction): an operation under a condition may
-    // trap, so g++ keeps the branch and the pair loops would not vectorise.
-    const double r = (transonic ? a : 0.0) / (transonic ? gap : 1.0);
-    const double ca_fan = 0.5 * sigma * a * r, cb_fan = 0.5 * sigma * b * (1.0 + r);
-    const double ca = upwind_a ? 0.0 : transonic ? ca_fan : -m;
-    const double cb = upwind_a ? m : transonic ? cb_fan : 0.0;
+    const double r = transonic ? a / (b - a) : 0.0;
+    const double ca = upwind_a ? 0.0 : transonic ? 0.5 * sigma * a * r : -m;
+    const double cb = upwind_a ? m : transonic ? 0.5 * sigma * b * (1.0 + r) : 0.0;
     return {s * std::max(fa, fb), forward ? ca : cb, forward ? cb : ca};
   } else {
     // C(s, u, v) = (φ(u) − g)/(v − u) and C(−s, v, u) = (φ(v) − g)/(v − u):
