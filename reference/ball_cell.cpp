@@ -99,6 +99,14 @@ std::vector<double> z_pieces(const Geometry& g) {
 
 double section_radius(const Geometry& g, double z) { return std::sqrt(std::max(0.0, g.R * g.R - z * z)); }
 
+// On a face at distance d from the axis, the chord of the section circle of
+// radius s clipped to [lo, hi]: its ends, or {lo} if the chord misses the face.
+std::vector<double> face_chord(double s, double d, double lo, double hi) {
+  if (!(std::abs(d) < s)) return {lo};
+  const double w = std::sqrt(s * s - d * d), a = std::max(lo, -w), b = std::min(hi, w);
+  return b > a ? std::vector<double>{a, b} : std::vector<double>{a};
+}
+
 // The y limits of the section rectangle ∩ disc at an x where the circle is
 // at ±q (q = √(s² − x²)).
 std::pair<double, double> y_limits(const Geometry& g, double q) { return {std::max(g.y0, -q), std::min(g.y1, q)}; }
@@ -354,21 +362,11 @@ class CellRule {
       if (!sign.x)  // faces y = y0, y1: u along x
         for (double y : {g_.y0, g_.y1})
           tangencies([&](double z, double x) { return at(x, y, z) - c; },
-                     [&](double z) {
-                       const double s = section_radius(g_, z);
-                       if (!(std::abs(y) < s)) return std::vector<double>{g_.x0};
-                       const double w = std::sqrt(s * s - y * y), lo = std::max(g_.x0, -w), hi = std::min(g_.x1, w);
-                       return hi > lo ? std::vector<double>{lo, hi} : std::vector<double>{lo};
-                     });
+                     [&](double z) { return face_chord(section_radius(g_, z), y, g_.x0, g_.x1); });
       if (!sign.y)  // faces x = x0, x1: u along y
         for (double x : {g_.x0, g_.x1})
           tangencies([&](double z, double y) { return at(x, y, z) - c; },
-                     [&](double z) {
-                       const double s = section_radius(g_, z);
-                       if (!(std::abs(x) < s)) return std::vector<double>{g_.y0};
-                       const double w = std::sqrt(s * s - x * x), lo = std::max(g_.y0, -w), hi = std::min(g_.y1, w);
-                       return hi > lo ? std::vector<double>{lo, hi} : std::vector<double>{lo};
-                     });
+                     [&](double z) { return face_chord(section_radius(g_, z), x, g_.y0, g_.y1); });
       if (!sign.x && !sign.y) {  // inside: the critical value of u on the plane z crossing c
         ++interior_searches;
         add(interior_tangencies(c, a, b, noise));

@@ -269,24 +269,10 @@ class FluxKernelOf final : public FluxKernel {
       double* __restrict ck = c_max + base;
       const double* __restrict uk = u + base;
       const double* __restrict wk = w + base;
-      const double wu = st.uniform_weight;
       for_each_stencil_run(st, row, [&](std::size_t p, long j0, long j1, long shift) {
         const double* __restrict ul = u + shift;
         const double* __restrict wl = w + shift;
         const double coef = st.coef[p], s = st.s[p];
-        if (wu > 0.0) {
-          // Equal weights: w_k w_l coef = (w w) coef, the same product, and
-          // two streams fewer.
-          const double wwcoef = wu * wu * coef;
-#pragma omp simd
-          for (long j = j0; j < j1; ++j) {
-            const PairFlux f = pair_flux(g_, s, uk[j], ul[j]);
-            const double c_old = ck[j];
-            rk[j] += wwcoef * f.g;
-            ck[j] = std::max(c_old, f.c_kl);
-          }
-          return;
-        }
 #pragma omp simd
         for (long j = j0; j < j1; ++j) {
           const auto c = contribution(g_, wk[j], wl[j], coef, s, uk[j], ul[j]);

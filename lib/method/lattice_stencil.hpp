@@ -42,9 +42,6 @@ struct LatticeStencil {
   std::vector<long> offset;            // o of offset p: offset[p·dim .. p·dim + dim − 1], in a fixed order
   std::vector<double> coef;            // 2 |∇ζ(oΔ)|
   std::vector<double> s;               // V·oΔ/|oΔ| (29)
-  // w if every particle has the weight w (the lattice of a periodic box),
-  // else 0: the loop then reads no weights, w_k w_l coef being (w w) coef.
-  double uniform_weight = 0.0;
   std::size_t size() const { return coef.size(); }
   std::size_t sites() const {
     std::size_t total = 1;

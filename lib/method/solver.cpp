@@ -143,9 +143,6 @@ void Solver<dim>::rebuild_geometry() {
   }
   if (lattice()) {
     stencil_ = build_lattice_stencil<dim>(config_.box, stencil_.n, kernel_, (*config_.velocity)(Vec<dim>::Zero(), t_));
-    const auto& weights = particles_.w;
-    const bool uniform = std::all_of(weights.begin(), weights.end(), [&](double w) { return w == weights[0]; });
-    stencil_.uniform_weight = uniform && !weights.empty() ? weights[0] : 0.0;
     // (54): Σ_l Γ_kl = Σ_o 2 w_l |A|, fixed (the particles do not move).
     const long m = stencil_.n.back();
     const double* w = particles_.w.data();
