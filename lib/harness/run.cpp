@@ -183,11 +183,6 @@ InitialState<dim> initial_state(const Scene& s, RunResult& r) {
   const double averages0 = thread_cpu_seconds();
   if (s.initial.kind == "exact") {
     set_cell_averages(st.p, *st.exact, 0.0);
-  } else if (s.domain.shape == "ball") {
-    // Constant data only (the scene reader refuses others on a ball): the
-    // average of a constant over B_k ∩ Ω is its value.
-    const auto u0 = reference::make_initial<dim>(s.initial);
-    for (std::size_t k = 0; k < st.p.size(); ++k) st.p.u[k] = (*u0)(to_reference_point(st.p.x[k]), 0.0);
   } else {
     set_cell_averages(st.p, *reference::make_initial<dim>(s.initial));
   }
@@ -310,7 +305,9 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   c.pair_storage = pair_storage_of(s, estimate_work(s));
   c.rebuild_every_step = options.rebuild_every_step;
   r.pairs = pair_storage_name(c.pair_storage);
-  r.modelled.push_back(c.pair_storage == PairStorage::stored ? "pairs stored" : "pairs computed on the fly");
+  r.modelled.push_back(c.pair_storage == PairStorage::stored    ? "pairs stored"
+                       : c.pair_storage == PairStorage::lattice ? "pairs as one lattice stencil"
+                                                                : "pairs computed on the fly");
   std::unique_ptr<Solver<dim>> solver;
   try {
     solver = std::make_unique<Solver<dim>>(c, std::move(init.p), make_flux_kernel(flux_choice(s)));
