@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
+
+#include <boost/math/quadrature/gauss_kronrod.hpp>
 
 #include "reference/level_tangency.hpp"
 #include "reference/piece_integral.hpp"
@@ -26,6 +29,12 @@ constexpr PieceRule kRule{kRelTol, 8, 1e-14};
 // ends' feet are ambiguous.
 constexpr int kSamples = 8;
 constexpr double kOuterResolution = 1e-14, kCrossingResolution = 1e-14;
+// Feet sampled between two feet of a line by its shock test (the engine
+// takes 8).
+constexpr int kSmoothSamples = 16;
+// Outer Gauss–Kronrod bisections, and lines per cell before it is reported.
+constexpr unsigned kOuterDepth = 30;
+constexpr long kLineBudget = 20'000;
 
 // The c in (lo, hi) where count(c) changes, given count at both ends:
 // bisection until the bracket is below tol (a change of two at one c, a
@@ -229,11 +238,47 @@ class DiagonalLines::PieceValues {
   double t_, ya_ = 0.0, yb_ = 0.0;
 };
 
+// The shocks of a line in (a, b), by bisection on its foot map y*(s) (non-
+// decreasing; a shock is a jump of it): an interval whose ends' feet pass
+// LaxOleinikProfile::smooth_between with kSmoothSamples feet between them
+// holds none, any other is halved and both halves are searched, down to
+// 4e-16 of s.  Unlike the engine's own search (one shock per 1/32 of the
+// window: two shocks about to merge were one break, and a jump sat unlisted
+// inside a piece), every shock whose absorbed feet hold one of the samples
+// is found, however close to the next; and a smooth line costs two feet,
+// not 33, so no line needs to skip the search.
+std::vector<double> DiagonalLines::line_shocks(const LaxOleinikProfile& L, double a, double b,
+                                               double t) const {
+  std::vector<double> out;
+  if (!(t > 0.0) || !(b > a)) return out;
+  const auto search = [&](auto&& self, double xa, double ya, double xb, double yb) -> void {
+    if (L.smooth_between(xa, ya, xb, yb, t, kSmoothSamples)) return;
+    const double xm = 0.5 * (xa + xb);
+    if (xb - xa <= 4e-16 * (1 + std::abs(xa)) || !(xm > xa && xm < xb)) {
+      out.push_back(xm);
+      return;
+    }
+    const double ym = L.foot(xm, t);
+    self(self, xa, ya, xm, ym);
+    self(self, xm, ym, xb, yb);
+  };
+  search(search, a, L.foot(a, t), b, L.foot(b, t));
+  return out;
+}
+
 std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile& L, const Profile& data,
-                                                        double a, double b, double t, const double* level,
-                                                        bool shock_free) const {
-  std::vector<double> s;
-  if (!shock_free) s = L.breaks(a, b, t);
+                                                        double a, double b, double t,
+                                                        const double* level) const {
+  std::vector<double> s = line_shocks(L, a, b, t);
+  const auto im = L.images(a, b, t);
+  s.insert(s.end(), im.begin(), im.end());
+  // Breaks within 1e-13 of the line (or 4 ulps) of an end are dropped: a
+  // shock along an edge of the cell lies on the ends of all lines, found on
+  // either side of them as rounding goes, and the split count, which the
+  // outer integral bisects on, would flicker (the sliver costs at most
+  // 1e-13 of the line's |jump| × length).
+  const double end = 1e-13 * (b - a) + 4 * std::numeric_limits<double>::epsilon() * (1 + std::abs(a) + std::abs(b));
+  s = clip_sorted(s, a + end, b - end);
   s.insert(s.begin(), a);
   s.push_back(b);
   std::vector<Piece> out;
@@ -263,17 +308,7 @@ std::vector<double> DiagonalLines::outer_splits(const Box<2>& cell, double t,
   // The diamond's s-range on line c: x ∈ [max(x0, y0 + c), min(x1, y1 + c)],
   // s = x − c/2.  Its ends are kinked in c at the corners c = x0 − y0,
   // x1 − y1.
-  // A cell whose sampled lines (2 × 8 + 1 of them) hold no break in the
-  // diamond is taken as shock-free: the level crossings are then counted
-  // without the engine's shock search (a sixth of the cost).  The same
-  // sampling decides, as for the outer pieces of integrate().
-  bool shock_free = false;
-  if (level && t > 0.0) {
-    shock_free = true;
-    for (int i = 0; i <= 2 * kSamples && shock_free; ++i)
-      shock_free = split_count(cell, cL + (cR - cL) * i / (2 * kSamples), t, nullptr, false) == 0;
-  }
-  const auto count = [&](double c) { return split_count(cell, c, t, level, shock_free); };
+  const auto count = [&](double c) { return split_count(cell, c, t, level); };
   std::vector<double> out = clip_sorted({x0 - y0, x1 - y1}, cL, cR);
   std::vector<double> edges = out;
   edges.insert(edges.begin(), cL);
@@ -285,14 +320,14 @@ std::vector<double> DiagonalLines::outer_splits(const Box<2>& cell, double t,
   return clip_sorted(out, cL, cR);
 }
 
-std::size_t DiagonalLines::split_count(const Box<2>& cell, double c, double t, const double* level,
-                                       bool shock_free) const {
+std::size_t DiagonalLines::split_count(const Box<2>& cell, double c, double t,
+                                       const double* level) const {
   const double a = std::max(cell.lo[0], cell.lo[1] + c) - 0.5 * c;
   const double b = std::min(cell.hi[0], cell.hi[1] + c) - 0.5 * c;
   if (!(b > a)) return 0;
   const LineData data(*this, c);
   const auto L = line(c);
-  return pieces(*L, data, a, b, t, level, shock_free).size() - 1;
+  return pieces(*L, data, a, b, t, level).size() - 1;
 }
 
 double DiagonalLines::integrate(const Box<2>& cell, double t, const double* level, double p,
@@ -310,46 +345,100 @@ double DiagonalLines::integrate(const Box<2>& cell, double t, const double* leve
                                               : std::max(std::abs(umin_), std::abs(umax_)));
   const double gscale = level ? std::pow(scale, p) : scale;
   const double width_s = std::min(x1 - x0, y1 - y0);
-  bool shock_free = false;
-  // A budget of line values per cell (~10 s): where a break is not split at
-  // (two shocks about to merge that the engine's window sampling sees as
-  // one, DISABLED_QuadrantCellAveragesAgreeWithTheClosedForms), both
-  // Gauss–Kronrod levels bisect to their depth and fall back to tanh–sinh,
-  // and a cell ran for hours; it is reported instead.
-  constexpr long kBudget = 5'000'000;
-  long evaluations = 0;
-  const auto inner = [&](double c) {
-    if (evaluations > kBudget) {
+  long lines = 0;
+  const auto charge = [&] {
+    if (++lines > kLineBudget) {
       char msg[300];
       std::snprintf(msg, sizeof msg,
-                    "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g: more than %ld line "
-                    "values (a break of the solution not split at)",
-                    x0, x1, y0, y1, t, kBudget);
+                    "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g: more than %ld lines "
+                    "(the outer integral in c does not converge)",
+                    x0, x1, y0, y1, t, kLineBudget);
       throw std::runtime_error(msg);
     }
+  };
+  double inner_error = 0.0;  // the largest error estimate of one line's integral
+  // The nodes the last outer rule visited, with their lines' split counts.
+  std::vector<std::pair<double, std::size_t>> visited;
+  const auto inner = [&](double c) {
+    charge();
     const double a = std::max(x0, y0 + c) - 0.5 * c, b = std::min(x1, y1 + c) - 0.5 * c;
-    if (!(b > a)) return 0.0;
+    if (!(b > a)) return visited.emplace_back(c, 0), 0.0;
     const LineData data(*this, c);
     const auto L = line(c);
-    double sum = 0.0, err = 0.0;
-    for (const auto& q : pieces(*L, data, a, b, t, level, shock_free))
-      sum += piece_integral([&](double v) { return ++evaluations, g((*q.u)(v)); }, q.lo, q.hi, b - a, kRule, &err,
+    double sum = 0.0, line_error = 0.0;
+    const auto ps = pieces(*L, data, a, b, t, level);
+    for (const auto& q : ps) {
+      double err = 0.0;
+      sum += piece_integral([&](double v) { return g((*q.u)(v)); }, q.lo, q.hi, b - a, kRule, &err,
                             kRelTol * (q.hi - q.lo) * gscale);
+      line_error += err;
+    }
+    inner_error = std::max(inner_error, line_error);
+    visited.emplace_back(c, ps.size() - 1);
     return sum;
+  };
+  const auto count = [&](double c) {
+    charge();
+    const auto n = split_count(cell, c, t, level);
+    return n;
+  };
+  // The outer integral over (lo, hi), whose lines' split counts at the ends
+  // are nlo and nhi: Gauss–Kronrod 21, its nodes' counts compared with the
+  // ends'.  Where two neighbours differ, the change is bisected (to 1e-14 of
+  // the c-range) and the piece split there: the kinks of I(c) (a shock or a
+  // level crossing entering or leaving through an edge, a shock born, two
+  // merging) are all count changes, and the splits of outer_splits() miss
+  // those that cancel between their samples (a shock clipping a corner of
+  // the diamond).  A piece whose counts agree and whose error estimate
+  // exceeds kRelTol of its share (|I| or width_s gscale per unit of c) is
+  // halved, to kOuterDepth levels.
+  using GK = boost::math::quadrature::gauss_kronrod<double, 21>;
+  double sum = 0.0, error = 0.0;
+  const auto outer = [&](auto&& self, double lo, std::size_t nlo, double hi, std::size_t nhi,
+                         unsigned depth) -> void {
+    if (!(hi - lo > 16 * std::numeric_limits<double>::epsilon() * (1 + std::abs(lo)))) return;
+    visited.clear();
+    double err = 0.0, l1 = 0.0;
+    // On [−1, 1], rescaled after (as gauss_kronrod_unit.hpp: Boost floors
+    // the error estimate at 2ε|K| unscaled, which a piece shorter than ~1e-4
+    // then never meets).
+    const double m = 0.5 * (lo + hi), r = 0.5 * (hi - lo);
+    const double v = r * GK::integrate([&](double z) { return inner(m + r * z); }, -1.0, 1.0, 0, 0.0, &err, &l1);
+    err *= r, l1 *= r;
+    auto nodes = visited;
+    nodes.emplace_back(lo, nlo);
+    nodes.emplace_back(hi, nhi);
+    std::sort(nodes.begin(), nodes.end());
+    std::vector<std::pair<double, std::size_t>> ends = {nodes.front()};
+    for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+      std::vector<double> ch;
+      count_changes(count, nodes[i].first, nodes[i].second, nodes[i + 1].first, nodes[i + 1].second,
+                    kOuterResolution * (cR - cL), ch);
+      for (double x : ch) ends.emplace_back(x, count(x));
+    }
+    ends.push_back(nodes.back());
+    if (ends.size() > 2) {
+      for (std::size_t i = 0; i + 1 < ends.size(); ++i)
+        self(self, ends[i].first, ends[i].second, ends[i + 1].first, ends[i + 1].second, depth);
+      return;
+    }
+    if (depth == 0 || err <= std::max(kRelTol * l1, kRelTol * (hi - lo) * width_s * gscale)) {
+      sum += v, error += err;
+      return;
+    }
+    const double mid = 0.5 * (lo + hi);
+    const std::size_t nmid = count(mid);
+    self(self, lo, nlo, mid, nmid, depth - 1);
+    self(self, mid, nmid, hi, nhi, depth - 1);
   };
   c.insert(c.begin(), cL);
   c.push_back(cR);
-  double sum = 0.0, error = 0.0;
-  for (std::size_t i = 0; i + 1 < c.size(); ++i) {
-    // An outer piece whose middle line has no break in the diamond has none
-    // on any of its lines (its count is constant between the splits): its
-    // lines skip the engine's shock search.
-    shock_free = t > 0.0 && split_count(cell, 0.5 * (c[i] + c[i + 1]), t, nullptr, false) == 0;
-    double err = 0.0;
-    sum += piece_integral(inner, c[i], c[i + 1], cR - cL, kRule, &err,
-                          kRelTol * (c[i + 1] - c[i]) * width_s * gscale);
-    error += err;
-  }
+  std::vector<std::size_t> n;
+  for (double x : c) n.push_back(count(x));
+  for (std::size_t i = 0; i + 1 < c.size(); ++i) outer(outer, c[i], n[i], c[i + 1], n[i + 1], kOuterDepth);
+  // Each line's own error, at most inner_error, enters with the outer
+  // weights (they sum to the c-range).
+  error += inner_error * (cR - cL);
   // As quadrature.cpp: an error estimate a thousand times the requested
   // accuracy is reported, not returned.
   const double volume = (x1 - x0) * (y1 - y0);

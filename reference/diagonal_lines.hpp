@@ -87,18 +87,19 @@ class DiagonalLines final : public Field<2>, public OwnCells<2> {
   double data(double x, double y) const;  // u0, wrapped into the box if periodic
   std::vector<double> data_breaks(double c, double a, double b) const;
   class PieceValues;
+  // The shocks of the line L in (a, b) (the foot map bisected).
+  std::vector<double> line_shocks(const LaxOleinikProfile& L, double a, double b, double t) const;
   // The pieces of the inner integral on a line over (a, b): between its
-  // breaks (none looked for if shock_free) and, for a level, the roots of
-  // u = *level; each with the solver of u on its break-free piece.
+  // breaks (shocks, images of the data's breaks) and, for a level, the roots
+  // of u = *level; each with the solver of u on its break-free piece.
   struct Piece {
     double lo, hi;
     std::shared_ptr<const PieceValues> u;
   };
   std::vector<Piece> pieces(const LaxOleinikProfile& line, const Profile& data, double a, double b,
-                            double t, const double* level, bool shock_free) const;
+                            double t, const double* level) const;
   // The number of splitting points of the inner integral on line c.
-  std::size_t split_count(const Box<2>& cell, double c, double t, const double* level,
-                          bool shock_free) const;
+  std::size_t split_count(const Box<2>& cell, double c, double t, const double* level) const;
   // ∫ g(u) over the cell in (s, c), the outer integral split at c.
   double integrate(const Box<2>& cell, double t, const double* level, double p,
                    std::vector<double> c) const;

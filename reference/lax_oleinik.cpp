@@ -138,12 +138,12 @@ double LaxOleinikProfile::foot(double x, double t) const { return best(x, t).y; 
 // into [xa, xb]; feet absorbed by a shock land elsewhere, and a decreasing
 // jump of u0 among them is a shock itself.
 bool LaxOleinikProfile::smooth_between(double xa, double ya, double xb,
-                                       double yb, double t) const {
+                                       double yb, double t, int samples) const {
   if (yb < ya) return false;
   const double tol = 1e-12 * (1 + std::abs(xa) + std::abs(xb));
   auto u0 = [&](double y) { return u0_->value(y, 0.0); };
   std::vector<std::pair<double, double>> land;  // (foot, landing)
-  constexpr int K = 8;
+  const int K = samples;
   // ya == yb: both ends on one fan (an increasing jump of u0), no feet between.
   for (int k = 1; k < K && yb > ya; ++k) {
     const double y = ya + (yb - ya) * k / K;
@@ -216,6 +216,14 @@ std::vector<double> LaxOleinikProfile::breaks(double a, double b,
   } else {
     out = shocks(a, b, t);
   }
+  const auto im = images(a, b, t);
+  out.insert(out.end(), im.begin(), im.end());
+  return clip_sorted(out, a, b);
+}
+
+std::vector<double> LaxOleinikProfile::images(double a, double b, double t) const {
+  if (t <= 0.0) return {};
+  std::vector<double> out;
   // Images of u0's breaks along the characteristics from their two sides.
   const double ylo = a - t * f_.df(umax_), yhi = b - t * f_.df(umin_);
   // Only live ones are listed: an image absorbed by a shock has its foot

@@ -33,8 +33,18 @@ class LaxOleinikProfile final : public Profile {
   // edges).
   std::vector<double> breaks(double a, double b, double t) const override;
 
-  // The foot y* of x at time t (exposed for tests).
+  // The foot y* of x at time t.
   double foot(double x, double t) const;
+  // The live images in (a, b) of u0's breaks along the characteristics from
+  // their two sides (kinks, fan edges): breaks() without the shock search.
+  std::vector<double> images(double a, double b, double t) const;
+  // Whether (xa, xb), whose ends have the feet ya and yb, holds no shock:
+  // the feet in [ya, yb] (`samples` − 1 of them, evenly spaced, and u0's
+  // breaks there) land in order inside [xa, xb], and no decreasing jump of
+  // u0 lies among them (that is a shock).  A shock whose absorbed feet fall
+  // between two samples passes for smooth; more samples narrow that gap.
+  bool smooth_between(double xa, double ya, double xb, double yb, double t,
+                      int samples = 8) const;
 
  private:
   struct Candidate {
@@ -47,8 +57,6 @@ class LaxOleinikProfile final : public Profile {
   Candidate best(double x, double t) const;
   double integral(double a, double b) const;  // ∫_a^b u0
   double inverse_speed(double v, double lo, double hi) const;
-  bool smooth_between(double xa, double ya, double xb, double yb,
-                      double t) const;
   std::vector<double> shocks(double a, double b, double t) const;
 
   std::shared_ptr<const Profile> u0_;

@@ -89,7 +89,7 @@ TEST(DiagonalLines, AgreesWithTheClosedFormsOnQuadrants) {
 // inside an inner piece.  Searching each break's neighbourhood again at
 // 1/32 of the scale (three levels) moved the split to 0.12509 and did not
 // make the cell finish in 5 minutes.  Not solved.
-TEST(DiagonalLines, DISABLED_QuadrantCellAveragesAgreeWithTheClosedForms) {
+TEST(DiagonalLines, QuadrantCellAveragesAgreeWithTheClosedForms) {
   const Spec q{"quadrants", {{"ne", 0.0}, {"nw", -0.5}, {"sw", 1.0}, {"se", 0.5},
                              {"center", std::vector<double>{0.5, 0.5}}}};
   const auto p = box_problem(q, false);
