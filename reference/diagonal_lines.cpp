@@ -211,31 +211,51 @@ std::vector<double> DiagonalLines::radial_breaks(const Point<2>&, double, double
 // the engine's minimiser switches sides where two G values agree to their
 // rounding (~1e-14), not exactly at the shock it lists (at 4e-14 inside, on
 // a shock of Burgers sine-product data, the foot of the other side came
-// back, the bracket held three roots and a cell did not converge).  Where
-// the bracket fails (a fan: y(a) = y(b); s within e of an end, where φ has
-// one sign on it) the engine answers.
+// back, the bracket held three roots and a cell did not converge).  Within
+// e of an end u is extrapolated linearly from a + e, a + 2e (b − e, b − 2e):
+// off by ~u'' e² there, where the engine, asked instead, returned the other
+// side's state on a sliver next to a shock, a jump that sent the inner
+// Gauss–Kronrod to tanh–sinh, whose nodes crowd the ends: 9 s for one cell
+// of ∫|k − u| (846,663 of 906,342 values by the engine's search), 0.1 s now.
+// A fan (y(a) = y(b)) and a piece shorter than 4e take the engine's value.
+double inset(double a, double b) { return 1e-9 * (b - a) + 1e-12 * (1 + std::abs(a) + std::abs(b)); }
+
 class DiagonalLines::PieceValues {
  public:
   PieceValues(const LaxOleinikProfile& L, const Profile& data, const ScalarFlux& f, double a, double b,
               double t)
       : L_(L), data_(data), f_(f), t_(t) {
-    const double e = 1e-9 * (b - a) + 1e-12 * (1 + std::abs(a) + std::abs(b));
-    if (b - a > 4 * e) ya_ = L.foot(a + e, t), yb_ = L.foot(b - e, t);
+    e_ = inset(a, b);
+    if (!(b - a > 4 * e_)) return;
+    sa_ = a + e_, sb_ = b - e_;
+    ya_ = L.foot(sa_, t), yb_ = L.foot(sb_, t);
+    if (!(yb_ > ya_)) return;
+    bracket_ = true;
+    ua_ = data_.value(ya_, 0.0), ub_ = data_.value(yb_, 0.0);
+    ua2_ = solve(sa_ + e_), ub2_ = solve(sb_ - e_);
   }
   double operator()(double s) const {
-    if (yb_ > ya_) {
-      const auto phi = [&](double y) { return y + t_ * f_.df(data_.value(y, 0.0)) - s; };
-      const double pa = phi(ya_), pb = phi(yb_);
-      if (pa < 0.0 && pb > 0.0) return data_.value(bracketed_root(phi, ya_, yb_, pa, pb), 0.0);
-    }
-    return L_.value(s, t_);
+    if (!bracket_) return L_.value(s, t_);
+    if (s < sa_) return ua_ + (ua2_ - ua_) * (s - sa_) / e_;
+    if (s > sb_) return ub_ + (ub_ - ub2_) * (s - sb_) / e_;
+    return solve(s);
   }
 
  private:
+  double solve(double s) const {
+    const auto phi = [&](double y) { return y + t_ * f_.df(data_.value(y, 0.0)) - s; };
+    const double pa = phi(ya_), pb = phi(yb_);
+    if (!(pa < 0.0)) return ua_;  // s at sa_ up to rounding
+    if (!(pb > 0.0)) return ub_;
+    return data_.value(bracketed_root(phi, ya_, yb_, pa, pb), 0.0);
+  }
+
   const LaxOleinikProfile& L_;
   const Profile& data_;
   const ScalarFlux& f_;
-  double t_, ya_ = 0.0, yb_ = 0.0;
+  double t_, e_ = 0.0, sa_ = 0.0, sb_ = 0.0, ya_ = 0.0, yb_ = 0.0;
+  double ua_ = 0.0, ub_ = 0.0, ua2_ = 0.0, ub2_ = 0.0;
+  bool bracket_ = false;
 };
 
 // The shocks of a line in (a, b), by bisection on its foot map y*(s) (non-
@@ -272,12 +292,16 @@ std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile&
   std::vector<double> s = line_shocks(L, a, b, t);
   const auto im = L.images(a, b, t);
   s.insert(s.end(), im.begin(), im.end());
-  // Breaks within 1e-13 of the line (or 4 ulps) of an end are dropped: a
-  // shock along an edge of the cell lies on the ends of all lines, found on
-  // either side of them as rounding goes, and the split count, which the
-  // outer integral bisects on, would flicker (the sliver costs at most
-  // 1e-13 of the line's |jump| × length).
-  const double end = 1e-13 * (b - a) + 4 * std::numeric_limits<double>::epsilon() * (1 + std::abs(a) + std::abs(b));
+  // Breaks within the inset e of PieceValues of an end are dropped: a shock
+  // there is on either side of the end as the engine's rounding goes (a
+  // shock along an edge of the cell lies on the ends of all lines), and the
+  // split count, which the outer integral bisects on, flickered between c
+  // and c + 1e-12 where a shock enters through an edge.  The sliver it
+  // leaves in a piece takes the piece's extrapolated values: off by the
+  // jump on a width below e, on lines within ~e in c of the crossing
+  // (~e² in all); only a shock parallel to an edge within e of it, for all
+  // the cell's lines, would cost its jump × e per line.
+  const double end = inset(a, b);
   s = clip_sorted(s, a + end, b - end);
   s.insert(s.begin(), a);
   s.push_back(b);
@@ -285,7 +309,11 @@ std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile&
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
     if (!(s[i + 1] > s[i])) continue;
     auto u = std::make_shared<PieceValues>(L, data, f_, s[i], s[i + 1], t);
-    if (!level) {
+    // No level search on a piece shorter than 4 insets (between shocks
+    // about to merge, or next to one within a few e of an end): its values
+    // are the engine's, which near a shock return either side's state, and
+    // the "roots" they made flickered the split count from line to line.
+    if (!level || !(s[i + 1] - s[i] > 4 * inset(a, b))) {
       out.push_back({s[i], s[i + 1], u});
       continue;
     }
