@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 
@@ -34,6 +35,9 @@ constexpr double kOuterResolution = 1e-14, kCrossingResolution = 1e-14;
 constexpr int kSmoothSamples = 16;
 // Outer Gauss–Kronrod bisections, and lines per cell before it is reported.
 constexpr unsigned kOuterDepth = 30;
+// Below this fraction of the c-range the split counts of an outer piece's
+// nodes are not compared (rounding flickers them).
+constexpr double kFlicker = 1e-12;
 constexpr long kLineBudget = 20'000;
 
 // The c in (lo, hi) where count(c) changes, given count at both ends:
@@ -160,7 +164,7 @@ std::vector<double> DiagonalLines::line_breaks(const Point<2>& p, const Point<2>
     if (delta == 0.0) return {};
     const auto L = line(c0);
     const double sa = s0 + delta * a, sb = s0 + delta * b;
-    for (double s : L->breaks(std::min(sa, sb), std::max(sa, sb), t)) out.push_back((s - s0) / delta);
+    for (double s : line_breaks_s(*L, std::min(sa, sb), std::max(sa, sb), t)) out.push_back((s - s0) / delta);
     return clip_sorted(out, a, b);
   }
   // Across the lines: s_seg(c) = s0 + beta (c − c0).  A shock curve crosses
@@ -174,12 +178,12 @@ std::vector<double> DiagonalLines::line_breaks(const Point<2>& p, const Point<2>
   const auto seg = [&](double c) { return s0 + beta * (c - c0); };
   const auto count = [&](double c) {
     const double s = seg(c);
-    return line(c)->breaks(s - w, s, t).size();  // open: a break at s counts as outside
+    return line_breaks_s(*line(c), s - w, s, t).size();  // open: a break at s counts as outside
   };
   const double tol_s = 1e-9 * w;
   for (double c : sampled_changes(count, lo, hi, 2 * kSamples, kCrossingResolution)) {
     const double s = seg(c);
-    if (!line(c)->breaks(s - tol_s, s + tol_s, t).empty()) out.push_back((c - c0) / rho);
+    if (!line_breaks_s(*line(c), s - tol_s, s + tol_s, t).empty()) out.push_back((c - c0) / rho);
   }
   return clip_sorted(out, a, b);
 }
@@ -286,12 +290,19 @@ std::vector<double> DiagonalLines::line_shocks(const LaxOleinikProfile& L, doubl
   return out;
 }
 
+std::vector<double> DiagonalLines::line_breaks_s(const LaxOleinikProfile& L, double a, double b,
+                                                 double t) const {
+  if (!(t > 0.0)) return L.breaks(a, b, t);  // the data's
+  auto out = line_shocks(L, a, b, t);
+  const auto im = L.images(a, b, t);
+  out.insert(out.end(), im.begin(), im.end());
+  return clip_sorted(out, a, b);
+}
+
 std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile& L, const Profile& data,
                                                         double a, double b, double t,
                                                         const double* level) const {
-  std::vector<double> s = line_shocks(L, a, b, t);
-  const auto im = L.images(a, b, t);
-  s.insert(s.end(), im.begin(), im.end());
+  std::vector<double> s = line_breaks_s(L, a, b, t);
   // Breaks within the inset e of PieceValues of an end are dropped: a shock
   // there is on either side of the end as the engine's rounding goes (a
   // shock along an edge of the cell lies on the ends of all lines), and the
@@ -320,7 +331,12 @@ std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile&
     // Roots of u = k: kinks of |k − u|^p (as quadrature.cpp).
     const double k = *level;
     const auto h = [&](double v) { return (*u)(v) - k; };
-    auto r = clip_sorted(extremum_roots(h, s[i], s[i + 1], kLevelSamples, kLevelNoise * std::abs(k)), s[i], s[i + 1]);
+    // Roots within the inset of a piece's end are dropped, as breaks are
+    // (a level curve crossing the cell's edge put a root within ulps of the
+    // line's end for a range of c, where it flickered the count): the kink
+    // of |k − u|^p left inside the piece costs ~|u'| e².
+    auto r = clip_sorted(extremum_roots(h, s[i], s[i + 1], kLevelSamples, kLevelNoise * std::abs(k)),
+                         s[i] + end, s[i + 1] - end);
     r.insert(r.begin(), s[i]);
     r.push_back(s[i + 1]);
     for (std::size_t j = 0; j + 1 < r.size(); ++j)
@@ -373,14 +389,21 @@ double DiagonalLines::integrate(const Box<2>& cell, double t, const double* leve
                                               : std::max(std::abs(umin_), std::abs(umax_)));
   const double gscale = level ? std::pow(scale, p) : scale;
   const double width_s = std::min(x1 - x0, y1 - y0);
+  // What is integrated, for the messages: u, or |k − u|^p.
+  std::string what;
+  if (level) {
+    char w[80];
+    std::snprintf(w, sizeof w, " (|k - u|^p, k = %.17g, p = %g)", k, p);
+    what = w;
+  }
   long lines = 0;
   const auto charge = [&] {
     if (++lines > kLineBudget) {
-      char msg[300];
+      char msg[400];
       std::snprintf(msg, sizeof msg,
-                    "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g: more than %ld lines "
+                    "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g%s: more than %ld lines "
                     "(the outer integral in c does not converge)",
-                    x0, x1, y0, y1, t, kLineBudget);
+                    x0, x1, y0, y1, t, what.c_str(), kLineBudget);
       throw std::runtime_error(msg);
     }
   };
@@ -439,15 +462,20 @@ double DiagonalLines::integrate(const Box<2>& cell, double t, const double* leve
     std::sort(nodes.begin(), nodes.end());
     std::vector<std::pair<double, std::size_t>> ends = {nodes.front()};
     for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+      // Counts of nodes closer than kFlicker of the c-range are not
+      // compared: there the count can flicker with rounding (a break or a
+      // root at an inset of an end, found on either side of it as c moves
+      // by ulps), and splitting at each flip split again without end.
+      if (nodes[i + 1].first - nodes[i].first < kFlicker * (cR - cL)) continue;
       std::vector<double> ch;
       count_changes(count, nodes[i].first, nodes[i].second, nodes[i + 1].first, nodes[i + 1].second,
                     kOuterResolution * (cR - cL), ch);
       for (double x : ch) ends.emplace_back(x, count(x));
     }
     ends.push_back(nodes.back());
-    if (ends.size() > 2) {
+    if (ends.size() > 2 && depth > 0) {
       for (std::size_t i = 0; i + 1 < ends.size(); ++i)
-        self(self, ends[i].first, ends[i].second, ends[i + 1].first, ends[i + 1].second, depth);
+        self(self, ends[i].first, ends[i].second, ends[i + 1].first, ends[i + 1].second, depth - 1);
       return;
     }
     if (depth == 0 || err <= std::max(kRelTol * l1, kRelTol * (hi - lo) * width_s * gscale)) {
@@ -472,11 +500,11 @@ double DiagonalLines::integrate(const Box<2>& cell, double t, const double* leve
   const double volume = (x1 - x0) * (y1 - y0);
   const double bound = 1e3 * kCellTolerance * std::max(std::abs(sum), volume * gscale);
   if (!(error <= bound)) {
-    char msg[400];
+    char msg[500];
     std::snprintf(msg, sizeof msg,
-                  "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g: quadrature in (s, c) "
+                  "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g%s: quadrature in (s, c) "
                   "did not converge (error estimate %g > bound %g)",
-                  x0, x1, y0, y1, t, error, bound);
+                  x0, x1, y0, y1, t, what.c_str(), error, bound);
     throw std::runtime_error(msg);
   }
   return sum;

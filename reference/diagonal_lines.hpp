@@ -57,7 +57,8 @@ class DiagonalLines final : public Field<2>, public OwnCells<2> {
   double operator()(const Point<2>& x, double t) const override;
   std::vector<double> breaks(const Point<2>& x0, int axis, double a, double b,
                              double t) const override;
-  // Along the diagonal (d ∥ (1, 1)): the line's own breaks.  Any other
+  // Along the diagonal (d ∥ (1, 1)): the line's own breaks (its shocks by
+  // bisection on the foot map, as the cells split at them).  Any other
   // direction: where the shock curves cross the segment, found as the c at
   // which the count of a line's breaks in a strip beside the segment
   // changes (bisection to 1e-14 of the segment), kept where a break sits on
@@ -87,8 +88,10 @@ class DiagonalLines final : public Field<2>, public OwnCells<2> {
   double data(double x, double y) const;  // u0, wrapped into the box if periodic
   std::vector<double> data_breaks(double c, double a, double b) const;
   class PieceValues;
-  // The shocks of the line L in (a, b) (the foot map bisected).
+  // The shocks of the line L in (a, b) (the foot map bisected), and with
+  // the images of the data's breaks: the line's breaks in s.
   std::vector<double> line_shocks(const LaxOleinikProfile& L, double a, double b, double t) const;
+  std::vector<double> line_breaks_s(const LaxOleinikProfile& L, double a, double b, double t) const;
   // The pieces of the inner integral on a line over (a, b): between its
   // breaks (shocks, images of the data's breaks) and, for a level, the roots
   // of u = *level; each with the solver of u on its break-free piece.
