@@ -16,21 +16,20 @@
 //
 // Cells: the shocks are curves in the plane that no closed form describes, so
 // box cells are integrated in (s, c) (own_cells.hpp), where the cell is a
-// diamond with Jacobian 1: for fixed c the s-range is an interval, split at
-// the line's breaks (the 1D engine's shocks, to full precision) and, for
-// ∫|k − u|^p, at the roots of u = k on each piece.  The outer integrand
-// I(c) = ∫ g(u(s, c)) ds is split at the diamond's corners and where the
-// number of inner splitting points changes (a shock or a level crossing
-// enters or leaves through an edge, a shock is born or two merge, a level
-// curve is tangent to a line): these c are found between 8 samples per half
-// diamond by bisection to 1e-14 of the cell.  Two such events between two
-// samples whose counts cancel go unseen; the outer Gauss–Kronrod then meets
-// a kink, which costs accuracy (its error estimate is checked, as in
-// quadrature.cpp).  Measured accuracy: tests/reference/diagonal_lines_test.cpp.
-// Known limitation: the engine lists one shock per 1/32 of the window it
-// searches, so two shocks about to merge can be one break; the jump left
-// inside a piece makes Gauss–Kronrod bisect to its depth, and a cell that
-// exceeds a budget of line values throws (reference/README.md).
+// diamond with Jacobian 1.  Inner integral (fixed c): over the diamond's
+// s-interval, split at the line's shocks — found on every line, by bisection
+// on its foot map (a smooth line costs two feet), to 4e-16 — and the images
+// of the data's breaks, and for ∫|k − u|^p at the roots of u = k.  Outer
+// integral I(c) = ∫ g(u(s, c)) ds: split at the diamond's corners and at
+// the changes of the number of inner splitting points seen on 8 lines per
+// half diamond, then adaptive Gauss–Kronrod whose every rule compares its
+// nodes' counts and splits where they change (a shock or a level crossing
+// entering or leaving through an edge, a shock born, two merging: the kinks
+// of I(c)), so a change between the first samples (a shock clipping a
+// corner) is split at too; a cell needing more than a budget of lines
+// throws, and so does one whose error estimate exceeds 1e3 × 1e-12 of
+// |cell| max|g| (as quadrature.cpp).  Measured accuracy and cost:
+// tests/reference/diagonal_lines_test.cpp, reference/README.md.
 #pragma once
 
 #include <memory>

@@ -170,7 +170,7 @@ TEST(DiagonalLines, ShockCellAgreesWithSubdividedXYQuadrature) {
 // sub-cells for ∫u, and for ∫|k − u|^p (p = 1, 2, k = 0.3, a level the
 // shock's jump spans) against the sum over the sub-cells, whose diamonds put
 // the shock in other places relative to their samples and corners.
-// Measured: 1.5e-18 and ≤ 4e-18 (|cell| max|u| = 2.4e-3).
+// Measured: 1.5e-18 and ≤ 9e-19 (|cell| max|u| = 2.4e-3).
 TEST(DiagonalLines, ShockBetweenSampledLinesIsIntegrated) {
   const double t = 0.25, k = 0.3;
   const auto p = box_problem(kSineProduct, true);
@@ -205,7 +205,7 @@ TEST(DiagonalLines, ShockBetweenSampledLinesIsIntegrated) {
 // one side or the other as c moves by ulps; the split count flickered and
 // the outer integral split at every flip (the cell, of the h = 0.028
 // fixed-neighbours point, threw "more than 20000 lines").  ∫|k − u|^p against
-// the sum over 2 × 2 sub-cells.  Measured: ≤ 1e-19 (|cell| max|k − u| ≈
+// the sum over 2 × 2 sub-cells.  Measured: ≤ 1.5e-19 (|cell| max|k − u| ≈
 // 1.2e-3).
 TEST(DiagonalLines, LevelCurveThroughALineEndIsIntegrated) {
   const double t = 0.25, k = 0.06461578969523317;
