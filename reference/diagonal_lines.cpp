@@ -26,19 +26,23 @@ constexpr PieceRule kRule{kRelTol, 8, 1e-14};
 // 1e-14 for the outer splits too: at 1e-8 (where a kink of I(c) misplaced
 // by δ would cost only ~δ²) the outer Gauss–Kronrod of a cell crossed by a
 // shock did not converge (error estimate 3e-10 on a cell of 0.01, Burgers
-// sine data at t = 0.3): near the split the inner pieces are slivers whose
-// ends' feet are ambiguous.
+// sine data at t = 0.3), when values next to a piece's end were still the
+// engine's, ambiguous next to a shock (PieceValues now extrapolates there;
+// a coarser resolution, cheaper, was not tried again).
 constexpr int kSamples = 8;
 constexpr double kOuterResolution = 1e-14, kCrossingResolution = 1e-14;
-// Feet sampled between two feet of a line by its shock test (the engine
-// takes 8).
+// Feet sampled between two feet of a line by its shock test: the engine
+// takes 8; 16 halves the width of absorbed feet a shock can hide in, for 8
+// more values of u0 a test, a small part of one foot (the engine's search
+// evaluates u0 ~100 times).
 constexpr int kSmoothSamples = 16;
-// Outer Gauss–Kronrod bisections, and lines per cell before it is reported.
+// Outer Gauss–Kronrod bisections (a count split takes one too), and lines
+// per cell before the cell is reported.
 constexpr unsigned kOuterDepth = 30;
+constexpr long kLineBudget = 20'000;
 // Below this fraction of the c-range the split counts of an outer piece's
 // nodes are not compared (rounding flickers them).
 constexpr double kFlicker = 1e-12;
-constexpr long kLineBudget = 20'000;
 
 // The c in (lo, hi) where count(c) changes, given count at both ends:
 // bisection until the bracket is below tol (a change of two at one c, a
