@@ -28,7 +28,7 @@
 // of I(c)), so a change between the first samples (a shock clipping a
 // corner) is split at too; a cell needing more than a budget of lines
 // throws, and so does one whose error estimate exceeds 1e3 × 1e-12 of
-// |cell| max|g| (as quadrature.cpp).  Measured: within 1e-15 of |cell|
+// |cell| max|g| (as quadrature.cpp).  Measured: within 2e-14 of |cell|
 // max|u| on every cell tested (the target is 1e-12; a shock the line test
 // misses is not certified against, see reference/README.md), 2–75 ms a cell
 // for ∫u: tests/reference/diagonal_lines_test.cpp, reference/README.md.

@@ -83,7 +83,7 @@ TEST(DiagonalLines, AgreesWithTheClosedFormsOnQuadrants) {
 // engine's sampling of a window, (b − a)/32, which listed them as one: the
 // jump left inside a piece made this cell throw "did not converge", and
 // [0.62, 0.7] × [0.52, 0.6] run for more than 15 minutes), and the cell at
-// the centre.  Measured: within 1.4e-16 (quadrant states of size ≤ 1).
+// the centre.  Measured: averages within 1.4e-14 (states of size ≤ 1).
 TEST(DiagonalLines, QuadrantCellAveragesAgreeWithTheClosedForms) {
   const Spec q{"quadrants", {{"ne", 0.0}, {"nw", -0.5}, {"sw", 1.0}, {"se", 0.5},
                              {"center", std::vector<double>{0.5, 0.5}}}};
