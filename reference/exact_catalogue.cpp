@@ -43,12 +43,14 @@ std::vector<CatalogueEntry> exact_catalogue() {
        "(x + α)/(1 + t), b(0) = α/(1 + t), outflow at x = 1",
        {}},
       {"rotation",
-       {2},
-       "u_t + div(a u) = 0 with the scene's rotation a = omega (−(y − c_y), x − c_x): "
-       "[model] advection = \"rotation\" with velocity [0, 0], or velocity_field = "
-       "\"rotation\" with flux linear (omega, center read there; defaults 1, [0, 0]); "
-       "u0 carried rigidly; [initial] slotted-disc, gaussian, affine or a plane wave "
-       "(sine, square, riemann)",
+       {2, 3},
+       "u_t + div(a u) = 0 with the scene's rotation a = omega (−(y − c_y), x − c_x) "
+       "(2D) or omega n × (x − c) (3D, axis n): [model] advection = \"rotation\" with "
+       "velocity zero, or velocity_field = \"rotation\" with flux linear (omega, center, "
+       "3D axis read there; defaults 1, 0, [0, 0, 1]); u0 carried rigidly, "
+       "u = u0(R(−omega t)(x − c) + c); [initial] gaussian, affine or a plane wave "
+       "(sine, square, riemann, ...), in 2D also slotted-disc; on a ball only data "
+       "smooth in each cell (gaussian, affine, constant, sine)",
        {}},
       {"manufactured",
        {1, 2, 3},

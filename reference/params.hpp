@@ -39,15 +39,20 @@ class ParamReader {
     for (int i = 0; i < dim; ++i) out[i] = v[i];
     return out;
   }
-  // A unit vector (normalised; zero is an error).
+  // A unit vector (normalised; zero or non-finite is an error); the first
+  // axis unless `fallback` says otherwise.
   template <int dim>
   std::array<double, dim> direction(const std::string& key) const {
     std::array<double, dim> e{};
     e[0] = 1.0;
-    auto n = point<dim>(key, e);
+    return direction<dim>(key, e);
+  }
+  template <int dim>
+  std::array<double, dim> direction(const std::string& key, const std::array<double, dim>& fallback) const {
+    auto n = point<dim>(key, fallback);
     double s = 0.0;
     for (double v : n) s += v * v;
-    if (!(s > 0.0)) throw ParameterError(key, "a nonzero vector");
+    if (!(s > 0.0) || !std::isfinite(s)) throw ParameterError(key, "a nonzero finite vector");
     for (double& v : n) v /= std::sqrt(s);
     return n;
   }

@@ -15,7 +15,8 @@ Vec<dim> to_vec(const std::vector<double>& v) {
 }
 
 // sine: a = amplitude sin(2π (x_0 − lo_0) / L_0) e_0 over the domain's first
-// axis; rotation: a = ω (−(y − c_y), x − c_x); radial, radial-linear:
+// axis; rotation: a = ω (−(y − c_y), x − c_x) (2D), ω n × (x − c) (3D,
+// axis n, default e_z); radial, radial-linear:
 // V = s (x − c)/|x − c|, s (x − c).
 template <int dim>
 std::shared_ptr<const VectorField<dim>> make_field(const reference::Spec& spec, const Scene& scene) {
@@ -29,7 +30,14 @@ std::shared_ptr<const VectorField<dim>> make_field(const reference::Spec& spec, 
     Vec<dim> c = Vec<dim>::Zero();
     const auto cv = r.vector("center", dim, std::vector<double>(dim, 0.0));
     c = to_vec<dim>(cv);
-    f = std::make_shared<RotationField<dim>>(r.number("omega", 1.0), c);
+    // 3D: about the axis through c along n (reference/'s direction reader:
+    // normalised, zero refused); 2D takes no axis (finish() refuses it).
+    Vec<3> n = Vec<3>::UnitZ();
+    if constexpr (dim == 3) {
+      const auto a = r.direction<3>("axis", {0.0, 0.0, 1.0});
+      n = Vec<3>(a[0], a[1], a[2]);
+    }
+    f = std::make_shared<RotationField<dim>>(r.number("omega", 1.0), c, n);
   } else if (spec.kind == "radial" || spec.kind == "radial-linear") {
     // V = s (x − c)/|x − c| or s (x − c); the scene reader has checked
     // center (dim numbers) and scale (a nonzero number).

@@ -245,6 +245,36 @@ void with_reference_checks(Section& s, F&& build) {
   }
 }
 
+// The parameters of a rotation (velocity_field or advection "rotation",
+// 2D and 3D): { omega = ω (default 1), center = [D numbers] (default 0),
+// axis = [3 numbers] (3D only, nonzero, normalised; default [0, 0, 1]) }.
+// Checked here so that a wrong one is named with its table's line.
+void check_rotation(Section& s, const reference::Spec& field, const std::string& key, std::size_t D) {
+  const std::string want = "{ omega = number, center = [" + std::to_string(D) + " numbers]" +
+                           (D == 3 ? ", axis = [3 numbers, nonzero]" : "") + " } for " + key + " \"rotation\"";
+  const auto finite_vector = [&](const char* name, std::size_t n) {
+    const auto it = field.params.find(name);
+    if (it == field.params.end()) return true;
+    const auto* v = std::get_if<std::vector<double>>(&it->second);
+    return v && v->size() == n && std::all_of(v->begin(), v->end(), [](double x) { return std::isfinite(x); });
+  };
+  if (!finite_vector("center", D)) s.fail(key + "_parameters", want + " (center not " + std::to_string(D) + " finite numbers)");
+  if (D == 3) {
+    if (!finite_vector("axis", 3)) s.fail(key + "_parameters", want + " (axis not 3 finite numbers)");
+    if (const auto a = field.params.find("axis"); a != field.params.end()) {
+      const auto& v = std::get<std::vector<double>>(a->second);
+      if (!(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] > 0.0)) s.fail(key + "_parameters", want + " (axis is zero)");
+    }
+  }
+  if (const auto w = field.params.find("omega"); w != field.params.end()) {
+    const auto* v = std::get_if<double>(&w->second);
+    if (!v || !std::isfinite(*v)) s.fail(key + "_parameters", want + " (omega not a finite number)");
+  }
+  for (const auto& [name, value] : field.params)
+    if (name != "omega" && name != "center" && !(name == "axis" && D == 3))
+      s.fail(key + "_parameters", want + " (no key " + name + ")");
+}
+
 // A flux velocity field V(x, t) of [model] or of a [[model.terms]] entry:
 // sine | rotation (as advection), or rotating, V(t) = R(ωt) V₀ (2D; in 3D
 // about the z axis), with velocity_field_parameters = { omega = ω, velocity = V₀ }.
@@ -258,6 +288,7 @@ void check_velocity_field(Section& s, const reference::Spec& field, const std::s
   if (!(k.empty() || k == "sine" || radial || ((k == "rotation" || k == "rotating") && D >= 2)))
     s.fail(key, D >= 2 ? "sine | rotation | rotating | radial | radial-linear" : "sine | radial | radial-linear",
            '"' + k + '"');
+  if (k == "rotation") check_rotation(s, field, key, D);
   if (k == "rotating" && !field.params.count("omega"))
     s.fail(key + "_parameters", "{ omega = number, velocity = [V₀] } for velocity_field \"rotating\"");
   if (radial) {
@@ -557,6 +588,7 @@ Scene parse_scene(toml::table table, const std::string& file) {
   for (const auto* f : {&s.model.advection})
     if (!(f->kind.empty() || f->kind == "none" || f->kind == "sine" || (f->kind == "rotation" && D >= 2)))
       model.fail("advection", D >= 2 ? "none | sine | rotation" : "none | sine", '"' + f->kind + '"');
+  if (s.model.advection.kind == "rotation") check_rotation(model, s.model.advection, "advection", D);
   if (!(s.model.source.kind == "none" || s.model.source.kind == "linear" || s.model.source.kind == "manufactured"))
     model.fail("source", "none | linear | manufactured", '"' + s.model.source.kind + '"');
 

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
 
 namespace sphconv {
 
@@ -19,11 +22,21 @@ double SineField<dim>::divergence(const Vec<dim>& x, double) const {
 }
 
 template <int dim>
+RotationField<dim>::RotationField(double omega, const Vec<dim>& center, const Vec<3>& axis)
+    : omega_(omega), center_(center), axis_(axis) {
+  const double n = axis.norm();
+  if (!(n > 0.0) || !std::isfinite(n)) throw std::invalid_argument("RotationField: the axis must be a nonzero finite vector");
+  axis_ /= n;
+}
+
+template <int dim>
 Vec<dim> RotationField<dim>::operator()(const Vec<dim>& x, double) const {
   Vec<dim> a = Vec<dim>::Zero();
-  if constexpr (dim >= 2) {
+  if constexpr (dim == 2) {
     a[0] = -omega_ * (x[1] - center_[1]);
     a[1] = omega_ * (x[0] - center_[0]);
+  } else if constexpr (dim == 3) {
+    a = omega_ * axis_.cross(x - center_);
   }
   return a;
 }

@@ -49,18 +49,24 @@ class SineField final : public VectorField<dim> {
   double amplitude_, origin_, period_;
 };
 
-// a = ω (−(y − c_y), x − c_x): rigid rotation about c (2D; in 3D about the
-// z axis).  Divergence free, tangent to every circle about c.
+// Rigid rotation about c at angular velocity ω: in 2D a = ω (−(y − c_y),
+// x − c_x); in 3D a = ω n × (x − c) about the axis through c along the unit
+// vector n (default e_z, which is the 2D field in the first two components).
+// Divergence free (the matrix of x ↦ n × x is skew), and a·(x − c) = 0:
+// tangent to every circle (2D) or sphere (3D) about c.  In 1D the field is 0.
 template <int dim>
 class RotationField final : public VectorField<dim> {
  public:
-  RotationField(double omega, const Vec<dim>& center) : omega_(omega), center_(center) {}
+  // `axis` is used in 3D only; it must be nonzero and is normalised here.
+  RotationField(double omega, const Vec<dim>& center, const Vec<3>& axis = Vec<3>::UnitZ());
   Vec<dim> operator()(const Vec<dim>& x, double) const override;
   double divergence(const Vec<dim>&, double) const override { return 0.0; }
+  const Vec<3>& axis() const { return axis_; }
 
  private:
   double omega_;
   Vec<dim> center_;
+  Vec<3> axis_;
 };
 
 // V = s (x − c)/|x − c| (0 at c): a unit field along the radius about c,

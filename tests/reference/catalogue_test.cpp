@@ -79,9 +79,9 @@ Problem problem_for(const std::string& kind, int dim = 1) {
                {{f, {}}, {}, {"rotating", {{"omega", 0.5}, {"velocity", e1}}}}};
   }
   if (kind == "rotation") {
-    p.velocity = {0.0, 0.0};
+    p.velocity.assign(dim, 0.0);
     p.advection = {"rotation", {}};
-    p.initial = {"slotted-disc", {}};
+    p.initial = dim == 2 ? Spec{"slotted-disc", {}} : Spec{"gaussian", {}};
   }
   return p;
 }
