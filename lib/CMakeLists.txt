@@ -31,24 +31,62 @@ endif()
 
 # suffix "" is the library; "_faults" the same with the test-only defects of
 # lib/method/fault_injection.hpp compiled in (only tests/regression's
-# fault-injection test links it).
+# fault-injection test links it).  Only the sources that include
+# fault_injection.hpp or cutoff.hpp (the one header that includes it) differ
+# between the two, so only they are compiled twice; every other object, the
+# whole harness included, is compiled once and put in both (the
+# fault-injection test fails if a defect's hook ends up in a shared object,
+# where it is a constant false).
+set(SPHCONV_FAULT_SENSITIVE_SOURCES "")
+foreach(source IN LISTS SPHCONV_METHOD_SOURCES)
+  file(STRINGS ${source} _hooks REGEX "#include \"lib/method/(fault_injection|cutoff)\\.hpp\"")
+  if(_hooks OR source MATCHES "fault_injection\\.cpp$")
+    list(APPEND SPHCONV_FAULT_SENSITIVE_SOURCES ${source})
+  endif()
+endforeach()
+# The hooks must stay where the list above finds them: no harness source and
+# no header but cutoff.hpp may include them (a header would carry a hook into
+# objects compiled once, without SPHCONV_FAULT_INJECTION).
+file(GLOB _headers ${CMAKE_CURRENT_SOURCE_DIR}/method/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/harness/*.hpp)
+list(REMOVE_ITEM _headers ${CMAKE_CURRENT_SOURCE_DIR}/method/cutoff.hpp)
+foreach(source IN LISTS SPHCONV_HARNESS_SOURCES _headers)
+  file(STRINGS ${source} _hooks REGEX "#include \"lib/method/(fault_injection|cutoff)\\.hpp\"")
+  if(_hooks)
+    message(FATAL_ERROR "${source} includes a fault-injection hook; only lib/method/*.cpp files may "
+                        "(they are compiled twice, with and without SPHCONV_FAULT_INJECTION)")
+  endif()
+endforeach()
+set(SPHCONV_METHOD_SHARED_SOURCES ${SPHCONV_METHOD_SOURCES})
+list(REMOVE_ITEM SPHCONV_METHOD_SHARED_SOURCES ${SPHCONV_FAULT_SENSITIVE_SOURCES})
+
+set(_method_deps Eigen3::Eigen Boost::boost GSL::gsl OpenMP::OpenMP_CXX)
+add_library(sphconv_method_shared OBJECT ${SPHCONV_METHOD_SHARED_SOURCES})
+target_include_directories(sphconv_method_shared PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sphconv_method_shared PUBLIC ${_method_deps})
+
+add_library(sphconv_harness_shared OBJECT ${SPHCONV_HARNESS_SOURCES})
+target_include_directories(sphconv_harness_shared PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sphconv_harness_shared PUBLIC ${_method_deps} sphconv_reference PkgConfig::TOMLPP
+                      nlohmann_json::nlohmann_json)
+target_link_libraries(sphconv_harness_shared PRIVATE CLI11::CLI11)  # its version macro only (provenance.cpp)
+target_compile_definitions(sphconv_harness_shared PRIVATE SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}"
+                           SPHCONV_GIT_COMMIT="${SPHCONV_GIT_COMMIT}")
+
 foreach(suffix IN ITEMS "" "_faults")
   if(suffix STREQUAL "_faults")
     set(_all EXCLUDE_FROM_ALL)
   else()
     set(_all "")
   endif()
-  add_library(sphconv_method${suffix} STATIC ${_all} ${SPHCONV_METHOD_SOURCES})
+  add_library(sphconv_method${suffix} STATIC ${_all} $<TARGET_OBJECTS:sphconv_method_shared>
+              ${SPHCONV_FAULT_SENSITIVE_SOURCES})
   target_include_directories(sphconv_method${suffix} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphconv>)
-  target_link_libraries(sphconv_method${suffix} PUBLIC Eigen3::Eigen Boost::boost GSL::gsl OpenMP::OpenMP_CXX)
+  target_link_libraries(sphconv_method${suffix} PUBLIC ${_method_deps})
 
-  add_library(sphconv_harness${suffix} STATIC ${_all} ${SPHCONV_HARNESS_SOURCES})
+  add_library(sphconv_harness${suffix} STATIC ${_all} $<TARGET_OBJECTS:sphconv_harness_shared>)
   target_link_libraries(sphconv_harness${suffix} PUBLIC sphconv_method${suffix} sphconv_reference PkgConfig::TOMLPP
                         nlohmann_json::nlohmann_json)
-  target_link_libraries(sphconv_harness${suffix} PRIVATE CLI11::CLI11)  # its version macro only (provenance.cpp)
-  target_compile_definitions(sphconv_harness${suffix} PRIVATE SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}"
-                             SPHCONV_GIT_COMMIT="${SPHCONV_GIT_COMMIT}")
 endforeach()
 target_compile_definitions(sphconv_method_faults PUBLIC SPHCONV_FAULT_INJECTION)
 add_library(sphconv::method ALIAS sphconv_method)

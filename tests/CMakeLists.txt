@@ -30,6 +30,16 @@ gtest_discover_tests(method_only_test DISCOVERY_TIMEOUT 60)
 add_test(NAME layers.method_includes_no_harness
          COMMAND sh -c "! grep -rnE '#include [<\"](lib/harness/|toml|nlohmann|CLI)' ${PROJECT_SOURCE_DIR}/lib/method")
 
+# Under the sanitizers (scripts/sanitize-check) the test sources are compiled
+# at -O0: the instrumented library they call keeps -O1, so the tests run about
+# as fast, and their compilation (gtest's macros, at -O1 most of the
+# sanitizer build) takes about half the time.
+if(SPHCONV_SANITIZE)
+  foreach(target reference_tests lib_tests method_only_test)
+    target_compile_options(${target} PRIVATE -O0)
+  endforeach()
+endif()
+
 # The regression label: fresh coarse studies against tests/baselines/, and the
 # proof that the check bites (the same check on a library with test-only
 # defects, lib/method/fault_injection.hpp).
@@ -91,3 +101,4 @@ if(SPHCONV_INSTALLABLE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/build_testing_off.sh ${PROJECT_SOURCE_DIR})
   set_tests_properties(package.build_testing_off PROPERTIES TIMEOUT 300)
 endif()
+target_precompile_headers(reference_tests PRIVATE <gtest/gtest.h> <cmath> <vector> <random> <numbers> <string> <algorithm> <memory> ${PROJECT_SOURCE_DIR}/reference/catalogue.hpp ${PROJECT_SOURCE_DIR}/reference/quadrature.hpp)
