@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "reference/chebyshev_series_3d.hpp"
 #include "reference/gauss_kronrod_unit.hpp"
 #include "reference/level_tangency.hpp"
 #include "reference/roots.hpp"
@@ -180,10 +181,11 @@ double abs_integral(const std::vector<double>& a, double lo, double hi) {
 bool converged(const std::vector<double>& a, int n, int dim, double scale) {
   double tail = 0.0, before = 0.0;
   const int m = n + 1;
-  for (int k = 0; k < (dim == 2 ? m : 1); ++k)
+  const int rows = dim == 3 ? m * m : dim == 2 ? m : 1;
+  for (int r = 0; r < rows; ++r)
     for (int l = 0; l < m; ++l) {
-      const int top = dim == 2 ? std::max(k, l) : l;
-      const double v = std::abs(a[dim == 2 ? k * m + l : l]);
+      const int top = std::max({dim >= 2 ? r % m : 0, dim == 3 ? r / m : 0, l});
+      const double v = std::abs(a[r * m + l]);
       if (top >= n - 1) tail = std::max(tail, v);
       else if (top >= n - 3) before = std::max(before, v);
     }
@@ -201,6 +203,8 @@ constexpr int kDegrees[] = {8, 16, 32};
 // Quadrant levels for ∫|P| where P is neither of one sign nor monotone
 // along an axis (the level curve turns inside the cell, near an extremum).
 constexpr int kQuadrantDepth = 3;
+// The same for octants in 3D (chebyshev_series_3d.hpp).
+constexpr int kOctantDepth = 3;
 
 template <int dim>
 double half_width(const Box<dim>& b, int i) {
@@ -212,10 +216,7 @@ double half_width(const Box<dim>& b, int i) {
 template <int dim>
 ChebyshevCell<dim>::ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, double t, Measure measure)
     : cell_(cell), measure_(measure) {
-  if constexpr (dim > 2) {
-    (void)u, (void)t;
-    return;
-  } else {
+  {
     if (measure == Measure::radial) {
       if (dim != 2 || !(cell.lo[0] >= 0.0)) return;
       rm_ = 0.5 * (cell.lo[0] + cell.hi[0]);
@@ -226,6 +227,15 @@ ChebyshevCell<dim>::ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, dou
     bool listed = false;
     if constexpr (dim == 1) {
       listed = !u.breaks(cell.lo, 0, cell.lo[0], cell.hi[0], t).empty();
+    } else if constexpr (dim == 3) {
+      // The questions of the adaptive path at the cell's corners; the grid's
+      // own lines are asked in sample().
+      listed = !u.section_breaks(cell.lo, 0, cell, t).empty();
+      for (double x : {cell.lo[0], cell.hi[0]}) {
+        listed = listed || !u.section_breaks(Point<3>{x, cell.lo[1], cell.lo[2]}, 1, cell, t).empty();
+        for (double y : {cell.lo[1], cell.hi[1]})
+          listed = listed || !u.breaks(Point<3>{x, y, cell.lo[2]}, 2, cell.lo[2], cell.hi[2], t).empty();
+      }
     } else {
       listed = !u.section_breaks(cell.lo, 0, cell, t).empty();
       for (double x : {cell.lo[0], cell.hi[0]})
@@ -235,7 +245,7 @@ ChebyshevCell<dim>::ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, dou
     // (a disc between the points) would see no jump at all.
     if (listed) return;
     for (int n : kDegrees) {
-      if (dim == 2 && n > 16) break;
+      if (dim >= 2 && n > 16) break;
       if (!sample(u, t, n)) return;
       if (chebyshev::converged(a_, n, dim, scale_)) {
         ok_ = true;
@@ -250,7 +260,7 @@ bool ChebyshevCell<dim>::sample(const Field<dim>& u, double t, int n) {
   const int m = n + 1, half = n_ ? n / n_ : 0;  // the previous grid is every half-th point
   const int mo = n_ + 1;
   std::vector<double> x(m);
-  std::vector<double> f(dim == 2 ? m * m : m);
+  std::vector<double> f(dim == 3 ? m * m * m : dim == 2 ? m * m : m);
   const std::vector<double>& cs = chebyshev::cos_table(n);
   auto node = [&](int axis, int i) { return 0.5 * (cell_.lo[axis] + cell_.hi[axis]) + half_width(cell_, axis) * cs[i]; };
   if constexpr (dim == 1) {
@@ -282,8 +292,23 @@ bool ChebyshevCell<dim>::sample(const Field<dim>& u, double t, int n) {
       for (int k = 0; k < m; ++k) a_[k * m + l] = c[k];
     }
   } else {
-    (void)u, (void)t;
-    return false;
+    for (int i = 0; i < m; ++i) {
+      const double x0 = node(0, i);
+      const bool old_plane = half && i % half == 0;
+      if (!old_plane && !u.section_breaks(Point<3>{x0, cell_.lo[1], cell_.lo[2]}, 1, cell_, t).empty()) return false;
+      for (int j = 0; j < m; ++j) {
+        const double x1 = node(1, j);
+        const bool old_line = old_plane && j % half == 0;
+        // A break on a grid line (a front that enters and leaves through
+        // one face between the corner lines) sends the cell to the adaptive path.
+        if (!old_line && !u.breaks(Point<3>{x0, x1, cell_.lo[2]}, 2, cell_.lo[2], cell_.hi[2], t).empty()) return false;
+        for (int k = 0; k < m; ++k)
+          f[(i * m + j) * m + k] = old_line && k % half == 0
+                                       ? f_[((i / half) * mo + j / half) * mo + k / half]
+                                       : u(Point<3>{x0, x1, node(2, k)}, t);
+      }
+    }
+    a_ = chebyshev::coefficients_3d(f, m);
   }
   // A constant cell (u ≡ c on a plateau: the normal case of an error norm)
   // keeps its exact coefficients: ∫|c − u|^p is then exactly 0, not the
@@ -321,6 +346,8 @@ double ChebyshevCell<dim>::integral() const {
   for (int i = 0; i < dim; ++i) jac *= half_width(cell_, i);
   if constexpr (dim == 1) {
     return jac * chebyshev::integral(a_);
+  } else if constexpr (dim == 3) {
+    return jac * chebyshev::integral_3d(a_, n_ + 1);
   } else {
     const int m = n_ + 1;
     double s = 0.0;
@@ -343,6 +370,8 @@ std::optional<double> ChebyshevCell<dim>::deviation(double c, double p) const {
   if (p == 2.0) {
     if constexpr (dim == 1) {
       return jac * chebyshev::square_integral(a);
+    } else if constexpr (dim == 3) {
+      return jac * chebyshev::square_integral_3d(a, n_ + 1);
     } else {
       // Σ a_kl a_k'l' M0_kk' M1_ll', M_kl = ∫ T_k T_l (times the weight along
       // axis 0), in two contractions.
@@ -487,9 +516,15 @@ std::optional<double> abs_integral_2d(const std::vector<double>& a, int m, doubl
 
 template <int dim>
 std::optional<double> ChebyshevCell<dim>::abs_deviation(double c) const {
-  if constexpr (dim != 2) {
+  if constexpr (dim == 1) {
     (void)c;
     return std::nullopt;
+  } else if constexpr (dim == 3) {
+    std::vector<double> a = a_;
+    a[0] -= c;
+    const auto v = chebyshev::abs_integral_3d(a, n_ + 1, scale_ + std::abs(c), kOctantDepth);
+    if (!v) return std::nullopt;
+    return half_width(cell_, 0) * half_width(cell_, 1) * half_width(cell_, 2) * *v;
   } else {
     std::vector<double> a = a_;
     a[0] -= c;

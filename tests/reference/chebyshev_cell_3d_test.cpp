@@ -1,0 +1,135 @@
+// The fixed Chebyshev rule of smooth 3D cells (reference/chebyshev_cell.hpp,
+// reference/chebyshev_series_3d.hpp) against closed forms and against the
+// adaptive path it stands in for.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "reference/chebyshev_cell.hpp"
+#include "reference/chebyshev_series_3d.hpp"
+#include "reference/quadrature.hpp"
+
+namespace sphconv::reference {
+namespace {
+
+// exp(−|x − x0|²/w²): a Gaussian, whose level surfaces are spheres.
+struct Gaussian3 final : Field<3> {
+  Point<3> x0;
+  double w;
+  Gaussian3(Point<3> centre, double width) : x0(centre), w(width) {}
+  double operator()(const Point<3>& x, double) const override {
+    double r2 = 0.0;
+    for (int i = 0; i < 3; ++i) r2 += (x[i] - x0[i]) * (x[i] - x0[i]);
+    return std::exp(-r2 / (w * w));
+  }
+};
+
+// A plane front z = 0.5 listed as a break.
+struct ListedFront final : Field<3> {
+  double operator()(const Point<3>& x, double) const override { return x[2] < 0.5 ? 1.0 : 0.0; }
+  std::vector<double> breaks(const Point<3>&, int axis, double a, double b, double) const override {
+    return axis == 2 && a < 0.5 && 0.5 < b ? std::vector<double>{0.5} : std::vector<double>{};
+  }
+};
+
+double volume(const Box<3>& b) { return (b.hi[0] - b.lo[0]) * (b.hi[1] - b.lo[1]) * (b.hi[2] - b.lo[2]); }
+
+// ∫_B exp(−|x − x0|²/w²) in closed form (a product of erf differences).
+double gaussian_box_integral(const Gaussian3& u, const Box<3>& b) {
+  double v = 1.0;
+  for (int i = 0; i < 3; ++i)
+    v *= 0.5 * std::sqrt(std::numbers::pi) * u.w *
+         (std::erf((b.hi[i] - u.x0[i]) / u.w) - std::erf((b.lo[i] - u.x0[i]) / u.w));
+  return v;
+}
+
+TEST(ChebyshevCell3d, IntegralOfAGaussianMatchesTheClosedForm) {
+  const Gaussian3 u({0.5, 0.0, -0.1}, 0.3);
+  for (const Box<3>& b : {Box<3>{{0.4, -0.1, -0.2}, {0.6, 0.1, 0.0}}, Box<3>{{0.1, 0.2, 0.3}, {0.17, 0.27, 0.37}}}) {
+    const ChebyshevCell<3> cell(u, b, 0.0);
+    ASSERT_TRUE(cell.ok());
+    EXPECT_NEAR(cell.integral(), gaussian_box_integral(u, b), 1e-15 * volume(b));
+    EXPECT_NEAR(cell_integral(u, b, 0.0), gaussian_box_integral(u, b), 1e-15 * volume(b));
+  }
+}
+
+// The level sphere |x − x0| = ρ of c = exp(−ρ²/w²) lies inside the cell: the
+// case no monotone axis takes, which the octants must resolve.
+// ∫_B |c − u| = ∫_B (c − u) + 2 ∫_{|x − x0| < ρ} (u − c), both closed forms.
+TEST(ChebyshevCell3d, DeviationAroundAnInnerLevelSphereMatchesTheClosedForm) {
+  const Gaussian3 u({0.5, 0.0, -0.1}, 0.3);
+  // The centre off every dyadic point of the cell (the octants' planes), as
+  // for a generic cell.
+  const Box<3> b{{0.41, -0.093, -0.187}, {0.61, 0.107, 0.013}};
+  const double pi = std::numbers::pi, w = u.w;
+  for (double rho : {0.05, 0.08}) {
+    const double c = std::exp(-rho * rho / (w * w));
+    // ∫_0^ρ e^{−r²/w²} 4π r² dr.
+    const double inside = 4 * pi * (w * w * w / 4 * std::sqrt(pi) * std::erf(rho / w) - w * w * rho / 2 * std::exp(-rho * rho / (w * w)));
+    const double ball = 4.0 / 3.0 * pi * rho * rho * rho;
+    const double exact = (c * volume(b) - gaussian_box_integral(u, b)) + 2 * (inside - c * ball);
+    const ChebyshevCell<3> cell(u, b, 0.0);
+    ASSERT_TRUE(cell.ok());
+    const auto v = cell.deviation(c, 1.0);
+    ASSERT_TRUE(v.has_value()) << "rho " << rho;
+    EXPECT_NEAR(*v, exact, 1e-14 * volume(b)) << "rho " << rho;
+    // ∫(c − u)² from ∫u² (a Gaussian of width w/√2) and ∫u.
+    const Gaussian3 u2(u.x0, w / std::sqrt(2.0));
+    const double square = c * c * volume(b) - 2 * c * gaussian_box_integral(u, b) + gaussian_box_integral(u2, b);
+    EXPECT_NEAR(*cell.deviation(c, 2.0), square, 1e-15 * volume(b));
+  }
+}
+
+// Cells on the flank (a level surface crossing, monotone), near the crest
+// (the level surface curls inside: octants) and a level above the cell's
+// range (one sign), against the nested adaptive Gauss–Kronrod.
+TEST(ChebyshevCell3d, DeviationsMatchTheAdaptivePath) {
+  const Gaussian3 u({0.5, 0.0, -0.1}, 0.3);
+  for (const Box<3>& b : {Box<3>{{0.1, 0.2, 0.3}, {0.17, 0.27, 0.37}}, Box<3>{{0.45, 0.0, -0.12}, {0.52, 0.07, -0.05}}}) {
+    const double avg = cell_integral(u, b, 0.0) / volume(b);
+    const ChebyshevCell<3> cell(u, b, 0.0);
+    ASSERT_TRUE(cell.ok());
+    for (double c : {avg, avg + 0.002, 2.0})
+      for (double p : {1.0, 2.0}) {
+        const auto v = cell.deviation(c, p);
+        ASSERT_TRUE(v.has_value()) << b.lo[0] << " c " << c << " p " << p;
+        EXPECT_NEAR(*v, cell_deviation_adaptive(u, b, 0.0, c, p), 1e-13 * volume(b))
+            << b.lo[0] << " c " << c << " p " << p;
+      }
+  }
+}
+
+TEST(ChebyshevCell3d, RefusesListedBreaks) {
+  EXPECT_FALSE(ChebyshevCell<3>(ListedFront(), {{0.0, 0.0, 0.4}, {0.1, 0.1, 0.6}}, 0.0).ok());
+  EXPECT_TRUE(ChebyshevCell<3>(ListedFront(), {{0.0, 0.0, 0.6}, {0.1, 0.1, 0.7}}, 0.0).ok());
+  EXPECT_NEAR(cell_integral<3>(ListedFront(), {{0.0, 0.0, 0.4}, {0.1, 0.1, 0.6}}, 0.0), 0.001, 1e-17);
+}
+
+// A polynomial re-expanded on octants keeps its integral: the half-interval
+// maps are exact.
+TEST(ChebyshevSeries3d, AbsIntegralOfAPolynomialOfOneSignAndOfAPlane) {
+  const int m = 5;
+  std::vector<double> a(m * m * m, 0.0);
+  a[0] = 3.0;
+  a[(1 * m + 2) * m + 3] = 0.5;  // T1(x) T2(y) T3(z)
+  EXPECT_NEAR(*chebyshev::abs_integral_3d(a, m, 4.0, 3), chebyshev::integral_3d(a, m), 1e-14);
+  EXPECT_NEAR(chebyshev::integral_3d(a, m), 24.0, 1e-14);
+  // P = x + y/2 − 1/4 (monotone in x): ∫|P| over the cube, by a 1D integral
+  // in s = x + y/2 of the trapezoid-weighted |s − 1/4|: compare with a brute
+  // midpoint sum of the closed-form line integrals in x.
+  std::vector<double> p(m * m * m, 0.0);
+  p[0] = -0.25;
+  p[(1 * m + 0) * m + 0] = 1.0;
+  p[(0 * m + 1) * m + 0] = 0.5;
+  const auto v = chebyshev::abs_integral_3d(p, m, 2.0, 0);
+  ASSERT_TRUE(v.has_value());
+  // ∫_{-1}^{1} |x + k| dx = (1 + k)²/2 + (1 − k)²/2 for |k| ≤ 1, k = y/2 − 1/4.
+  const auto line = [](double k) { return 0.5 * (1 + k) * (1 + k) + 0.5 * (1 - k) * (1 - k); };
+  // Quadratic in y: Simpson's rule is exact; times 2 for z.
+  const double exact = 2.0 * (line(-0.75) + 4 * line(-0.25) + line(0.25)) / 3.0;
+  EXPECT_NEAR(*v, exact, 1e-14);
+}
+
+}  // namespace
+}  // namespace sphconv::reference
