@@ -26,6 +26,8 @@ std::unique_ptr<Field<dim>> make_exact(const Spec& exact,
     out = make_burgers_linear_profile<dim>(r, problem);
   else if (exact.kind == "rotation")
     out = make_rotation_exact<dim>(r, problem);
+  else if (exact.kind == "sine-advection")
+    out = make_sine_advection_exact<dim>(r, problem);
   else if (exact.kind == "manufactured")
     out = make_manufactured_exact<dim>(r, problem);
   else if (exact.kind == "diagonal")

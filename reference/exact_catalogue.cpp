@@ -52,6 +52,13 @@ std::vector<CatalogueEntry> exact_catalogue() {
        "(sine, square, riemann, ...), in 2D also slotted-disc; on a ball only data "
        "smooth in each cell (gaussian, affine, constant, sine)",
        {}},
+      {"sine-advection",
+       {1, 2, 3},
+       "u_t + div(a u) = 0 with [model] advection = \"sine\", a = A sin(2π (x_0 − lo)/L) e_0, "
+       "velocity zero (F = 0), periodic in x_0: u = u0(X_0) ∂X_0/∂x with tan(π (X_0 − lo)/L) = "
+       "e^{−2πAt/L} tan(π (x_0 − lo)/L), compressive at x_0 = lo + L/2 (weights × e^{−2πAt/L}); "
+       "[initial] sine, sine-product, gaussian or constant",
+       {}},
       {"manufactured",
        {1, 2, 3},
        "u_ex = base + amplitude sin(2π(x_0 − speed t)) Π_{i>=1} cos(π x_i) for F = V(x) "
