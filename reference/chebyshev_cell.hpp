@@ -13,8 +13,11 @@
 // strictly monotone along one axis (one root per line, found on the
 // polynomial; the outer integrand is then smooth between the points where
 // the level curve leaves through the cell's sides, which are split at) or
-// where P − c has one sign.  Other cells (a level curve turning inside the
-// cell, near an extremum of u), other p, and 3D return nullopt.
+// where P − c has one sign, with up to three levels of quadrants where
+// neither holds; in 3D on octants of one sign or monotone along an axis
+// (chebyshev_series_3d.hpp).  Cells these do not resolve (a level set
+// through a critical point of u, within round-off of the level) and other p
+// return nullopt.
 //
 // Polar cells (polar.hpp) are boxes in (r, θ) with the measure r dr dθ
 // (Measure::radial, axis 0 = r): u(r, θ) is as analytic there as in x, and
@@ -73,8 +76,8 @@ class ChebyshevCell {
   double rm_ = 1.0, hr_ = 0.0;  // r(s) = rm + hr s on axis 0 (radial), else w = 1
   bool ok_ = false;
   int n_ = 0;                 // polynomial degree per axis
-  std::vector<double> f_;     // u on the grid, f[i0 * (n + 1) + i1] (2D), f[i] (1D)
-  std::vector<double> a_;     // coefficients a[k0 * (n + 1) + k1] (2D), a[k] (1D)
+  std::vector<double> f_;     // u on the grid, f[(i0 (n + 1) + i1) (n + 1) + i2] (3D), f[i0 (n + 1) + i1] (2D), f[i] (1D)
+  std::vector<double> a_;     // coefficients, in the same layout
   double scale_ = 0.0;        // max |u| on the grid
 };
 
@@ -97,7 +100,8 @@ std::vector<double> roots(const std::vector<double>& a, double lo, double hi);
 // ∫_{lo}^{hi} |P|, split at those roots.
 double abs_integral(const std::vector<double>& a, double lo, double hi);
 // Whether the coefficients a of a degree-n interpolant (dim = 1: a[k]; dim =
-// 2: a[k0 (n + 1) + k1]) converged to kChebyshevTail × scale.
+// 2: a[k0 (n + 1) + k1]; dim = 3: a[(k0 (n + 1) + k1) (n + 1) + k2])
+// converged to kChebyshevTail × scale.
 bool converged(const std::vector<double>& a, int n, int dim, double scale);
 }  // namespace chebyshev
 

@@ -14,10 +14,10 @@ inline constexpr double kCellTolerance = 1e-12;
 // A field that integrates its own box cells (own_cells.hpp: the diagonal
 // decoupling, along its lines) is handed them.  Box cells of a plane wave in 2D and 3D take the 1D rule of
 // plane_wave_cell.hpp.  Other cells take a fixed Chebyshev rule where the
-// field has no break on it and the rule converges (chebyshev_cell.hpp), the
-// adaptive path below otherwise; in 3D (no whole-cell rule) the adaptive
-// path's sections x_0 = const take the 2D fixed rule where it applies, and
-// only the outer axis is Gauss–Kronrod.
+// field has no break on it and the rule converges (chebyshev_cell.hpp, in
+// 3D chebyshev_series_3d.hpp), the adaptive path below otherwise; in 3D the
+// adaptive path's sections x_0 = const take the 2D fixed rule where it
+// applies, and only the outer axis is Gauss–Kronrod.
 //
 // ∫_B u(x, t) dx.
 template <int dim>
