@@ -17,7 +17,7 @@ h_lo = extent_lo; h_hi = extent_hi
 call plots_dir."/extent.gp" files 'column("h_over_eps2")'
 q_lo = extent_lo; q_hi = extent_hi
 set key below center horizontal maxrows 2 font ",9" spacing 1.1 samplen 3
-# One key line per study below the panels (8 studies since the variable-ε ones).
+# One key line per study below the panels (10 studies since the 2D theory ones).
 set bmargin 4 + words(dirs)
 set ylabel "L¹ error at t_{end}"
 do for [term in "png pdf"] {
@@ -33,7 +33,7 @@ do for [term in "png pdf"] {
     # under 1 %: the curves after the first two are drawn open, larger and
     # dashed, so the ones under them show through.
     plot for [i=1:words(dirs)] word(dirs,i)."/errors.csv" using col:"L1" with linespoints lt i \
-           pt (i <= 2 ? (i == 1 ? 7 : 5) : (i == 3 ? 9 : 12)) ps (i <= 2 ? 1.0 : 1.0 + 0.5 * (i - 2)) dt dash(i) title label_of(word(dirs,i))
+           pt (i <= 2 ? (i == 1 ? 7 : 5) : (i == 3 ? 9 : 12)) ps (i <= 2 ? 1.0 : 1.0 + 0.2 * (i - 2)) dt dash(i) title label_of(word(dirs,i))
   }
   unset multiplot
   set output
