@@ -82,6 +82,13 @@ Problem problem_for(const std::string& kind, int dim = 1) {
     p.terms = {{{f, {}}, {}, {"rotating", {{"omega", 0.5}, {"velocity", e0}}}},
                {{f, {}}, {}, {"rotating", {{"omega", 0.5}, {"velocity", e1}}}}};
   }
+  if (kind == "sine-advection") {  // a compressive a, F = V_0 u along x_0
+    p.flux = {"linear", {}};
+    p.velocity.assign(dim, 0.0);
+    p.velocity[0] = 1.0;
+    p.advection = {"sine", {{"amplitude", 0.5}}};
+    p.periodic = true;
+  }
   if (kind == "rotation") {
     p.velocity.assign(dim, 0.0);
     p.advection = {"rotation", {}};
