@@ -120,6 +120,15 @@ Tensor derivative_along(const Tensor& a, int m, int axis) {
   return out;
 }
 
+// The univariate series a bivariate one (m², a[k m + l]) leaves when the
+// coordinate of `axis` is fixed, t the T_k there.
+std::vector<double> fix_axis_2d(const std::vector<double>& a, int m, int axis, const double* t) {
+  std::vector<double> out(m, 0.0);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) out[axis == 0 ? j : i] += a[i * m + j] * t[axis == 0 ? i : j];
+  return out;
+}
+
 // |a_0| − Σ_{i>0} |a_i|: positive when P has one sign on the cube.
 double sign_margin(const std::vector<double>& a) {
   double rest = 0.0;
@@ -155,16 +164,11 @@ std::optional<double> monotone_piece(const Tensor& A, int m, double scale) {
   // Outer splits: the kink curves leave the square through x_e = ±1.
   std::vector<double> splits{-1.0, 1.0};
   {
-    std::vector<double> t(m), edge(m);
+    std::vector<double> t(m);
     for (int s = 0; s < 2; ++s)
       for (double e : {-1.0, 1.0}) {
         t_values(e, m, t.data());
-        for (int ib = 0; ib < m; ++ib) {
-          double v = 0.0;
-          for (int ie = 0; ie < m; ++ie) v += face[s][ib * m + ie] * t[ie];
-          edge[ib] = v;
-        }
-        const auto r = roots(edge, -1.0, 1.0);
+        const auto r = roots(fix_axis_2d(face[s], m, 1, t.data()), -1.0, 1.0);
         splits.insert(splits.end(), r.begin(), r.end());
       }
   }
@@ -173,17 +177,10 @@ std::optional<double> monotone_piece(const Tensor& A, int m, double scale) {
   // the face is monotone along x_e and has none.
   for (int s = 0; s < 2; ++s) {
     if (sign_margin(face[s]) > 0.0 || monotone_margin_2d(face[s], m, 1) > 0.0) continue;
-    std::vector<double> tb(m), te(m);
+    std::vector<double> tb(m);
     auto h = [&](double b, double e) {
       t_values(b, m, tb.data());
-      t_values(e, m, te.data());
-      double v = 0.0;
-      for (int ib = 0; ib < m; ++ib) {
-        double row = 0.0;
-        for (int ie = 0; ie < m; ++ie) row += face[s][ib * m + ie] * te[ie];
-        v += row * tb[ib];
-      }
-      return v;
+      return value(fix_axis_2d(face[s], m, 0, tb.data()), e);
     };
     auto pieces = [](double) { return std::vector<double>{-1.0, 1.0}; };
     const auto r = level_tangencies(h, pieces, -1.0, 1.0, kLevelSamples, kLevelSamples, kLevelNoise * scale);
@@ -193,19 +190,14 @@ std::optional<double> monotone_piece(const Tensor& A, int m, double scale) {
   splits.erase(std::unique(splits.begin(), splits.end()), splits.end());
 
   bool failed = false;
-  std::vector<double> tb(m), te(m), slab, line(m), fline(m);
+  std::vector<double> tb(m), te(m), slab, line(m);
   // ∫ F(x_b, x_e) dx_e at x_b = b, split where a face's kink curve crosses.
   auto G = [&](double b) {
     t_values(b, m, tb.data());
     slab = contract(A, m, 0, tb.data());  // [ie m + ia]
     std::vector<double> inner{-1.0, 1.0};
     for (int s = 0; s < 2; ++s) {
-      for (int ie = 0; ie < m; ++ie) {
-        double v = 0.0;
-        for (int ib = 0; ib < m; ++ib) v += face[s][ib * m + ie] * tb[ib];
-        fline[ie] = v;
-      }
-      const auto r = roots(fline, -1.0, 1.0);
+      const auto r = roots(fix_axis_2d(face[s], m, 0, tb.data()), -1.0, 1.0);
       inner.insert(inner.end(), r.begin(), r.end());
     }
     std::sort(inner.begin(), inner.end());
