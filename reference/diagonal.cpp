@@ -203,10 +203,7 @@ std::vector<double> DiagonalQuadrants::line_breaks(const Point<2>& p, const Poin
 
 std::vector<double> DiagonalQuadrants::breaks(const Point<2>& x0, int axis, double a, double b,
                                               double t) const {
-  Point<2> p = x0, d{};
-  p[axis] = 0.0;
-  d[axis] = 1.0;
-  return line_breaks(p, d, a, b, t);
+  return axis_breaks_from_lines<2>(*this, x0, axis, a, b, t);
 }
 
 std::vector<double> DiagonalQuadrants::section_breaks(const Point<2>& x0, int axis,

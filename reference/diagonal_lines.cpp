@@ -194,10 +194,7 @@ std::vector<double> DiagonalLines::line_breaks(const Point<2>& p, const Point<2>
 
 std::vector<double> DiagonalLines::breaks(const Point<2>& x0, int axis, double a, double b,
                                           double t) const {
-  Point<2> p = x0, d{};
-  p[axis] = 0.0;
-  d[axis] = 1.0;
-  return line_breaks(p, d, a, b, t);
+  return axis_breaks_from_lines<2>(*this, x0, axis, a, b, t);
 }
 
 std::vector<double> DiagonalLines::arc_breaks(const Point<2>&, double, double, double,

@@ -109,4 +109,16 @@ class Field {
   }
 };
 
+// breaks() for a field whose line_breaks answers in every direction: the
+// axis line through x0 is the line p + s e_axis with p = x0 but p[axis] = 0,
+// so that its parameter s is the coordinate x_axis itself.
+template <int dim>
+std::vector<double> axis_breaks_from_lines(const Field<dim>& u, const Point<dim>& x0, int axis, double a,
+                                           double b, double t) {
+  Point<dim> p = x0, d{};
+  p[axis] = 0.0;
+  d[axis] = 1.0;
+  return u.line_breaks(p, d, a, b, t);
+}
+
 }  // namespace sphconv::reference

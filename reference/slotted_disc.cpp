@@ -86,11 +86,7 @@ std::vector<double> SlottedDisc::line_breaks(const Point<2>& p, const Point<2>& 
 
 std::vector<double> SlottedDisc::breaks(const Point<2>& x0, int axis, double a,
                                         double b, double t) const {
-  Point<2> start = x0;
-  start[axis] = 0.0;
-  Point<2> e{};
-  e[axis] = 1.0;
-  return line_breaks(start, e, a, b, t);
+  return axis_breaks_from_lines<2>(*this, x0, axis, a, b, t);
 }
 
 // The circle about c of radius r, in the body frame (rotations keep circles;
