@@ -24,7 +24,7 @@ std::vector<CatalogueEntry> exact_catalogue() {
        "[initial] sine, square, riemann, piecewise-constant or constant (1D: also gaussian, "
        "affine), periodic "
        "or on the line, before and after shocks form and interact; plane wave in 2D/3D "
-       "with flux (w·V) f",
+       "with flux (w·V) f; on a ball only before the first shock (t_end checked)",
        {}},
       {"boundary-riemann",
        {1, 2, 3},

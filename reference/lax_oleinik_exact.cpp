@@ -110,6 +110,17 @@ std::unique_ptr<Field<dim>> make_lax_oleinik_exact(const ParamReader&,
                                      std::to_string(umin) + ", " + std::to_string(umax) +
                                      "] for lax-oleinik (burgers; cubic for data in u > 0; a polynomial with f'' > 0 on it)");
   }
+  // On a ball the cells cut by the sphere integrate solutions smooth in each
+  // cell (ball_cell.hpp).  The flux is convex, so a shock once formed stays
+  // (characteristics run into it), and periodic data grow one in every
+  // period: the solution is smooth at every time up to t_end exactly when
+  // two periods of the profile hold no break at t_end.  (Data without a
+  // period reach here on a ball only as constants, which keep none.)
+  if (problem.domain.kind == "ball" && period > 0.0 && problem.t_end > 0.0 &&
+      !sol->breaks(p0 - period, p0 + period, problem.t_end).empty())
+    throw ParameterError("kind", "a t_end before the first shock for lax-oleinik on a ball (the cells clipped to a "
+                                 "ball integrate solutions smooth in each cell; these data have shocks by t_end = " +
+                                     std::to_string(problem.t_end) + ")");
   return std::make_unique<PlaneWave<dim>>(sol, w, shift);
 }
 

@@ -849,21 +849,21 @@ Scene parse_scene(toml::table table, const std::string& file) {
       throw SceneError(file + ":" + line_of(table.get("initial")) + ": [initial] kind: expected constant | gaussian | "
                        "affine | sine | exact on a ball (the cell averages over cells clipped to a ball are for data "
                        "smooth in each cell), got \"" + s.initial.kind + "\"");
-    // The solution is then smooth in each cell at every time only for the
-    // kinds that carry u0 along characteristics without crossing them
-    // (transport by a constant, rotating or radial-linear velocity, a rigid
-    // rotation) and the manufactured one.  The nonlinear kinds grow shocks
-    // from smooth data (lax-oleinik on sine data, rotating-plane-wave) or
-    // start from a jump (riemann, boundary-riemann), and a shock in a cut
-    // cell would stop the run at its norms (reference/ball_cell.cpp
-    // refuses fields with breaks).
-    static const std::set<std::string> smooth_exact{"linear-advection", "rotation", "manufactured", "radial-linear",
-                                                    "rotating-translation"};
+    // The solution is then smooth in each cell at every time for the kinds
+    // that carry u0 along characteristics that do not cross (transport by a
+    // constant, rotating or radial-linear velocity, a rigid rotation), the
+    // manufactured one, and lax-oleinik until its first shock (which
+    // reference/lax_oleinik_exact.cpp checks against t_end).  The others
+    // start from a jump (riemann, boundary-riemann) or grow shocks
+    // (rotating-plane-wave), and a shock in a cut cell would stop the run at
+    // its norms (reference/ball_cell.cpp refuses fields with breaks).
+    static const std::set<std::string> smooth_exact{"linear-advection", "rotation",     "manufactured",
+                                                    "radial-linear",    "rotating-translation", "lax-oleinik"};
     if (s.exact && !smooth_exact.count(s.exact->kind))
       exact.fail("kind",
-                 "linear-advection | rotation | manufactured | radial-linear | rotating-translation on a ball (the "
-                 "cell integrals over cells clipped to a ball are for solutions smooth in each cell; the other kinds "
-                 "have or grow shocks)",
+                 "linear-advection | rotation | manufactured | radial-linear | rotating-translation | lax-oleinik "
+                 "(before its first shock) on a ball (the cell integrals over cells clipped to a ball are for "
+                 "solutions smooth in each cell; the other kinds have or grow shocks)",
                  '"' + s.exact->kind + '"');
   }
   if (s.domain.shape == "disc" && z.particles == "jittered")

@@ -283,3 +283,37 @@ TEST(LaxOleinik, RefusesAPolynomialNotConvexOnTheData) {
 
 }  // namespace
 }  // namespace sphconv::reference
+
+namespace sphconv::reference {
+namespace {
+
+// On a ball (cells cut by the sphere integrate solutions smooth in each
+// cell) the kind is refused when t_end is past the first shock, and only
+// there.  u0 = ½ + sin(2π ξ), ξ = (x + y)/2, Burgers with V = ±(1, 0.5, 0):
+// the plane wave's flux is c f with c = w·V = ±0.75, so the data break at
+// t_b = 1/(|c| max|u0'|) = 1/(1.5 π) on either side of the reflection.
+TEST(LaxOleinik, OnABallRefusesAT_endPastTheFirstShock) {
+  const double t_b = 1 / (1.5 * pi);
+  for (double s : {1.0, -1.0}) {
+    Problem p;
+    p.flux = {"burgers", {}};
+    p.velocity = {s, 0.5 * s, 0.0};
+    p.initial = {"sine", {{"offset", 0.5}, {"wavenumber", std::vector<double>{1.0, 1.0, 0.0}},
+                          {"period", std::vector<double>{2.0, 2.0, 2.0}}}};
+    p.domain = {"ball", {{"center", std::vector<double>{0, 0, 0}}, {"radius", 1.0}}};
+    p.t_end = 0.99 * t_b;
+    EXPECT_NO_THROW(make_exact<3>({"lax-oleinik", {}}, p)) << s;
+    p.t_end = 1.01 * t_b;
+    try {
+      make_exact<3>({"lax-oleinik", {}}, p);
+      ADD_FAILURE() << "accepted t_end past the first shock on a ball, V = " << s << " (1, 0.5, 0)";
+    } catch (const ParameterError& e) {
+      EXPECT_EQ(e.key(), "kind");
+    }
+    p.domain = {"box", {{"lo", std::vector<double>{-1, -1, -1}}, {"hi", std::vector<double>{1, 1, 1}}}};
+    EXPECT_NO_THROW(make_exact<3>({"lax-oleinik", {}}, p)) << s;
+  }
+}
+
+}  // namespace
+}  // namespace sphconv::reference
