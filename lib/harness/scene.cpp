@@ -849,6 +849,22 @@ Scene parse_scene(toml::table table, const std::string& file) {
       throw SceneError(file + ":" + line_of(table.get("initial")) + ": [initial] kind: expected constant | gaussian | "
                        "affine | sine | exact on a ball (the cell averages over cells clipped to a ball are for data "
                        "smooth in each cell), got \"" + s.initial.kind + "\"");
+    // The solution is then smooth in each cell at every time for the kinds
+    // that carry u0 along characteristics that do not cross (transport by a
+    // constant, rotating or radial-linear velocity, a rigid rotation), the
+    // manufactured one, and lax-oleinik until its first shock (which
+    // reference/lax_oleinik_exact.cpp checks against t_end).  The others
+    // start from a jump (riemann, boundary-riemann) or grow shocks
+    // (rotating-plane-wave), and a shock in a cut cell would stop the run at
+    // its norms (reference/ball_cell.cpp refuses fields with breaks).
+    static const std::set<std::string> smooth_exact{"linear-advection", "rotation",     "manufactured",
+                                                    "radial-linear",    "rotating-translation", "lax-oleinik"};
+    if (s.exact && !smooth_exact.count(s.exact->kind))
+      exact.fail("kind",
+                 "linear-advection | rotation | manufactured | radial-linear | rotating-translation | lax-oleinik "
+                 "(before its first shock) on a ball (the cell integrals over cells clipped to a ball are for "
+                 "solutions smooth in each cell; the other kinds have or grow shocks)",
+                 '"' + s.exact->kind + '"');
   }
   if (s.domain.shape == "disc" && z.particles == "jittered")
     disc.fail("particles", "rings | lattice on a disc (lattice cells clipped to the disc)", "\"jittered\"");
