@@ -100,6 +100,20 @@ TEST(ChebyshevCell3d, DeviationsMatchTheAdaptivePath) {
   }
 }
 
+// c = max u: the level set is the single critical point of u, which no
+// octant resolves (never of one sign by its coefficients, never monotone):
+// the rule declines and cell_deviations takes the adaptive path, which the
+// closed form ∫(c − u) (u ≤ c everywhere) checks.
+TEST(ChebyshevCell3d, LevelThroughTheCriticalPointFallsBackToTheAdaptivePath) {
+  const Gaussian3 u({0.5, 0.0, -0.1}, 0.3);
+  const Box<3> b{{0.47, -0.02, -0.13}, {0.52, 0.03, -0.08}};
+  const ChebyshevCell<3> cell(u, b, 0.0);
+  ASSERT_TRUE(cell.ok());
+  EXPECT_FALSE(cell.deviation(1.0, 1.0).has_value());
+  const double exact = volume(b) - gaussian_box_integral(u, b);
+  EXPECT_NEAR(cell_deviation(u, b, 0.0, 1.0, 1.0), exact, 1e-13 * volume(b));
+}
+
 TEST(ChebyshevCell3d, RefusesListedBreaks) {
   EXPECT_FALSE(ChebyshevCell<3>(ListedFront(), {{0.0, 0.0, 0.4}, {0.1, 0.1, 0.6}}, 0.0).ok());
   EXPECT_TRUE(ChebyshevCell<3>(ListedFront(), {{0.0, 0.0, 0.6}, {0.1, 0.1, 0.7}}, 0.0).ok());
