@@ -7,19 +7,24 @@
 // surface P = 0).  abs_integral_3d splits the cube into octants (P re-expanded
 // on each, exact up to round-off) until every piece is one of:
 //   – P of one sign (bounded by its coefficients): ∫|P| = |∫P|, closed form;
-//   – P strictly monotone along an axis a, and on each face x_a = ±1 the face
-//     polynomial of one sign or strictly monotone along a second axis e.  Then
-//     every line along a holds at most one root of P, and
+//   – P strictly monotone along an axis a (its derivative bounded away from
+//     0 by its coefficients).  Then every line along a holds at most one
+//     root of P, and
 //       F(x_b, x_e) = ∫ |P| dx_a  (closed form from the antiderivative)
 //     is analytic except on the curves where that root leaves through a face,
-//     {P(x_b, ±1, x_e) = 0}: graphs x_e = φ(x_b) by the face's monotonicity,
-//     which each line x_b = const meets once (the inner splits) and which
-//     leave the square where P = 0 on an edge x_a = ±1, x_e = ±1 (the outer
-//     splits, roots of four univariate series).  Both remaining integrals are
-//     Gauss–Kronrod over analytic pieces.
-// A piece that is none of these after `depth` halvings returns nullopt: the
-// caller falls back to the adaptive path (a level surface through a point
-// where ∇P vanishes, within round-off of the level).
+//     {P(x_b, ±1, x_e) = 0}.  The inner integral in x_e is split at every
+//     root of the face series on its line; the outer one in x_b where a
+//     face curve leaves the square (the roots of P on the four edges
+//     x_a = ±1, x_e = ±1) and where it is tangent to the lines x_b = const
+//     (level_tangencies on the face series; skipped where a face is of one
+//     sign or monotone along x_e, which has none).  Both are Gauss–Kronrod
+//     21 over analytic pieces; e is chosen so that the faces need no
+//     tangency search where possible.
+// A piece that is none of these after `depth` halvings, or whose
+// Gauss–Kronrod estimate misses its tolerance, returns nullopt: the caller
+// falls back to the adaptive path (a level set through a point where ∇P
+// vanishes, within round-off of the level: tests/reference/
+// chebyshev_cell_3d_test.cpp, LevelThroughTheCriticalPoint…).
 #pragma once
 
 #include <optional>
