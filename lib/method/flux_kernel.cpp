@@ -263,7 +263,7 @@ class FluxKernelOf final : public FluxKernel {
   void lattice(const LatticeStencil& st, const double* w, const double* u, double* rate, double* c_max) const {
     const long m = st.n.back();
     const long rows = static_cast<long>(st.sites()) / std::max(1L, m);
-    parallel_for_each(rows, [&](long row) {
+    parallel_blocks(rows, [&](long row) {
       const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(m);
       double* __restrict rk = rate + base;
       double* __restrict ck = c_max + base;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "lib/method/fault_injection.hpp"
+#include "lib/method/slab_schedule.hpp"
 
 namespace sphconv {
 
@@ -322,9 +323,12 @@ void Solver<dim>::move_particles(double t, double tau) {
   // The flux CFL bound does not see a (with F = 0 it is infinite), so each
   // particle takes as many RK4 substeps as keep its motion per substep below
   // ε/20: the flow is then integrated to ~(ε/20)^4 per substep.
+  // Each particle's motion is its own: they move on the threads of the run
+  // (in blocks, as the lattice rows do), bitwise as on one.
   const VectorField<dim>& a = *config_.advection;
   const double max_move = 0.05 * config_.eps;
-  for (std::size_t k = 0; k < particles_.size(); ++k) {
+  parallel_blocks(static_cast<long>(particles_.size()), [&](long kk) {
+    const auto k = static_cast<std::size_t>(kk);
     Vec<dim> x = particles_.x[k];
     const int substeps = std::max(1, static_cast<int>(std::ceil(tau * a(x, t).norm() / max_move)));
     const double dt = tau / substeps;
@@ -346,7 +350,7 @@ void Solver<dim>::move_particles(double t, double tau) {
     }
     particles_.x[k] = config_.box.wrap(x);
     particles_.w[k] *= std::exp(log_w);
-  }
+  });
 }
 
 template <int dim>
