@@ -44,22 +44,16 @@ inline double this_thread_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// f(i) for i = 0 .. n − 1 on the threads of the run (OpenMP; dynamic
-// schedule, so f must not depend on which thread runs it), the workers' CPU
-// time added to worker_cpu_seconds().
-template <class F>
-void parallel_for_each(long n, F&& f) {
-  if (n == 1 || omp_get_max_threads() == 1) {
-    for (long i = 0; i < n; ++i) f(i);
-    return;
-  }
+// loop() on every thread of the run (an OpenMP parallel region; loop holds
+// an orphaned `omp for`), the workers' CPU time added to worker_cpu_seconds().
+template <class Loop>
+void on_the_run_threads(Loop&& loop) {
   double& sink = worker_cpu_seconds();
 #pragma omp parallel
   {
     const bool worker = omp_get_thread_num() != 0;
     const double t0 = worker ? this_thread_cpu_seconds() : 0.0;
-#pragma omp for schedule(dynamic, 1) nowait
-    for (long i = 0; i < n; ++i) f(i);
+    loop();
     if (worker) {
       const double spent = this_thread_cpu_seconds() - t0;
 #pragma omp atomic
@@ -68,29 +62,33 @@ void parallel_for_each(long n, F&& f) {
   }
 }
 
-// f(i) for i = 0 .. n − 1 in one contiguous block of i per thread (OpenMP
-// static schedule), for loops whose iterations cost alike and whose
-// neighbours share data (the lattice's rows: the rows around row i are in
-// cache for row i + 1); the workers' CPU time as above.
+// f(i) for i = 0 .. n − 1 on the threads of the run (OpenMP; dynamic
+// schedule, so f must not depend on which thread runs it).
+template <class F>
+void parallel_for_each(long n, F&& f) {
+  if (n == 1 || omp_get_max_threads() == 1) {
+    for (long i = 0; i < n; ++i) f(i);
+    return;
+  }
+  on_the_run_threads([&] {
+#pragma omp for schedule(dynamic, 1) nowait
+    for (long i = 0; i < n; ++i) f(i);
+  });
+}
+
+// The same in one contiguous block of i per thread (static schedule), for
+// loops whose iterations cost alike and whose neighbours share data (the
+// lattice's rows: the rows around row i are in cache for row i + 1).
 template <class F>
 void parallel_blocks(long n, F&& f) {
   if (n == 1 || omp_get_max_threads() == 1) {
     for (long i = 0; i < n; ++i) f(i);
     return;
   }
-  double& sink = worker_cpu_seconds();
-#pragma omp parallel
-  {
-    const bool worker = omp_get_thread_num() != 0;
-    const double t0 = worker ? this_thread_cpu_seconds() : 0.0;
+  on_the_run_threads([&] {
 #pragma omp for schedule(static) nowait
     for (long i = 0; i < n; ++i) f(i);
-    if (worker) {
-      const double spent = this_thread_cpu_seconds() - t0;
-#pragma omp atomic
-      sink += spent;
-    }
-  }
+  });
 }
 
 // f(j) for every slab, pass after pass, the slabs of a pass on the threads of
