@@ -173,6 +173,32 @@ double abs_integral(const std::vector<double>& a, double lo, double hi) {
   return sum;
 }
 
+double sign_margin(const std::vector<double>& a) {
+  double rest = 0.0;
+  for (std::size_t i = 1; i < a.size(); ++i) rest += std::abs(a[i]);
+  return std::abs(a[0]) - rest;
+}
+
+double monotone_margin_2d(const std::vector<double>& a, int m, int axis) {
+  std::vector<double> d(m * m, 0.0), line(m);
+  for (int o = 0; o < m; ++o) {
+    for (int i = 0; i < m; ++i) line[i] = axis == 0 ? a[i * m + o] : a[o * m + i];
+    const auto dl = derivative(line);
+    for (std::size_t i = 0; i < dl.size(); ++i) (axis == 0 ? d[i * m + o] : d[o * m + i]) = dl[i];
+  }
+  return sign_margin(d);
+}
+
+double monotone_abs_integral(const std::vector<double>& a) {
+  const auto Q = antiderivative(a);
+  const double lo = value(a, -1.0), hi = value(a, 1.0);
+  const double q_lo = value(Q, -1.0), q_hi = value(Q, 1.0);
+  if (lo == 0.0 || hi == 0.0 || (lo > 0) == (hi > 0)) return std::abs(q_hi - q_lo);
+  const double r = bracketed_root([&](double v) { return value(a, v); }, -1.0, 1.0, lo, hi);
+  const double q_r = value(Q, r);
+  return std::abs(q_r - q_lo) + std::abs(q_hi - q_r);
+}
+
 // Whether the interpolant converged: `tail` is the largest coefficient with
 // an index ≥ n − 1 along some axis, `before` the largest with an index
 // n − 3 or n − 2; tail × tail/before estimates the first coefficient left
@@ -216,41 +242,39 @@ double half_width(const Box<dim>& b, int i) {
 template <int dim>
 ChebyshevCell<dim>::ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, double t, Measure measure)
     : cell_(cell), measure_(measure) {
-  {
-    if (measure == Measure::radial) {
-      if (dim != 2 || !(cell.lo[0] >= 0.0)) return;
-      rm_ = 0.5 * (cell.lo[0] + cell.hi[0]);
-      hr_ = half_width(cell, 0);
+  if (measure == Measure::radial) {
+    if (dim != 2 || !(cell.lo[0] >= 0.0)) return;
+    rm_ = 0.5 * (cell.lo[0] + cell.hi[0]);
+    hr_ = half_width(cell, 0);
+  }
+  for (int i = 0; i < dim; ++i)
+    if (!(cell.hi[i] > cell.lo[i])) return;
+  bool listed = false;
+  if constexpr (dim == 1) {
+    listed = !u.breaks(cell.lo, 0, cell.lo[0], cell.hi[0], t).empty();
+  } else if constexpr (dim == 3) {
+    // The questions of the adaptive path at the cell's corners; the grid's
+    // own lines are asked in sample().
+    listed = !u.section_breaks(cell.lo, 0, cell, t).empty();
+    for (double x : {cell.lo[0], cell.hi[0]}) {
+      listed = listed || !u.section_breaks(Point<3>{x, cell.lo[1], cell.lo[2]}, 1, cell, t).empty();
+      for (double y : {cell.lo[1], cell.hi[1]})
+        listed = listed || !u.breaks(Point<3>{x, y, cell.lo[2]}, 2, cell.lo[2], cell.hi[2], t).empty();
     }
-    for (int i = 0; i < dim; ++i)
-      if (!(cell.hi[i] > cell.lo[i])) return;
-    bool listed = false;
-    if constexpr (dim == 1) {
-      listed = !u.breaks(cell.lo, 0, cell.lo[0], cell.hi[0], t).empty();
-    } else if constexpr (dim == 3) {
-      // The questions of the adaptive path at the cell's corners; the grid's
-      // own lines are asked in sample().
-      listed = !u.section_breaks(cell.lo, 0, cell, t).empty();
-      for (double x : {cell.lo[0], cell.hi[0]}) {
-        listed = listed || !u.section_breaks(Point<3>{x, cell.lo[1], cell.lo[2]}, 1, cell, t).empty();
-        for (double y : {cell.lo[1], cell.hi[1]})
-          listed = listed || !u.breaks(Point<3>{x, y, cell.lo[2]}, 2, cell.lo[2], cell.hi[2], t).empty();
-      }
-    } else {
-      listed = !u.section_breaks(cell.lo, 0, cell, t).empty();
-      for (double x : {cell.lo[0], cell.hi[0]})
-        listed = listed || !u.breaks(Point<2>{x, cell.lo[1]}, 1, cell.lo[1], cell.hi[1], t).empty();
-    }
-    // Not tried where a break is listed: a grid that misses a small feature
-    // (a disc between the points) would see no jump at all.
-    if (listed) return;
-    for (int n : kDegrees) {
-      if (dim >= 2 && n > 16) break;
-      if (!sample(u, t, n)) return;
-      if (chebyshev::converged(a_, n, dim, scale_)) {
-        ok_ = true;
-        return;
-      }
+  } else {
+    listed = !u.section_breaks(cell.lo, 0, cell, t).empty();
+    for (double x : {cell.lo[0], cell.hi[0]})
+      listed = listed || !u.breaks(Point<2>{x, cell.lo[1]}, 1, cell.lo[1], cell.hi[1], t).empty();
+  }
+  // Not tried where a break is listed: a grid that misses a small feature
+  // (a disc between the points) would see no jump at all.
+  if (listed) return;
+  for (int n : kDegrees) {
+    if (dim >= 2 && n > 16) break;
+    if (!sample(u, t, n)) return;
+    if (chebyshev::converged(a_, n, dim, scale_)) {
+      ok_ = true;
+      return;
     }
   }
 }
@@ -445,9 +469,7 @@ std::optional<double> quadrants(const std::vector<double>& a, int m, double scal
 // else, up to `depth` times, the four quadrants; else nullopt.
 std::optional<double> abs_integral_2d(const std::vector<double>& a, int m, double scale, int depth) {
     // One sign on the whole cell: |T_k| ≤ 1 bounds the rest by its coefficients.
-    double rest = 0.0;
-    for (int i = 1; i < m * m; ++i) rest += std::abs(a[i]);
-    if (std::abs(a[0]) > rest) {
+    if (chebyshev::sign_margin(a) > 0.0) {
       double s = 0.0;
       for (int k = 0; k < m; k += 2)
         for (int l = 0; l < m; l += 2)
@@ -455,18 +477,7 @@ std::optional<double> abs_integral_2d(const std::vector<double>& a, int m, doubl
       return std::abs(s);
     }
     // An axis along which P is strictly monotone (the same bound on ∂P).
-    auto monotone_margin = [&](int axis) {
-      std::vector<double> d(m * m, 0.0), line(m);
-      for (int o = 0; o < m; ++o) {
-        for (int i = 0; i < m; ++i) line[i] = axis == 0 ? a[i * m + o] : a[o * m + i];
-        const auto dl = chebyshev::derivative(line);
-        for (std::size_t i = 0; i < dl.size(); ++i) (axis == 0 ? d[i * m + o] : d[o * m + i]) = dl[i];
-      }
-      double r = 0.0;
-      for (int i = 1; i < m * m; ++i) r += std::abs(d[i]);
-      return std::abs(d[0]) - r;
-    };
-    const double m0 = monotone_margin(0), m1 = monotone_margin(1);
+    const double m0 = chebyshev::monotone_margin_2d(a, m, 0), m1 = chebyshev::monotone_margin_2d(a, m, 1);
     if (!(std::max(m0, m1) > 0.0)) return depth > 0 ? quadrants(a, m, scale, depth) : std::nullopt;
     const int in = m1 >= m0 ? 1 : 0;
     // The inner line at outer coordinate s, and its ends.
@@ -478,16 +489,7 @@ std::optional<double> abs_integral_2d(const std::vector<double>& a, int m, doubl
       }
       return line;
     };
-    auto F = [&](double s) {
-      const auto line = inner(s);
-      const auto Q = chebyshev::antiderivative(line);
-      const double lo = chebyshev::value(line, -1.0), hi = chebyshev::value(line, 1.0);
-      const double q_lo = chebyshev::value(Q, -1.0), q_hi = chebyshev::value(Q, 1.0);
-      if (lo == 0.0 || hi == 0.0 || (lo > 0) == (hi > 0)) return std::abs(q_hi - q_lo);
-      const double r = bracketed_root([&](double v) { return chebyshev::value(line, v); }, -1.0, 1.0, lo, hi);
-      const double q_r = chebyshev::value(Q, r);
-      return std::abs(q_r - q_lo) + std::abs(q_hi - q_r);
-    };
+    auto F = [&](double s) { return chebyshev::monotone_abs_integral(inner(s)); };
     // The outer integrand has kinks where the root leaves through a side
     // (the roots of P = c on the two sides along the outer axis).
     std::vector<double> s{-1.0, 1.0};

@@ -99,6 +99,15 @@ double square_integral(const std::vector<double>& a);  // ∫_{-1}^{1} P²
 std::vector<double> roots(const std::vector<double>& a, double lo, double hi);
 // ∫_{lo}^{hi} |P|, split at those roots.
 double abs_integral(const std::vector<double>& a, double lo, double hi);
+// |a_0| − Σ_{i>0} |a_i| for the coefficients of a series in any number of
+// variables: positive when P has one sign on the cube (|T_k| ≤ 1).
+double sign_margin(const std::vector<double>& a);
+// sign_margin of ∂P/∂x_axis for a bivariate series (a[k m + l]): positive
+// when P is strictly monotone along that axis on the square.
+double monotone_margin_2d(const std::vector<double>& a, int m, int axis);
+// ∫_{-1}^{1} |P| for P with at most one root in (−1, 1) (P monotone): from
+// the antiderivative, split at the root of a sign change between the ends.
+double monotone_abs_integral(const std::vector<double>& a);
 // Whether the coefficients a of a degree-n interpolant (dim = 1: a[k]; dim =
 // 2: a[k0 (n + 1) + k1]; dim = 3: a[(k0 (n + 1) + k1) (n + 1) + k2])
 // converged to kChebyshevTail × scale.

@@ -10,7 +10,6 @@
 #include "reference/chebyshev_cell.hpp"
 #include "reference/gauss_kronrod_unit.hpp"
 #include "reference/level_tangency.hpp"
-#include "reference/roots.hpp"
 
 namespace sphconv::reference::chebyshev {
 namespace {
@@ -129,24 +128,6 @@ std::vector<double> fix_axis_2d(const std::vector<double>& a, int m, int axis, c
   return out;
 }
 
-// |a_0| − Σ_{i>0} |a_i|: positive when P has one sign on the cube.
-double sign_margin(const std::vector<double>& a) {
-  double rest = 0.0;
-  for (std::size_t i = 1; i < a.size(); ++i) rest += std::abs(a[i]);
-  return std::abs(a[0]) - rest;
-}
-
-// The same for ∂P/∂x_axis of a bivariate series (m², a[k m + l]).
-double monotone_margin_2d(const std::vector<double>& a, int m, int axis) {
-  std::vector<double> d(m * m, 0.0), line(m);
-  for (int o = 0; o < m; ++o) {
-    for (int i = 0; i < m; ++i) line[i] = axis == 0 ? a[i * m + o] : a[o * m + i];
-    const auto dl = derivative(line);
-    for (std::size_t i = 0; i < dl.size(); ++i) (axis == 0 ? d[i * m + o] : d[o * m + i]) = dl[i];
-  }
-  return sign_margin(d);
-}
-
 constexpr double kTol = 1e-14;  // relative tolerance of each Gauss–Kronrod level
 constexpr unsigned kGkDepth = 6;
 
@@ -190,7 +171,7 @@ std::optional<double> monotone_piece(const Tensor& A, int m, double scale) {
   splits.erase(std::unique(splits.begin(), splits.end()), splits.end());
 
   bool failed = false;
-  std::vector<double> tb(m), te(m), slab, line(m);
+  std::vector<double> tb(m), te(m), slab;
   // ∫ F(x_b, x_e) dx_e at x_b = b, split where a face's kink curve crosses.
   auto G = [&](double b) {
     t_values(b, m, tb.data());
@@ -202,24 +183,10 @@ std::optional<double> monotone_piece(const Tensor& A, int m, double scale) {
     }
     std::sort(inner.begin(), inner.end());
     inner.erase(std::unique(inner.begin(), inner.end()), inner.end());
+    // The line along x_a at (b, e): one root at most (P monotone along x_a).
     auto F = [&](double e) {
       t_values(e, m, te.data());
-      for (int ia = 0; ia < m; ++ia) {
-        double v = 0.0;
-        for (int ie = 0; ie < m; ++ie) v += slab[ie * m + ia] * te[ie];
-        line[ia] = v;
-      }
-      const auto Q = antiderivative(line);
-      double lo = 0.0, hi = 0.0;
-      for (int ia = 0; ia < m; ++ia) {
-        hi += line[ia];
-        lo += ia % 2 ? -line[ia] : line[ia];
-      }
-      const double q_lo = value(Q, -1.0), q_hi = value(Q, 1.0);
-      if (lo == 0.0 || hi == 0.0 || (lo > 0) == (hi > 0)) return std::abs(q_hi - q_lo);
-      const double r = bracketed_root([&](double v) { return value(line, v); }, -1.0, 1.0, lo, hi);
-      const double q_r = value(Q, r);
-      return std::abs(q_r - q_lo) + std::abs(q_hi - q_r);
+      return monotone_abs_integral(fix_axis_2d(slab, m, 0, te.data()));
     };
     double sum = 0.0;
     for (std::size_t i = 0; i + 1 < inner.size(); ++i) {
