@@ -72,7 +72,7 @@ std::size_t neighbours_rule(const PeriodicBox<dim>& box, const std::vector<Vec<d
   const std::size_t n = x.size();
   std::vector<std::uint32_t> open(n);  // the particles not yet resolved
   for (std::size_t k = 0; k < n; ++k) open[k] = static_cast<std::uint32_t>(k);
-  std::vector<char> is_open(n, 1), in_subset(n);
+  std::vector<char> is_open(n, 1);
   std::vector<std::uint32_t> subset;
   std::vector<Vec<dim>> y;
   std::vector<std::size_t> start;
