@@ -14,20 +14,19 @@ file(GLOB SPHCONV_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/harness/provenance.cpp PROPERTIES COMPILE_DEFINITIONS
   "SPHCONV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";SPHCONV_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";SPHCONV_CXX_FLAGS=\"${SPHCONV_CXX_FLAGS}\";SPHCONV_COMPILE_OPTIONS=\"${SPHCONV_COMPILE_OPTIONS}\";SPHCONV_COMPILER=\"${SPHCONV_COMPILER}\"")
 
-# The pair loops, with -march=native (SPHCONV_NATIVE): -fno-trapping-math
-# lets g++ compute both sides of a selection in the E-fluxes of
-# numerical_flux.hpp and so vectorise the loops (without it an operation
-# under a condition may trap, so the branch stays and the loop is scalar).
-# It changes no value (IEEE results are the same; only whether an operation
-# whose result is discarded may run: the checksums of `sphconv bench` are
-# bitwise the same with and without it).  Not in the default build: there
-# the vectors are SSE2's two doubles, and the vectorised selections ran
-# slower than the scalar branches (stored pairs, Godunov 190 against 206 M
-# pairs/s, Rusanov 213 against 313; docs/performance.md).
-if(SPHCONV_NATIVE)
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/method/flux_kernel.cpp PROPERTIES COMPILE_OPTIONS
-    -fno-trapping-math)
-endif()
+# The pair loops: -fno-trapping-math lets g++ compute both sides of a
+# selection in the E-fluxes of numerical_flux.hpp and so vectorise the loops
+# (without it an operation under a condition may trap, so the branch stays
+# and the loop is scalar).  It changes no value (IEEE results are the same;
+# only whether an operation whose result is discarded may run: the checksums
+# of `sphconv bench` are bitwise the same with and without it).  The loops
+# are compiled for AVX2 as well as the baseline and chosen at load time
+# (lib/method/isa_clones.hpp); only the baseline copy, which runs on a CPU
+# without AVX2, is slower for it: in SSE2's two doubles the vectorised
+# selections ran slower than the scalar branches (stored pairs, Godunov 214
+# against 310 M pairs/s; docs/performance.md).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/method/flux_kernel.cpp PROPERTIES COMPILE_OPTIONS
+  -fno-trapping-math)
 
 # suffix "" is the library; "_faults" the same with the test-only defects of
 # lib/method/fault_injection.hpp compiled in (only tests/regression's

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "lib/method/fault_injection.hpp"
+#include "lib/method/isa_clones.hpp"
 #include "lib/method/pair_geometry.hpp"
 #include "lib/method/terms_kernel.hpp"
 
@@ -92,7 +93,7 @@ struct OnTheFlyVisitor {
     d2_of[n] = d2;
     if (++n == kRowChunk) flush();
   }
-  void flush() {
+  SPHCONV_AVX2_CLONES void flush() {
     const std::size_t count = n;
     const std::uint32_t* __restrict ls = l_of;
     const double* __restrict d2s = d2_of;
@@ -153,39 +154,7 @@ class FluxKernelOf final : public FluxKernel {
 
   void pairs(const PairTerms& t, const double* w, const double* u, double* mass_rate,
              double* c_max) const override {
-    const std::uint32_t* __restrict K = t.k.data();
-    const std::uint32_t* __restrict L = t.l.data();
-    const double* __restrict coef = t.coef.data();
-    const double* __restrict s = t.s.data();
-    const auto rows = [&](std::size_t p, std::size_t end) {
-      RowBuffer buf;
-      double* __restrict flow = buf.flow;
-      double* __restrict c_kl = buf.c_kl;
-      double* __restrict c_lk = buf.c_lk;
-      while (p < end) {
-        const std::uint32_t k = K[p];
-        std::size_t row_end = p + 1;
-        while (row_end < end && K[row_end] == k) ++row_end;
-        RowSums row{k, u[k], w[k], 0.0, 0.0, c_max[k]};
-        const double wk = row.wk, uk = row.uk;
-        for (std::size_t q = p; q < row_end; q += kRowChunk) {
-          const std::size_t n = std::min(kRowChunk, row_end - q);
-          // A map over the chunk (it vectorises: gathers of u_l, w_l), then
-          // the sums and the scatter to the l in pair order.
-#pragma omp simd
-          for (std::size_t j = 0; j < n; ++j) {
-            const auto c = contribution(g_, wk, w[L[q + j]], coef[q + j], s[q + j], uk, u[L[q + j]]);
-            flow[j] = c.flow;
-            c_kl[j] = c.c_kl;
-            c_lk[j] = c.c_lk;
-          }
-          scatter(buf, n, L + q, row, mass_rate, c_max);
-        }
-        p = row_end;
-        mass_rate[k] += row.rate;
-        c_max[k] = row.c;
-      }
-    };
+    const auto rows = [&](std::size_t p, std::size_t end) { stored_rows(t, w, u, mass_rate, c_max, p, end); };
     if (t.slab_start.empty()) return rows(0, t.size());
     for_each_slab(t.passes, [&](long j) { rows(t.slab_start[j], t.slab_start[j + 1]); });
   }
@@ -224,12 +193,7 @@ class FluxKernelOf final : public FluxKernel {
 
   void faces(std::size_t n, const double* s, const double* left, const double* right, double* g, double* c_left,
              double* c_right) const override {
-    for (std::size_t i = 0; i < n; ++i) {
-      const PairFlux f = pair_flux(g_, s[i], left[i], right[i]);  // the pairs' own evaluation of g and both C
-      g[i] = f.g;
-      c_left[i] = f.c_kl;
-      c_right[i] = f.c_lk;
-    }
+    face_fluxes(n, s, left, right, g, c_left, c_right);
   }
 
   double physical(double s, double u) const override { return s * g_.flux.f(u); }
@@ -243,6 +207,52 @@ class FluxKernelOf final : public FluxKernel {
   bool needs_global_viscosity() const override { return requires { g_.global_viscosity; }; }
 
  private:
+  SPHCONV_AVX2_CLONES void face_fluxes(std::size_t n, const double* s, const double* left, const double* right,
+                                       double* g, double* c_left, double* c_right) const {
+    for (std::size_t i = 0; i < n; ++i) {
+      const PairFlux f = pair_flux(g_, s[i], left[i], right[i]);  // the pairs' own evaluation of g and both C
+      g[i] = f.g;
+      c_left[i] = f.c_kl;
+      c_right[i] = f.c_lk;
+    }
+  }
+
+  // The stored pairs p .. end (whole rows of equal k).
+  SPHCONV_AVX2_CLONES void stored_rows(const PairTerms& t, const double* w, const double* u, double* mass_rate,
+                                       double* c_max, std::size_t p, std::size_t end) const {
+    const std::uint32_t* __restrict K = t.k.data();
+    const std::uint32_t* __restrict L = t.l.data();
+    const double* __restrict coef = t.coef.data();
+    const double* __restrict s = t.s.data();
+    RowBuffer buf;
+    double* __restrict flow = buf.flow;
+    double* __restrict c_kl = buf.c_kl;
+    double* __restrict c_lk = buf.c_lk;
+    while (p < end) {
+      const std::uint32_t k = K[p];
+      std::size_t row_end = p + 1;
+      while (row_end < end && K[row_end] == k) ++row_end;
+      RowSums row{k, u[k], w[k], 0.0, 0.0, c_max[k]};
+      const double wk = row.wk, uk = row.uk;
+      for (std::size_t q = p; q < row_end; q += kRowChunk) {
+        const std::size_t n = std::min(kRowChunk, row_end - q);
+        // A map over the chunk (it vectorises: gathers of u_l, w_l), then
+        // the sums and the scatter to the l in pair order.
+#pragma omp simd
+        for (std::size_t j = 0; j < n; ++j) {
+          const auto c = contribution(g_, wk, w[L[q + j]], coef[q + j], s[q + j], uk, u[L[q + j]]);
+          flow[j] = c.flow;
+          c_kl[j] = c.c_kl;
+          c_lk[j] = c.c_lk;
+        }
+        scatter(buf, n, L + q, row, mass_rate, c_max);
+      }
+      p = row_end;
+      mass_rate[k] += row.rate;
+      c_max[k] = row.c;
+    }
+  }
+
   template <int dim>
   void on_the_fly(const OnTheFlyPairs<dim>& p, const double* w, const double* u, double* rate, double* c_max,
                   double* gamma) const {
@@ -263,24 +273,28 @@ class FluxKernelOf final : public FluxKernel {
   void lattice(const LatticeStencil& st, const double* w, const double* u, double* rate, double* c_max) const {
     const long m = st.n.back();
     const long rows = static_cast<long>(st.sites()) / std::max(1L, m);
-    parallel_blocks(rows, [&](long row) {
-      const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(m);
-      double* __restrict rk = rate + base;
-      double* __restrict ck = c_max + base;
-      const double* __restrict uk = u + base;
-      const double* __restrict wk = w + base;
-      for_each_stencil_run(st, row, [&](std::size_t p, long j0, long j1, long shift) {
-        const double* __restrict ul = u + shift;
-        const double* __restrict wl = w + shift;
-        const double coef = st.coef[p], s = st.s[p];
+    parallel_blocks(rows, [&](long row) { lattice_row(st, row, w, u, rate, c_max); });
+  }
+  SPHCONV_AVX2_CLONES void lattice_row(const LatticeStencil& st, long row, const double* w, const double* u,
+                                       double* rate, double* c_max) const {
+    const long m = st.n.back();
+    const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(m);
+    double* __restrict rk = rate + base;
+    double* __restrict ck = c_max + base;
+    const double* __restrict uk = u + base;
+    const double* __restrict wk = w + base;
+    // (Inlined, so that the loop is compiled for the clone's vector units.)
+    for_each_stencil_run(st, row, [&](std::size_t p, long j0, long j1, long shift) __attribute__((always_inline)) {
+      const double* __restrict ul = u + shift;
+      const double* __restrict wl = w + shift;
+      const double coef = st.coef[p], s = st.s[p];
 #pragma omp simd
-        for (long j = j0; j < j1; ++j) {
-          const auto c = contribution(g_, wk[j], wl[j], coef, s, uk[j], ul[j]);
-          const double c_old = ck[j];  // a local: std::max of two loads would not vectorise
-          rk[j] += c.flow;
-          ck[j] = std::max(c_old, c.c_kl);
-        }
-      });
+      for (long j = j0; j < j1; ++j) {
+        const auto c = contribution(g_, wk[j], wl[j], coef, s, uk[j], ul[j]);
+        const double c_old = ck[j];  // a local: std::max of two loads would not vectorise
+        rk[j] += c.flow;
+        ck[j] = std::max(c_old, c.c_kl);
+      }
     });
   }
 

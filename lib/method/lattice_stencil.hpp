@@ -71,9 +71,11 @@ LatticeStencil build_lattice_stencil(const PeriodicBox<dim>& box, const std::vec
 // for the up to three runs of j in [0, m) on which l = k + o is contiguous
 // (the periodic wrap of the last axis), f(p, j0, j1, shift) with
 // l = shift + j for j in [j0, j1).  The one definition of the lattice's
-// pairs, for the flux loop and the CFL sums.
+// pairs, for the flux loop and the CFL sums.  Always inlined: the flux
+// loop's copy for AVX2 (isa_clones.hpp) compiles f for its vector units only
+// where f is inlined into it.
 template <class F>
-inline void for_each_stencil_run(const LatticeStencil& st, long row, F&& f) {
+[[gnu::always_inline]] inline void for_each_stencil_run(const LatticeStencil& st, long row, F&& f) {
   const int dim = st.dim;
   const long m = st.n[static_cast<std::size_t>(dim - 1)];
   std::array<long, 3> i{};
