@@ -20,13 +20,14 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/harness/provenance.cpp P
 # and the loop is scalar).  It changes no value (IEEE results are the same;
 # only whether an operation whose result is discarded may run: the checksums
 # of `sphconv bench` are bitwise the same with and without it).  The loops
-# are compiled for AVX2 as well as the baseline and chosen at load time
-# (lib/method/isa_clones.hpp); only the baseline copy, which runs on a CPU
-# without AVX2, is slower for it: in SSE2's two doubles the vectorised
-# selections ran slower than the scalar branches (stored pairs, Godunov 214
-# against 310 M pairs/s; docs/performance.md).
+# are compiled for AVX2 and AVX-512 as well as the baseline and chosen at
+# load time (lib/method/isa_clones.hpp); -ffp-contract=off keeps every copy
+# to the same bits.  Only the baseline copy, which runs
+# on a CPU without AVX2, is slower for -fno-trapping-math: in SSE2's two
+# doubles the vectorised selections ran slower than the scalar branches
+# (stored pairs, Godunov 214 against 310 M pairs/s; docs/performance.md).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/method/flux_kernel.cpp PROPERTIES COMPILE_OPTIONS
-  -fno-trapping-math)
+  "-fno-trapping-math;-ffp-contract=off")
 
 # suffix "" is the library; "_faults" the same with the test-only defects of
 # lib/method/fault_injection.hpp compiled in (only tests/regression's

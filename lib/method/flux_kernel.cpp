@@ -93,7 +93,7 @@ struct OnTheFlyVisitor {
     d2_of[n] = d2;
     if (++n == kRowChunk) flush();
   }
-  SPHCONV_AVX2_CLONES void flush() {
+  SPHCONV_VECTOR_CLONES void flush() {
     const std::size_t count = n;
     const std::uint32_t* __restrict ls = l_of;
     const double* __restrict d2s = d2_of;
@@ -207,8 +207,8 @@ class FluxKernelOf final : public FluxKernel {
   bool needs_global_viscosity() const override { return requires { g_.global_viscosity; }; }
 
  private:
-  SPHCONV_AVX2_CLONES void face_fluxes(std::size_t n, const double* s, const double* left, const double* right,
-                                       double* g, double* c_left, double* c_right) const {
+  SPHCONV_VECTOR_CLONES void face_fluxes(std::size_t n, const double* s, const double* left, const double* right,
+                                         double* g, double* c_left, double* c_right) const {
     for (std::size_t i = 0; i < n; ++i) {
       const PairFlux f = pair_flux(g_, s[i], left[i], right[i]);  // the pairs' own evaluation of g and both C
       g[i] = f.g;
@@ -218,8 +218,8 @@ class FluxKernelOf final : public FluxKernel {
   }
 
   // The stored pairs p .. end (whole rows of equal k).
-  SPHCONV_AVX2_CLONES void stored_rows(const PairTerms& t, const double* w, const double* u, double* mass_rate,
-                                       double* c_max, std::size_t p, std::size_t end) const {
+  SPHCONV_VECTOR_CLONES void stored_rows(const PairTerms& t, const double* w, const double* u, double* mass_rate,
+                                         double* c_max, std::size_t p, std::size_t end) const {
     const std::uint32_t* __restrict K = t.k.data();
     const std::uint32_t* __restrict L = t.l.data();
     const double* __restrict coef = t.coef.data();
@@ -275,15 +275,15 @@ class FluxKernelOf final : public FluxKernel {
     const long rows = static_cast<long>(st.sites()) / std::max(1L, m);
     parallel_blocks(rows, [&](long row) { lattice_row(st, row, w, u, rate, c_max); });
   }
-  SPHCONV_AVX2_CLONES void lattice_row(const LatticeStencil& st, long row, const double* w, const double* u,
-                                       double* rate, double* c_max) const {
+  SPHCONV_VECTOR_CLONES void lattice_row(const LatticeStencil& st, long row, const double* w, const double* u,
+                                         double* rate, double* c_max) const {
     const long m = st.n.back();
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(m);
     double* __restrict rk = rate + base;
     double* __restrict ck = c_max + base;
     const double* __restrict uk = u + base;
     const double* __restrict wk = w + base;
-    // (Inlined, so that the loop is compiled for the clone's vector units.)
+    // (Inlined, so that the loop is compiled for the copy's vector units.)
     for_each_stencil_run(st, row, [&](std::size_t p, long j0, long j1, long shift) __attribute__((always_inline)) {
       const double* __restrict ul = u + shift;
       const double* __restrict wl = w + shift;

@@ -72,8 +72,8 @@ LatticeStencil build_lattice_stencil(const PeriodicBox<dim>& box, const std::vec
 // (the periodic wrap of the last axis), f(p, j0, j1, shift) with
 // l = shift + j for j in [j0, j1).  The one definition of the lattice's
 // pairs, for the flux loop and the CFL sums.  Always inlined: the flux
-// loop's copy for AVX2 (isa_clones.hpp) compiles f for its vector units only
-// where f is inlined into it.
+// loop's copies for AVX2 and AVX-512 (isa_clones.hpp) compile f for their
+// vector units only where f is inlined into them.
 template <class F>
 [[gnu::always_inline]] inline void for_each_stencil_run(const LatticeStencil& st, long row, F&& f) {
   const int dim = st.dim;
