@@ -102,7 +102,7 @@ int cmd_run(const std::string& path, const std::string& out, const std::vector<s
   const std::string dir = out.empty() ? "out/" + std::filesystem::path(path).stem().string() : out;
   write_run_outputs(scene, r, dir, command_line);
   std::cout << "N = " << r.particles << ", mean neighbours " << r.mean_neighbours << ", steps " << r.steps
-            << ", " << r.threads << " thread(s), pairs " << r.pairs << ", wall " << r.wall_seconds << " s";
+            << ", " << r.threads << " thread(s) (quadrature " << r.quadrature_threads << "), pairs " << r.pairs << ", wall " << r.wall_seconds << " s";
   if (r.errors) std::cout << ", L1 error " << r.errors->l1 << ", L2 error " << r.errors->l2;
   std::cout << "\nwrote " << dir << "/summary.json, " << dir << "/particles.csv and " << dir << "/particles.vtu\n";
   return 0;
@@ -312,7 +312,10 @@ int main(int argc, char** argv) {
   run->add_option("SCENE", scene_path, "scene file (TOML)")->required();
   run->add_option("--out", out, "output directory (default out/<scene name>)");
   run->add_option("--set", sets, "override a scene key, e.g. discretization.h=0.005");
-  run->add_option("--threads", threads, "threads of the pair loops (default: all cores)")->check(CLI::Range(1, 256));
+  run->add_option("--threads", threads,
+                  "threads of the pair loops and the cell quadrature (default: all cores; one for the pair loops "
+                  "of a small scene)")
+      ->check(CLI::Range(1, 256));
   std::string max_work, max_steps;
   run->add_option("--max-work", max_work, "raise or lower [limits] max_work (estimated evaluations, docs/cli.md)");
   run->add_option("--max-steps", max_steps, "raise or lower [limits] max_steps");
@@ -321,7 +324,7 @@ int main(int argc, char** argv) {
   sweep->add_option("STUDY", scene_path, "study file (TOML: a scene plus [sweep])");
   sweep->add_option("--out", out, "output directory for errors.csv, rates.csv (successive rates), fits.csv (least-squares rates), table.md, table.tex (one column), table-wide.tex, provenance.json, and points/point-I.toml (each point's sealed record) and points/point-I.particles.csv (its final particles)");
   sweep->add_option("--jobs", jobs, "points run in parallel")->check(CLI::Range(1, 64));
-  sweep->add_option("--threads", threads, "threads of each point's pair loops (default: cores / jobs)")
+  sweep->add_option("--threads", threads, "threads of each point's pair loops and cell quadrature (default: cores / jobs)")
       ->check(CLI::Range(1, 256));
   sweep->add_option("--set", sets, "override a key of the study's scene");
   sweep->add_option("--max-work", max_work, "raise or lower [limits] max_work of every point");

@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
 #include "lib/method/domain.hpp"
+#include "lib/method/slab_schedule.hpp"
 #include "reference/clipped.hpp"
 #include "reference/polar.hpp"
 #include "reference/quadrature.hpp"
@@ -123,11 +127,44 @@ struct Cell {
   }
 };
 
+// f(k) for every cell k on the threads of the run, in blocks of consecutive
+// cells handed out dynamically (cells cost from microseconds to seconds).
+// Once a cell has thrown, the cells after it are skipped; the lowest k's
+// exception is rethrown.
+template <class F>
+void for_each_cell(std::size_t n, F&& f) {
+  constexpr std::size_t kBlock = 8;
+  std::mutex lock;
+  std::atomic<std::size_t> failed_at{n};
+  std::exception_ptr failure;
+  parallel_for_each(
+      static_cast<long>((n + kBlock - 1) / kBlock),
+      [&](long b) {
+        const std::size_t k0 = static_cast<std::size_t>(b) * kBlock, k1 = std::min(n, k0 + kBlock);
+        for (std::size_t k = k0; k < k1 && k < failed_at.load(std::memory_order_relaxed); ++k) {
+          try {
+            f(k);
+          } catch (...) {
+            const std::lock_guard<std::mutex> guard(lock);
+            if (k < failed_at.load()) failed_at = k, failure = std::current_exception();
+            return;
+          }
+        }
+      },
+      quadrature_worker_seconds());
+  if (failure) std::rethrow_exception(failure);
+}
+
 }  // namespace
+
+double& quadrature_worker_seconds() {
+  thread_local double seconds = 0.0;
+  return seconds;
+}
 
 template <int dim>
 void set_cell_averages(ParticleSet<dim>& p, const reference::Field<dim>& u0, double t) {
-  for (std::size_t k = 0; k < p.size(); ++k) p.u[k] = Cell<dim>{p, k}.average(u0, t);
+  for_each_cell(p.size(), [&](std::size_t k) { p.u[k] = Cell<dim>{p, k}.average(u0, t); });
 }
 
 template <int dim>
@@ -161,7 +198,10 @@ ErrorNorms error_norms(const ParticleSet<dim>& p, const reference::Field<dim>& e
     at_loc[i] = p_loc[i] == 1.0 ? 0 : p_loc[i] == 2.0 ? 1 : q_loc.size();
     if (at_loc[i] == q_loc.size()) q_loc.push_back(p_loc[i]);
   }
-  for (std::size_t k = 0; k < p.size(); ++k) {
+  // Per cell: L¹, L², L¹_loc, L²_loc, |u_k − u(x_k)|, then the p_loc.
+  const std::size_t stride = 5 + p_loc.size();
+  std::vector<double> per_cell(p.size() * stride);
+  for_each_cell(p.size(), [&](std::size_t k) {
     const Cell<dim> cell{p, k};
     // A cell inside K_δ (most of them) has B_k ∩ K_δ = B_k: its local
     // integrals are the whole cell's, not worth a second quadrature.
@@ -169,13 +209,23 @@ ErrorNorms error_norms(const ParticleSet<dim>& p, const reference::Field<dim>& e
     std::vector<double> whole = cell.deviations(exact, t, p.u[k], inside ? q_loc : std::vector<double>{1.0, 2.0}, lo, hi, R);
     const std::vector<double> local =
         inside ? std::move(whole) : cell.deviations(exact, t, p.u[k], q_loc, klo, khi, R - delta, inner);
-    const double l1 = inside ? local[0] : whole[0], l2 = inside ? local[1] : whole[1];
-    e.l1 += l1;
-    l2sq += l2;
-    e.linf = std::max(e.linf, std::abs(p.u[k] - exact(to_reference_point(p.x[k]), t)));
-    e.l1_loc += local[0];
-    l2sq_loc += local[1];
-    for (std::size_t i = 0; i < p_loc.size(); ++i) lp[i] += local[at_loc[i]];
+    double* out = per_cell.data() + k * stride;
+    out[0] = inside ? local[0] : whole[0];
+    out[1] = inside ? local[1] : whole[1];
+    out[2] = local[0];
+    out[3] = local[1];
+    out[4] = std::abs(p.u[k] - exact(to_reference_point(p.x[k]), t));
+    for (std::size_t i = 0; i < p_loc.size(); ++i) out[5 + i] = local[at_loc[i]];
+  });
+  // The sums in the order of the cells, as the serial loop took them.
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double* v = per_cell.data() + k * stride;
+    e.l1 += v[0];
+    l2sq += v[1];
+    e.linf = std::max(e.linf, v[4]);
+    e.l1_loc += v[2];
+    l2sq_loc += v[3];
+    for (std::size_t i = 0; i < p_loc.size(); ++i) lp[i] += v[5 + i];
   }
   e.l2 = std::sqrt(l2sq);
   e.l2_loc = std::sqrt(l2sq_loc);

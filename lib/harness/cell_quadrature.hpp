@@ -28,6 +28,15 @@ reference::Point<dim> to_reference_point(const Vec<dim>& x) {
   return p;
 }
 
+// Both run their cells on the threads of the run (OpenMP, as the pair
+// loops), each cell's integrals summed in the order of the cells afterwards:
+// the results are bitwise the same for any number of threads.  A cell that
+// throws is reported as a serial loop would report it (the lowest k that
+// fails).  The CPU seconds the other threads spend are added to
+// quadrature_worker_seconds() of the calling thread (not to the pair loops'
+// worker_cpu_seconds()), so that a run can count them as quadrature.
+double& quadrature_worker_seconds();
+
 // u_k = (1/|B_k|) ∫_{B_k} u0 (36 i), each cell split at the data's jumps.
 template <int dim>
 void set_cell_averages(ParticleSet<dim>& particles, const reference::Field<dim>& u0, double t = 0.0);

@@ -13,6 +13,7 @@
 
 #include "lib/harness/boundary_data.hpp"
 #include "lib/harness/build_identity.hpp"
+#include "lib/harness/cell_quadrature.hpp"
 #include "lib/method/domain.hpp"
 #include "lib/harness/atomic_file.hpp"
 #include "lib/method/finite_volume.hpp"
@@ -48,6 +49,26 @@ FluxChoice flux_choice(const Scene& s) {
 }
 
 double thread_cpu_seconds() { return this_thread_cpu_seconds(); }  // lib/method/slab_schedule.hpp
+// This thread's CPU seconds and those the cell quadrature's other threads
+// have spent for it (lib/harness/cell_quadrature.hpp): the clock of the
+// initial averages and the norms, which run their cells on the run's threads.
+double quadrature_cpu_seconds() { return this_thread_cpu_seconds() + quadrature_worker_seconds(); }
+
+// The threads of the cell quadrature (the initial averages and the norms):
+// the run's --threads, or every core when none is given, whatever the pair
+// loops use (default_threads keeps a small scene's pair loops on one thread
+// because a parallel region per step costs more than its step; the
+// quadrature is one region per evaluation of the norms, and its cells cost
+// microseconds to seconds each).  Set by the run, taken by QuadratureThreads
+// around each quadrature.
+thread_local int quadrature_threads = 1;
+struct QuadratureThreads {
+  const int before = omp_get_max_threads();
+  QuadratureThreads() { omp_set_num_threads(quadrature_threads); }
+  ~QuadratureThreads() { omp_set_num_threads(before); }
+  QuadratureThreads(const QuadratureThreads&) = delete;
+  QuadratureThreads& operator=(const QuadratureThreads&) = delete;
+};
 
 namespace {
 
@@ -138,8 +159,11 @@ template <int dim, class MakeCells>
 double record_final_state(RunResult& r, const ParticleSet<dim>& q, const reference::Field<dim>* exact,
                           const PeriodicBox<dim>& box, const Scene& s, const MakeCells& make_cells) {
   if (exact) {
-    const double norms0 = thread_cpu_seconds();
-    r.errors = error_norms(make_cells(), *exact, r.t_end, box, s.errors.loc_distance, s.errors.p);
+    const double norms0 = quadrature_cpu_seconds();
+    {
+      const QuadratureThreads threads;
+      r.errors = error_norms(make_cells(), *exact, r.t_end, box, s.errors.loc_distance, s.errors.p);
+    }
     r.lp_loc = r.errors->lp_loc;
     if (!r.snapshot_t.empty()) {  // trapezoid rule over the snapshots and t_end
       r.l1_loc_spacetime = 0.0;
@@ -149,7 +173,7 @@ double record_final_state(RunResult& r, const ParticleSet<dim>& q, const referen
         r.l1_loc_spacetime += 0.5 * (t1 - r.snapshot_t[i]) * (r.snapshot_l1_loc[i] + e1);
       }
     }
-    r.norms_seconds += thread_cpu_seconds() - norms0;
+    r.norms_seconds += quadrature_cpu_seconds() - norms0;
   }
   std::vector<std::size_t> at(q.size());
   for (std::size_t k = 0; k < q.size(); ++k) at[q.id[k]] = k;
@@ -180,13 +204,16 @@ InitialState<dim> initial_state(const Scene& s, RunResult& r) {
   st.p = make_scene_particles<dim>(s, &spacing);
   r.spacing.assign(spacing.data(), spacing.data() + dim);
   if (s.exact) st.exact = reference::make_exact<dim>(*s.exact, problem_of(s));
-  const double averages0 = thread_cpu_seconds();
-  if (s.initial.kind == "exact") {
-    set_cell_averages(st.p, *st.exact, 0.0);
-  } else {
-    set_cell_averages(st.p, *reference::make_initial<dim>(s.initial));
+  const double averages0 = quadrature_cpu_seconds();
+  {
+    const QuadratureThreads threads;
+    if (s.initial.kind == "exact") {
+      set_cell_averages(st.p, *st.exact, 0.0);
+    } else {
+      set_cell_averages(st.p, *reference::make_initial<dim>(s.initial));
+    }
   }
-  r.initial_average_seconds = thread_cpu_seconds() - averages0;
+  r.initial_average_seconds = quadrature_cpu_seconds() - averages0;
   return st;
 }
 
@@ -217,12 +244,13 @@ double run_and_measure(RunResult& r, const Scene& s, const RunOptions& options, 
     if (!exact || !(ts < s.t_end)) break;
     const double run0 = thread_cpu_seconds();
     stepper.run(ts, on_step);
-    const double norms0 = thread_cpu_seconds();
-    r.stepping_seconds += norms0 - run0;
+    r.stepping_seconds += thread_cpu_seconds() - run0;
+    const double norms0 = quadrature_cpu_seconds();
     r.snapshot_t.push_back(stepper.time());
+    const QuadratureThreads threads;
     r.snapshot_l1_loc.push_back(
         error_norms(cells(stepper), *exact, stepper.time(), box, s.errors.loc_distance, s.errors.p).l1_loc);
-    r.norms_seconds += thread_cpu_seconds() - norms0;
+    r.norms_seconds += quadrature_cpu_seconds() - norms0;
   }
   const double run0 = thread_cpu_seconds();
   stepper.run(s.t_end, on_step);
@@ -245,10 +273,12 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   const auto wall0 = std::chrono::steady_clock::now();
   const int threads = options.threads > 0 ? options.threads : default_threads(s, omp_get_num_procs());
   omp_set_num_threads(threads);
-  const double cpu0 = thread_cpu_seconds();
+  quadrature_threads = options.threads > 0 ? options.threads : omp_get_num_procs();
+  const double cpu0 = quadrature_cpu_seconds();
   const double worker0 = worker_cpu_seconds();
   RunResult r;
   r.threads = threads;
+  r.quadrature_threads = quadrature_threads;
   r.dimension = dim;
   const auto& z = s.discretization;
   const PeriodicBox<dim> box = scene_box<dim>(s);
@@ -314,7 +344,7 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   } catch (const std::invalid_argument& e) {
     throw SceneError(s.file + ": [discretization] " + e.what());
   }
-  r.setup_seconds = thread_cpu_seconds() - cpu0;
+  r.setup_seconds = quadrature_cpu_seconds() - cpu0;
   const bool moving = static_cast<bool>(fields.advection);
   const double output0 = run_and_measure<dim>(
       r, s, options, progress, *solver, init.exact.get(), box,
@@ -342,7 +372,7 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
   // All threads: this one's, and what the pair loops' other threads spent.
   const double workers = worker_cpu_seconds() - worker0;
   r.stepping_seconds += workers;
-  r.cpu_seconds = thread_cpu_seconds() - cpu0 + workers;
+  r.cpu_seconds = quadrature_cpu_seconds() - cpu0 + workers;
   // The output loop is dominated by u_exact at the particles: a norm's cost.
   if (init.exact) r.norms_seconds += thread_cpu_seconds() - output0;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -356,9 +386,12 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
 template <int dim>
 RunResult run_fv_in(const Scene& s, const RunOptions& options, const Progress& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const double cpu0 = thread_cpu_seconds();
+  // The face loops are serial; threads serve the cell quadrature only.
+  const int threads = options.threads > 0 ? options.threads : omp_get_num_procs();
+  quadrature_threads = threads;
+  const double cpu0 = quadrature_cpu_seconds();
   RunResult r;
-  r.threads = 1;  // the face loops are serial
+  r.threads = r.quadrature_threads = threads;
   r.dimension = dim;
   r.pairs = "none";
   const auto& z = s.discretization;
@@ -388,7 +421,7 @@ RunResult run_fv_in(const Scene& s, const RunOptions& options, const Progress& p
   } catch (const std::invalid_argument& e) {
     throw SceneError(s.file + ": [scheme] " + e.what());
   }
-  r.setup_seconds = thread_cpu_seconds() - cpu0;
+  r.setup_seconds = quadrature_cpu_seconds() - cpu0;
   const auto cells_of = [](const FiniteVolume<dim>& v) -> const ParticleSet<dim>& { return v.cells(); };
   const double output0 = run_and_measure<dim>(
       r, s, options, progress, *fv, init.exact.get(), box, cells_of,
@@ -399,7 +432,7 @@ RunResult run_fv_in(const Scene& s, const RunOptions& options, const Progress& p
   r.min_neighbours = r.max_neighbours = 2 * dim;
   r.weight_sum_initial = r.weight_sum_final = fv->cells().total_weight();
   r.boundary_terms = fv->wall_faces();
-  r.cpu_seconds = thread_cpu_seconds() - cpu0;
+  r.cpu_seconds = quadrature_cpu_seconds() - cpu0;
   if (init.exact) r.norms_seconds += thread_cpu_seconds() - output0;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
@@ -491,6 +524,7 @@ std::string summary_json(const Scene& s, const RunResult& r, const std::string& 
   o["cfl_number_max"] = r.cfl_max;
   o["wall_seconds"] = r.wall_seconds;
   o["threads"] = r.threads;
+  o["quadrature_threads"] = r.quadrature_threads;
   o["pairs"] = r.pairs;
   o["cpu_seconds"] = r.cpu_seconds;
   o["setup_seconds"] = r.setup_seconds;

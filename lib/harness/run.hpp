@@ -34,10 +34,12 @@ struct RunResult {
   double tau_min = 0.0, tau_max = 0.0;
   double cfl_max = 0.0;  // the largest max_k τ (θ_k + ΣΓ_kl) C_k of any step
   double wall_seconds = 0.0, cpu_seconds = 0.0;
-  int threads = 1;             // threads of the pair loops
+  int threads = 1;             // threads of the pair loops (finite volumes: of the cell quadrature)
+  int quadrature_threads = 1;  // threads of the initial averages and the norms
   std::string pairs;           // "stored" | "on-the-fly" (lib/method/pair_storage.hpp)
   // cpu_seconds counts every thread of the run (the pair loops' threads
-  // included in stepping_seconds).  Its split: setup (particles, initial cell
+  // included in stepping_seconds, the cell quadrature's in
+  // initial_average_seconds and norms_seconds).  Its split: setup (particles, initial cell
   // averages, solver construction), of which initial_average_seconds the
   // averages (36 i); stepping (the solver's runs); norms (error norms at t_end
   // and at the snapshots, and u_exact at the particles).  The rest of
@@ -98,7 +100,10 @@ RunResult run_scene(const Scene& scene, const Progress& progress = {});
 // takes up to one more step per snapshot than the same run without.
 struct RunOptions {
   std::vector<double> snapshot_times;
-  int threads = 0;  // threads of the pair loops; 0: all cores
+  // Threads of the pair loops and of the cell quadrature (initial averages,
+  // norms); 0: default_threads for the pair loops (work_estimate.hpp) and
+  // every core for the quadrature.
+  int threads = 0;
   // SolverConfig::rebuild_every_step (a measurement of the static path; the
   // results are bitwise the same).
   bool rebuild_every_step = false;

@@ -45,10 +45,10 @@ inline double this_thread_cpu_seconds() {
 }
 
 // loop() on every thread of the run (an OpenMP parallel region; loop holds
-// an orphaned `omp for`), the workers' CPU time added to worker_cpu_seconds().
+// an orphaned `omp for`), the workers' CPU time added to sink
+// (worker_cpu_seconds() unless the caller counts it elsewhere).
 template <class Loop>
-void on_the_run_threads(Loop&& loop) {
-  double& sink = worker_cpu_seconds();
+void on_the_run_threads(Loop&& loop, double& sink = worker_cpu_seconds()) {
 #pragma omp parallel
   {
     const bool worker = omp_get_thread_num() != 0;
@@ -63,17 +63,20 @@ void on_the_run_threads(Loop&& loop) {
 }
 
 // f(i) for i = 0 .. n − 1 on the threads of the run (OpenMP; dynamic
-// schedule, so f must not depend on which thread runs it).
+// schedule, so f must not depend on which thread runs it); the workers' CPU
+// time added to sink.
 template <class F>
-void parallel_for_each(long n, F&& f) {
+void parallel_for_each(long n, F&& f, double& sink = worker_cpu_seconds()) {
   if (n == 1 || omp_get_max_threads() == 1) {
     for (long i = 0; i < n; ++i) f(i);
     return;
   }
-  on_the_run_threads([&] {
+  on_the_run_threads(
+      [&] {
 #pragma omp for schedule(dynamic, 1) nowait
-    for (long i = 0; i < n; ++i) f(i);
-  });
+        for (long i = 0; i < n; ++i) f(i);
+      },
+      sink);
 }
 
 // The same in one contiguous block of i per thread (static schedule), for
