@@ -327,6 +327,26 @@ void Solver<dim>::move_particles(double t, double tau) {
   // (in blocks, as the lattice rows do), bitwise as on one.
   const VectorField<dim>& a = *config_.advection;
   const double max_move = 0.05 * config_.eps;
+  if (!a.depends_on_x() && !a.depends_on_t()) {
+    // A translation: the stages are all a(x, t) and div a, so the substeps'
+    // increments are computed once, by the same expressions as below (the
+    // same bits), not with eight calls of the field per particle and substep.
+    const Vec<dim> k1 = a(Vec<dim>::Zero(), t);
+    const double d1 = a.divergence(Vec<dim>::Zero(), t);
+    const int substeps = std::max(1, static_cast<int>(std::ceil(tau * k1.norm() / max_move)));
+    const double dt = tau / substeps;
+    const Vec<dim> dx = dt / 6.0 * (k1 + 2.0 * k1 + 2.0 * k1 + k1);
+    const double dlog_w = dt / 6.0 * (d1 + 2.0 * d1 + 2.0 * d1 + d1);
+    parallel_blocks(static_cast<long>(particles_.size()), [&](long kk) {
+      const auto k = static_cast<std::size_t>(kk);
+      Vec<dim> x = particles_.x[k];
+      double log_w = 0.0;
+      for (int i = 0; i < substeps; ++i) x += dx, log_w += dlog_w;
+      particles_.x[k] = config_.box.wrap(x);
+      particles_.w[k] *= std::exp(log_w);
+    });
+    return;
+  }
   parallel_blocks(static_cast<long>(particles_.size()), [&](long kk) {
     const auto k = static_cast<std::size_t>(kk);
     Vec<dim> x = particles_.x[k];

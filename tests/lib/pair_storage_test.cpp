@@ -90,5 +90,53 @@ TEST(PairStorage, OnTheFlyRefusesABoundaryModel) {
   EXPECT_THROW(Solver<1>(c, make_lattice(box, 0.01), make_flux_kernel({})), std::invalid_argument);
 }
 
+// A constant advection field as the solver's general path sees it: the same
+// values, but said to depend on x, so the motion takes RK4 with every stage
+// evaluated.
+class SeenAsVarying final : public VectorField<2> {
+ public:
+  explicit SeenAsVarying(Vec<2> a) : a_(a) {}
+  Vec<2> operator()(const Vec<2>&, double) const override { return a_; }
+  double divergence(const Vec<2>&, double) const override { return 0.0; }
+  bool depends_on_x() const override { return true; }
+
+ private:
+  Vec<2> a_;
+};
+
+// The translation's shortcut in Solver::move_particles (the increments once)
+// moves the particles and their weights bitwise as the general RK4 does, with
+// several substeps per step.
+TEST(PairStorage, ATranslationMovesBitwiseAsTheGeneralMotion) {
+  PeriodicBox<2> box;
+  box.periodic.fill(true);
+  const Vec<2> a(0.9, -0.4);
+  std::vector<std::vector<double>> runs;
+  for (bool general : {false, true}) {
+    auto p = make_jittered_lattice(box, 0.05, 0.5, 3);
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    for (double& u : p.u) u = U(rng);
+    SolverConfig<2> c;
+    c.box = box;
+    c.eps = 0.15;
+    c.cfl = 0.5;
+    c.velocity = std::make_shared<ConstantField<2>>(Vec<2>::Ones());
+    c.advection = general ? std::shared_ptr<VectorField<2>>(std::make_shared<SeenAsVarying>(a))
+                          : std::make_shared<ConstantField<2>>(a);
+    c.pair_storage = PairStorage::on_the_fly;
+    Solver<2> s(c, p, make_flux_kernel({FluxKind::burgers, 1.0, NumericalFluxKind::godunov}));
+    for (int i = 0; i < 5; ++i) s.step(1.0);
+    std::vector<double> out;
+    for (std::size_t k = 0; k < s.particles().size(); ++k)
+      out.insert(out.end(), {s.particles().x[k][0], s.particles().x[k][1], s.particles().w[k], s.particles().u[k]});
+    runs.push_back(out);
+  }
+  ASSERT_EQ(runs[0].size(), runs[1].size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < runs[0].size(); ++i) differ += runs[0][i] != runs[1][i];
+  EXPECT_EQ(differ, 0u);
+}
+
 }  // namespace
 }  // namespace sphconv
