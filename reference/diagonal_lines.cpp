@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 
@@ -227,13 +228,14 @@ double inset(double a, double b) { return 1e-9 * (b - a) + 1e-12 * (1 + std::abs
 
 class DiagonalLines::PieceValues {
  public:
+  // [ylo, yhi]: feet of points at or beyond a and b (the line's ends).
   PieceValues(const LaxOleinikProfile& L, const Profile& data, const ScalarFlux& f, double a, double b,
-              double t)
+              double t, double ylo, double yhi)
       : L_(L), data_(data), f_(f), t_(t) {
     e_ = inset(a, b);
     if (!(b - a > 4 * e_)) return;
     sa_ = a + e_, sb_ = b - e_;
-    ya_ = L.foot(sa_, t), yb_ = L.foot(sb_, t);
+    ya_ = L.foot(sa_, t, ylo, yhi), yb_ = L.foot(sb_, t, ylo, yhi);
     if (!(yb_ > ya_)) return;
     bracket_ = true;
     ua_ = data_.value(ya_, 0.0), ub_ = data_.value(yb_, 0.0);
@@ -243,7 +245,10 @@ class DiagonalLines::PieceValues {
     if (!bracket_) return L_.value(s, t_);
     if (s < sa_) return ua_ + (ua2_ - ua_) * (s - sa_) / e_;
     if (s > sb_) return ub_ + (ub_ - ub2_) * (s - sb_) / e_;
-    return solve(s);
+    // Remembered: the integrals of every p visit the same nodes.
+    const auto [it, fresh] = memo_.try_emplace(s, 0.0);
+    if (fresh) it->second = solve(s);
+    return it->second;
   }
 
  private:
@@ -261,6 +266,7 @@ class DiagonalLines::PieceValues {
   double t_, e_ = 0.0, sa_ = 0.0, sb_ = 0.0, ya_ = 0.0, yb_ = 0.0;
   double ua_ = 0.0, ub_ = 0.0, ua2_ = 0.0, ub2_ = 0.0;
   bool bracket_ = false;
+  mutable std::unordered_map<double, double> memo_;  // s -> u(s) solved
 };
 
 // The shocks of a line in (a, b), by bisection on its foot map y*(s) (non-
@@ -272,8 +278,13 @@ class DiagonalLines::PieceValues {
 // inside a piece), every shock whose absorbed feet hold one of the samples
 // is found, however close to the next; and a smooth line costs two feet,
 // not 33, so no line needs to skip the search.
-std::vector<double> DiagonalLines::line_shocks(const LaxOleinikProfile& L, double a, double b,
-                                               double t) const {
+//
+// The foot of a midpoint is searched between its interval's end feet only
+// (the foot map is nondecreasing): ~45 feet per shock, each the engine's
+// search over the feet of the line's cell width or of the shock's absorbed
+// feet rather than over the whole range t (f'(umax) − f'(umin)).
+std::vector<double> DiagonalLines::line_shocks(const LaxOleinikProfile& L, double a, double ya0, double b,
+                                               double yb0, double t) const {
   std::vector<double> out;
   if (!(t > 0.0) || !(b > a)) return out;
   const auto search = [&](auto&& self, double xa, double ya, double xb, double yb) -> void {
@@ -283,18 +294,24 @@ std::vector<double> DiagonalLines::line_shocks(const LaxOleinikProfile& L, doubl
       out.push_back(xm);
       return;
     }
-    const double ym = L.foot(xm, t);
+    const double ym = L.foot(xm, t, ya, yb);
     self(self, xa, ya, xm, ym);
     self(self, xm, ym, xb, yb);
   };
-  search(search, a, L.foot(a, t), b, L.foot(b, t));
+  search(search, a, ya0, b, yb0);
   return out;
 }
 
 std::vector<double> DiagonalLines::line_breaks_s(const LaxOleinikProfile& L, double a, double b,
                                                  double t) const {
   if (!(t > 0.0)) return L.breaks(a, b, t);  // the data's
-  auto out = line_shocks(L, a, b, t);
+  return line_breaks_s(L, a, L.foot(a, t), b, L.foot(b, t), t);
+}
+
+std::vector<double> DiagonalLines::line_breaks_s(const LaxOleinikProfile& L, double a, double ya, double b,
+                                                 double yb, double t) const {
+  if (!(t > 0.0)) return L.breaks(a, b, t);  // the data's
+  auto out = line_shocks(L, a, ya, b, yb, t);
   const auto im = L.images(a, b, t);
   out.insert(out.end(), im.begin(), im.end());
   return clip_sorted(out, a, b);
@@ -303,7 +320,10 @@ std::vector<double> DiagonalLines::line_breaks_s(const LaxOleinikProfile& L, dou
 std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile& L, const Profile& data,
                                                         double a, double b, double t,
                                                         const double* level) const {
-  std::vector<double> s = line_breaks_s(L, a, b, t);
+  // The feet of the line's ends: the engine's search over the whole range;
+  // every other foot of the line lies between them.
+  const double ya = t > 0.0 ? L.foot(a, t) : a, yb = t > 0.0 ? L.foot(b, t) : b;
+  std::vector<double> s = line_breaks_s(L, a, ya, b, yb, t);
   // Breaks within the inset e of PieceValues of an end are dropped: a shock
   // there is on either side of the end as the engine's rounding goes (a
   // shock along an edge of the cell lies on the ends of all lines), and the
@@ -320,7 +340,7 @@ std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile&
   std::vector<Piece> out;
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
     if (!(s[i + 1] > s[i])) continue;
-    auto u = std::make_shared<PieceValues>(L, data, f_, s[i], s[i + 1], t);
+    auto u = std::make_shared<PieceValues>(L, data, f_, s[i], s[i + 1], t, ya, yb);
     // No level search on a piece shorter than 4 insets (between shocks
     // about to merge, or next to one within a few e of an end): its values
     // are the engine's, which near a shock return either side's state, and
@@ -346,14 +366,62 @@ std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile&
   return out;
 }
 
+class DiagonalLines::CellLines {
+ public:
+  struct Line {
+    LineData data;
+    std::unique_ptr<LaxOleinikProfile> L;
+    std::vector<Piece> pieces;  // they refer to data and *L
+  };
+  CellLines(const DiagonalLines& owner, const Box<2>& cell, double t, const double* level)
+      : o_(owner), cell(cell), t(t), has_level(level != nullptr), k(level ? *level : 0.0) {}
+  // Line c over the diamond's s-range x ∈ [max(x0, y0 + c), min(x1, y1 + c)],
+  // s = x − c/2; nullptr where it misses the cell.
+  const Line* at(double c) {
+    auto& slot = lines_[c];
+    if (!slot) {
+      const double a = std::max(cell.lo[0], cell.lo[1] + c) - 0.5 * c;
+      const double b = std::min(cell.hi[0], cell.hi[1] + c) - 0.5 * c;
+      if (!(b > a)) return nullptr;
+      slot = std::make_unique<Line>(Line{LineData(o_, c), o_.line(c), {}});
+      slot->pieces = o_.pieces(*slot->L, slot->data, a, b, t, level());
+    }
+    return slot.get();
+  }
+  // The number of splitting points of the inner integral on line c.
+  std::size_t count(double c) {
+    const Line* l = at(c);
+    return l ? l->pieces.size() - 1 : 0;
+  }
+  const double* level() const { return has_level ? &k : nullptr; }
+
+ private:
+  const DiagonalLines& o_;
+
+ public:
+  const Box<2> cell;
+  const double t;
+  const bool has_level;
+  const double k;
+
+ private:
+  std::unordered_map<double, std::unique_ptr<Line>> lines_;
+};
+
 std::vector<double> DiagonalLines::outer_splits(const Box<2>& cell, double t,
                                                 const double* level) const {
+  CellLines lines(*this, cell, t, level);
+  return outer_splits(lines);
+}
+
+std::vector<double> DiagonalLines::outer_splits(CellLines& lines) const {
+  const Box<2>& cell = lines.cell;
   const double x0 = cell.lo[0], x1 = cell.hi[0], y0 = cell.lo[1], y1 = cell.hi[1];
   const double cL = x0 - y1, cR = x1 - y0;
   // The diamond's s-range on line c: x ∈ [max(x0, y0 + c), min(x1, y1 + c)],
   // s = x − c/2.  Its ends are kinked in c at the corners c = x0 − y0,
   // x1 − y1.
-  const auto count = [&](double c) { return split_count(cell, c, t, level); };
+  const auto count = [&](double c) { return lines.count(c); };
   std::vector<double> out = clip_sorted({x0 - y0, x1 - y1}, cL, cR);
   std::vector<double> edges = out;
   edges.insert(edges.begin(), cL);
@@ -365,18 +433,10 @@ std::vector<double> DiagonalLines::outer_splits(const Box<2>& cell, double t,
   return clip_sorted(out, cL, cR);
 }
 
-std::size_t DiagonalLines::split_count(const Box<2>& cell, double c, double t,
-                                       const double* level) const {
-  const double a = std::max(cell.lo[0], cell.lo[1] + c) - 0.5 * c;
-  const double b = std::min(cell.hi[0], cell.hi[1] + c) - 0.5 * c;
-  if (!(b > a)) return 0;
-  const LineData data(*this, c);
-  const auto L = line(c);
-  return pieces(*L, data, a, b, t, level).size() - 1;
-}
-
-double DiagonalLines::integrate(const Box<2>& cell, double t, const double* level, double p,
-                                std::vector<double> c) const {
+double DiagonalLines::integrate(CellLines& lines, double p, std::vector<double> c) const {
+  const Box<2>& cell = lines.cell;
+  const double t = lines.t;
+  const double* level = lines.level();
   const double x0 = cell.lo[0], x1 = cell.hi[0], y0 = cell.lo[1], y1 = cell.hi[1];
   const double cL = x0 - y1, cR = x1 - y0;
   const double k = level ? *level : 0.0;
@@ -397,9 +457,11 @@ double DiagonalLines::integrate(const Box<2>& cell, double t, const double* leve
     std::snprintf(w, sizeof w, " (|k - u|^p, k = %.17g, p = %g)", k, p);
     what = w;
   }
-  long lines = 0;
+  // Lines asked for by this p (solved now or before): the budget bounds the
+  // outer integral's work for each p as it did when each solved its own.
+  long asked = 0;
   const auto charge = [&] {
-    if (++lines > kLineBudget) {
+    if (++asked > kLineBudget) {
       char msg[400];
       std::snprintf(msg, sizeof msg,
                     "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g%s: more than %ld lines "
@@ -414,11 +476,10 @@ double DiagonalLines::integrate(const Box<2>& cell, double t, const double* leve
   const auto inner = [&](double c) {
     charge();
     const double a = std::max(x0, y0 + c) - 0.5 * c, b = std::min(x1, y1 + c) - 0.5 * c;
-    if (!(b > a)) return visited.emplace_back(c, 0), 0.0;
-    const LineData data(*this, c);
-    const auto L = line(c);
+    const auto* line = lines.at(c);
+    if (!line) return visited.emplace_back(c, 0), 0.0;
     double sum = 0.0, line_error = 0.0;
-    const auto ps = pieces(*L, data, a, b, t, level);
+    const auto& ps = line->pieces;
     for (const auto& q : ps) {
       double err = 0.0;
       sum += piece_integral([&](double v) { return g((*q.u)(v)); }, q.lo, q.hi, b - a, kRule, &err,
@@ -431,8 +492,7 @@ double DiagonalLines::integrate(const Box<2>& cell, double t, const double* leve
   };
   const auto count = [&](double c) {
     charge();
-    const auto n = split_count(cell, c, t, level);
-    return n;
+    return lines.count(c);
   };
   // The outer integral over (lo, hi), whose lines' split counts at the ends
   // are nlo and nhi: Gauss–Kronrod 21, its nodes' counts compared with the
@@ -524,7 +584,8 @@ bool DiagonalLines::data_cell(const Box<2>& cell, double t) const {
 
 double DiagonalLines::own_cell_integral(const Box<2>& cell, double t) const {
   if (data_cell(cell, t)) return cell_integral(*u0_, cell, 0.0);
-  return integrate(cell, t, nullptr, 0.0, outer_splits(cell, t, nullptr));
+  CellLines lines(*this, cell, t, nullptr);
+  return integrate(lines, 0.0, outer_splits(lines));
 }
 
 std::vector<double> DiagonalLines::own_cell_deviations(const Box<2>& cell, double t, double k,
@@ -532,10 +593,13 @@ std::vector<double> DiagonalLines::own_cell_deviations(const Box<2>& cell, doubl
   for (double p : ps)
     if (!(p >= 1.0)) throw std::invalid_argument("cell_deviation: p >= 1");
   if (data_cell(cell, t)) return cell_deviations(*u0_, cell, 0.0, k, ps);
-  // One set of outer splits (breaks and level crossings) for every p.
-  const auto splits = outer_splits(cell, t, &k);
+  // One set of outer splits (breaks and level crossings) and of lines for
+  // every p: the p after the first find their lines solved (and, where
+  // their inner rules agree, their nodes' values too).
+  CellLines lines(*this, cell, t, &k);
+  const auto splits = outer_splits(lines);
   std::vector<double> out;
-  for (double p : ps) out.push_back(integrate(cell, t, &k, p, splits));
+  for (double p : ps) out.push_back(integrate(lines, p, splits));
   return out;
 }
 

@@ -90,8 +90,12 @@ class DiagonalLines final : public Field<2>, public OwnCells<2> {
   std::vector<double> data_breaks(double c, double a, double b) const;
   class PieceValues;
   // The shocks of the line L in (a, b) (the foot map bisected), and with
-  // the images of the data's breaks: the line's breaks in s.
-  std::vector<double> line_shocks(const LaxOleinikProfile& L, double a, double b, double t) const;
+  // the images of the data's breaks: the line's breaks in s.  ya, yb: the
+  // feet of a and b (t > 0), which bracket every foot in between.
+  std::vector<double> line_shocks(const LaxOleinikProfile& L, double a, double ya, double b, double yb,
+                                  double t) const;
+  std::vector<double> line_breaks_s(const LaxOleinikProfile& L, double a, double ya, double b, double yb,
+                                    double t) const;
   std::vector<double> line_breaks_s(const LaxOleinikProfile& L, double a, double b, double t) const;
   // The pieces of the inner integral on a line over (a, b): between its
   // breaks (shocks, images of the data's breaks) and, for a level, the roots
@@ -102,11 +106,13 @@ class DiagonalLines final : public Field<2>, public OwnCells<2> {
   };
   std::vector<Piece> pieces(const LaxOleinikProfile& line, const Profile& data, double a, double b,
                             double t, const double* level) const;
-  // The number of splitting points of the inner integral on line c.
-  std::size_t split_count(const Box<2>& cell, double c, double t, const double* level) const;
+  // The lines of one cell (at one t and level), each solved once: the
+  // outer splits, the outer integral's nodes and its count bisections, and
+  // the integrals of every p ask for the same c many times over.
+  class CellLines;
+  std::vector<double> outer_splits(CellLines& lines) const;
   // ∫ g(u) over the cell in (s, c), the outer integral split at c.
-  double integrate(const Box<2>& cell, double t, const double* level, double p,
-                   std::vector<double> c) const;
+  double integrate(CellLines& lines, double p, std::vector<double> c) const;
   bool data_cell(const Box<2>& cell, double t) const;
 
   std::shared_ptr<const Field<2>> u0_;

@@ -60,7 +60,7 @@ double LaxOleinikProfile::inverse_speed(double v, double lo, double hi) const {
 }
 
 std::vector<LaxOleinikProfile::Candidate> LaxOleinikProfile::candidates(
-    double x, double t, double ylo, double yhi) const {
+    double x, double t, double ylo, double yhi, double span) const {
   std::vector<Candidate> out;
   auto u0 = [&](double y) { return u0_->value(y, 0.0); };
   auto phi = [&](double y) { return y + t * f_.df(u0(y)) - x; };
@@ -73,7 +73,7 @@ std::vector<LaxOleinikProfile::Candidate> LaxOleinikProfile::candidates(
     const double p = i == 0 ? s[i] : above(s[i]);
     const double q = i + 2 == s.size() ? s[i + 1] : below(s[i + 1]);
     if (!(q > p)) continue;  // a piece shorter than 2δ: no interior feet
-    const int n = std::max(8, static_cast<int>(96 * (q - p) / (yhi - ylo)));
+    const int n = std::max(8, static_cast<int>(96 * (q - p) / span));
     const double phi_p = phi(p), phi_q = phi(q);
     for (double y : sampled_roots(phi, p, q, n)) out.push_back({y, u0(y), 0.0});
     if (phi_p == 0.0) out.push_back({p, u0(p), 0.0});
@@ -115,15 +115,20 @@ std::vector<LaxOleinikProfile::Candidate> LaxOleinikProfile::candidates(
   return out;
 }
 
-LaxOleinikProfile::Candidate LaxOleinikProfile::best(double x, double t) const {
-  // f' increasing: every foot lies in [x − t f'(umax), x − t f'(umin)].
-  const double pad = 1e-12 * (1 + std::abs(x));
-  const double ylo = x - t * f_.df(umax_) - pad, yhi = x - t * f_.df(umin_) + pad;
-  const auto c = candidates(x, t, ylo, yhi);
+LaxOleinikProfile::Candidate LaxOleinikProfile::best(double x, double t, double ylo, double yhi,
+                                                     double span) const {
+  const auto c = candidates(x, t, ylo, yhi, span);
   if (c.empty())
     throw std::runtime_error("lax-oleinik: no foot found (data out of bounds?)");
   return *std::min_element(c.begin(), c.end(),
                            [](const Candidate& a, const Candidate& b) { return a.G < b.G; });
+}
+
+LaxOleinikProfile::Candidate LaxOleinikProfile::best(double x, double t) const {
+  // f' increasing: every foot lies in [x − t f'(umax), x − t f'(umin)].
+  const double pad = 1e-12 * (1 + std::abs(x));
+  const double ylo = x - t * f_.df(umax_) - pad, yhi = x - t * f_.df(umin_) + pad;
+  return best(x, t, ylo, yhi, yhi - ylo);
 }
 
 double LaxOleinikProfile::value(double x, double t) const {
@@ -133,6 +138,19 @@ double LaxOleinikProfile::value(double x, double t) const {
 }
 
 double LaxOleinikProfile::foot(double x, double t) const { return best(x, t).y; }
+
+double LaxOleinikProfile::foot(double x, double t, double ylo, double yhi) const {
+  if (t <= 0.0 || umin_ == umax_) return foot(x, t);
+  // As best(x, t): the whole range (its width sets the sampling density) and
+  // its pad; the bracket is padded alike (a foot at ylo itself, found
+  // within rounding of it, stays inside) and kept inside the range.
+  const double pad = 1e-12 * (1 + std::abs(x));
+  const double lo = x - t * f_.df(umax_) - pad, hi = x - t * f_.df(umin_) + pad;
+  const double pad_y = 1e-12 * (1 + std::abs(ylo) + std::abs(yhi));
+  const double a = std::max(lo, ylo - pad_y), b = std::min(hi, yhi + pad_y);
+  if (!(b > a)) return foot(x, t);  // not a bracket of x's foot after all
+  return best(x, t, a, b, hi - lo).y;
+}
 
 // Without a shock in (xa, xb), the feet in (ya, yb) are carried monotonically
 // into [xa, xb]; feet absorbed by a shock land elsewhere, and a decreasing

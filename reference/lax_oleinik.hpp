@@ -35,6 +35,14 @@ class LaxOleinikProfile final : public Profile {
 
   // The foot y* of x at time t.
   double foot(double x, double t) const;
+  // The same foot, given feet ylo <= yhi of two points on either side of x
+  // (ylo of a point at or left of x, yhi at or right of it): y* is
+  // nondecreasing in x, so only [ylo, yhi] is searched, at the sampling
+  // density of foot(x, t) over its whole range [x − t f'(umax),
+  // x − t f'(umin)] (so at least as fine), and candidates compared as there.
+  // Cheaper by about the ratio of the two ranges (a line's feet across one
+  // cell: a few percent of the range).
+  double foot(double x, double t, double ylo, double yhi) const;
   // The live images in (a, b) of u0's breaks along the characteristics from
   // their two sides (kinks, fan edges): breaks() without the shock search.
   std::vector<double> images(double a, double b, double t) const;
@@ -52,8 +60,11 @@ class LaxOleinikProfile final : public Profile {
     double w;  // state carried: u0(y) or the fan value
     double G;  // G_x(y) − G_x(first candidate)
   };
+  // The stationary points of G_x in [ylo, yhi]; each smooth piece of u0 is
+  // sampled at 96 points per `span` of y (8 at least).
   std::vector<Candidate> candidates(double x, double t, double ylo,
-                                    double yhi) const;
+                                    double yhi, double span) const;
+  Candidate best(double x, double t, double ylo, double yhi, double span) const;
   Candidate best(double x, double t) const;
   double integral(double a, double b) const;  // ∫_a^b u0
   double inverse_speed(double v, double lo, double hi) const;
