@@ -37,6 +37,8 @@ constexpr double kOuterResolution = 1e-14, kCrossingResolution = 1e-14;
 // more values of u0 a test, a small part of one foot (the engine's search
 // evaluates u0 ~100 times).
 constexpr int kSmoothSamples = 16;
+// Feet sampled per piece to bracket its root solves (PieceValues).
+constexpr int kFootSamples = 32;
 // Outer Gauss–Kronrod bisections (a count split takes one too), and lines
 // per cell before the cell is reported.
 constexpr unsigned kOuterDepth = 30;
@@ -224,6 +226,15 @@ std::vector<double> DiagonalLines::radial_breaks(const Point<2>&, double, double
 // Gauss–Kronrod to tanh–sinh, whose nodes crowd the ends: 9 s for one cell
 // of ∫|k − u| (846,663 of 906,342 values by the engine's search), 0.1 s now.
 // A fan (y(a) = y(b)) and a piece shorter than 4e take the engine's value.
+//
+// The landing points X(y) = y + t f'(u0(y)) of kFootSamples + 1 feet evenly
+// spaced in [y(a + e), y(b − e)] are computed once per piece (one value of
+// u0 each): X increases there, so the foot of s lies between the two samples
+// whose landings bracket s, and the root is solved on that bracket, its ends'
+// φ known (a root costs ~3 values of u0 instead of ~6 on the whole bracket,
+// whose ends it evaluated again on every call).  Should the sampled
+// landings not increase (the piece is not what it should be), each root is
+// solved on the whole bracket as before.
 double inset(double a, double b) { return 1e-9 * (b - a) + 1e-12 * (1 + std::abs(a) + std::abs(b)); }
 
 class DiagonalLines::PieceValues {
@@ -239,6 +250,12 @@ class DiagonalLines::PieceValues {
     if (!(yb_ > ya_)) return;
     bracket_ = true;
     ua_ = data_.value(ya_, 0.0), ub_ = data_.value(yb_, 0.0);
+    y_.resize(kFootSamples + 1), X_.resize(kFootSamples + 1);
+    for (int j = 0; j <= kFootSamples; ++j) {
+      y_[j] = j == 0 ? ya_ : j == kFootSamples ? yb_ : ya_ + (yb_ - ya_) * j / kFootSamples;
+      X_[j] = y_[j] + t_ * f_.df(data_.value(y_[j], 0.0));
+      if (j > 0 && !(X_[j] > X_[j - 1])) monotone_ = false;
+    }
     ua2_ = solve(sa_ + e_), ub2_ = solve(sb_ - e_);
   }
   double operator()(double s) const {
@@ -254,10 +271,14 @@ class DiagonalLines::PieceValues {
  private:
   double solve(double s) const {
     const auto phi = [&](double y) { return y + t_ * f_.df(data_.value(y, 0.0)) - s; };
-    const double pa = phi(ya_), pb = phi(yb_);
+    // φ at the ends is X − s there (the same rounding as phi itself).
+    const double pa = X_.front() - s, pb = X_.back() - s;
     if (!(pa < 0.0)) return ua_;  // s at sa_ up to rounding
     if (!(pb > 0.0)) return ub_;
-    return data_.value(bracketed_root(phi, ya_, yb_, pa, pb), 0.0);
+    if (!monotone_) return data_.value(bracketed_root(phi, ya_, yb_, pa, pb), 0.0);
+    // X_[j] <= s < X_[j + 1], 0 <= j < kFootSamples.
+    const std::size_t j = std::upper_bound(X_.begin(), X_.end(), s) - X_.begin() - 1;
+    return data_.value(bracketed_root(phi, y_[j], y_[j + 1], X_[j] - s, X_[j + 1] - s), 0.0);
   }
 
   const LaxOleinikProfile& L_;
@@ -266,6 +287,8 @@ class DiagonalLines::PieceValues {
   double t_, e_ = 0.0, sa_ = 0.0, sb_ = 0.0, ya_ = 0.0, yb_ = 0.0;
   double ua_ = 0.0, ub_ = 0.0, ua2_ = 0.0, ub2_ = 0.0;
   bool bracket_ = false;
+  std::vector<double> y_, X_;  // sampled feet and their landings
+  bool monotone_ = true;
   mutable std::unordered_map<double, double> memo_;  // s -> u(s) solved
 };
 
