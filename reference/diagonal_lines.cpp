@@ -14,6 +14,7 @@
 #include "reference/piece_integral.hpp"
 #include "reference/profile.hpp"
 #include "reference/quadrature.hpp"
+#include "reference/roots.hpp"
 
 namespace sphconv::reference {
 namespace {
@@ -302,26 +303,78 @@ class DiagonalLines::PieceValues {
 // is found, however close to the next; and a smooth line costs two feet,
 // not 33, so no line needs to skip the search.
 //
-// The foot of a midpoint is searched between its interval's end feet only
-// (the foot map is nondecreasing): ~45 feet per shock, each the engine's
-// search over the feet of the line's cell width or of the shock's absorbed
-// feet rather than over the whole range t (f'(umax) − f'(umin)).
+// The foot of a split point is searched between its interval's end feet
+// only (the foot map is nondecreasing): the engine's search over the feet
+// of the line's cell width or of the shock's absorbed feet, not over the
+// whole range t (f'(umax) − f'(umin)).  And where both ends of an interval
+// lie on the fold of one shock (LaxOleinikProfile::foot's gap known at
+// both, of opposite signs) the interval is not halved but split at the
+// ends of the last interval the bisection would reach, found from the root
+// of the gap (TOMS 748: the gap is smooth, nearly linear), which then holds
+// the shock and leaves smooth sides: ~10 feet a shock instead of ~45.  The
+// splits are only a choice of where to look: each part is tested and
+// searched as before, so a shock the root misses is still found.
 std::vector<double> DiagonalLines::line_shocks(const LaxOleinikProfile& L, double a, double ya0, double b,
                                                double yb0, double t) const {
   std::vector<double> out;
   if (!(t > 0.0) || !(b > a)) return out;
-  const auto search = [&](auto&& self, double xa, double ya, double xb, double yb) -> void {
-    if (L.smooth_between(xa, ya, xb, yb, t, kSmoothSamples)) return;
-    const double xm = 0.5 * (xa + xb);
-    if (xb - xa <= 4e-16 * (1 + std::abs(xa)) || !(xm > xa && xm < xb)) {
+  struct Foot {
+    double x, y;
+    double gap;  // NaN: not on a fold (or not asked)
+    bool asked;  // whether gap is known: not for the line's ends until needed
+  };
+  const double unknown = std::numeric_limits<double>::quiet_NaN();
+  const auto search = [&](auto&& self, Foot p, Foot q) -> void {
+    if (L.smooth_between(p.x, p.y, q.x, q.y, t, kSmoothSamples)) return;
+    const double xm = 0.5 * (p.x + q.x);
+    if (q.x - p.x <= 4e-16 * (1 + std::abs(p.x)) || !(xm > p.x && xm < q.x)) {
       out.push_back(xm);
       return;
     }
-    const double ym = L.foot(xm, t, ya, yb);
-    self(self, xa, ya, xm, ym);
-    self(self, xm, ym, xb, yb);
+    const auto at = [&](double x) {
+      Foot f{x, 0.0, unknown, true};
+      f.y = L.foot(x, t, p.y, q.y, &f.gap);
+      return f;
+    };
+    // The gap at a line's end (its foot the global search's, kept): asked
+    // once its interval holds a shock, else a shock next to that end (a
+    // count bisection's lines, where a shock leaves through the cell's
+    // edge) were bisected all the way from the other end.
+    for (Foot* f : {&p, &q})
+      if (!f->asked) L.foot(f->x, t, p.y, q.y, &f->gap), f->asked = true;
+    if (p.gap > 0.0 && q.gap < 0.0) {
+      bool fold = true;  // every gap on the way known
+      const auto gap = [&](double x) {
+        double g = unknown;
+        L.foot(x, t, p.y, q.y, &g);
+        if (std::isnan(g)) fold = false, g = 0.0;  // 0 ends the solve
+        return g;
+      };
+      const double r = bracketed_root(gap, p.x, q.x, p.gap, q.gap);
+      if (fold) {
+        // The interval the bisection would end in, taking at each midpoint
+        // the side r is on: the shock is then listed where the bisection
+        // would list it (at that interval's midpoint), wherever r falls in
+        // it.
+        double lo = p.x, hi = q.x;
+        for (;;) {
+          const double mid = 0.5 * (lo + hi);
+          if (hi - lo <= 4e-16 * (1 + std::abs(lo)) || !(mid > lo && mid < hi)) break;
+          (r < mid ? hi : lo) = mid;
+        }
+        std::vector<Foot> ends{p};
+        if (lo > p.x) ends.push_back(at(lo));
+        if (hi < q.x) ends.push_back(at(hi));
+        ends.push_back(q);
+        for (std::size_t i = 0; i + 1 < ends.size(); ++i) self(self, ends[i], ends[i + 1]);
+        return;
+      }
+    }
+    const Foot m = at(xm);
+    self(self, p, m);
+    self(self, m, q);
   };
-  search(search, a, ya0, b, yb0);
+  search(search, Foot{a, ya0, unknown, false}, Foot{b, yb0, unknown, false});
   return out;
 }
 

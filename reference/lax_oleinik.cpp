@@ -139,7 +139,8 @@ double LaxOleinikProfile::value(double x, double t) const {
 
 double LaxOleinikProfile::foot(double x, double t) const { return best(x, t).y; }
 
-double LaxOleinikProfile::foot(double x, double t, double ylo, double yhi) const {
+double LaxOleinikProfile::foot(double x, double t, double ylo, double yhi, double* gap) const {
+  if (gap) *gap = std::numeric_limits<double>::quiet_NaN();
   if (t <= 0.0 || umin_ == umax_) return foot(x, t);
   // As best(x, t): the whole range (its width sets the sampling density) and
   // its pad; the bracket is padded alike (a foot at ylo itself, found
@@ -149,7 +150,13 @@ double LaxOleinikProfile::foot(double x, double t, double ylo, double yhi) const
   const double pad_y = 1e-12 * (1 + std::abs(ylo) + std::abs(yhi));
   const double a = std::max(lo, ylo - pad_y), b = std::min(hi, yhi + pad_y);
   if (!(b > a)) return foot(x, t);  // not a bracket of x's foot after all
-  return best(x, t, a, b, hi - lo).y;
+  const auto c = candidates(x, t, a, b, hi - lo);
+  if (c.empty())
+    throw std::runtime_error("lax-oleinik: no foot found (data out of bounds?)");
+  // G is measured from the first candidate (c[0].G = 0), the comparison
+  // best() makes.
+  if (gap && c.size() == 3 && c[1].G > std::max(c[0].G, c[2].G)) *gap = c[2].G - c[0].G;
+  return std::min_element(c.begin(), c.end(), [](const Candidate& p, const Candidate& q) { return p.G < q.G; })->y;
 }
 
 // Without a shock in (xa, xb), the feet in (ya, yb) are carried monotonically

@@ -42,7 +42,14 @@ class LaxOleinikProfile final : public Profile {
   // x − t f'(umin)] (so at least as fine), and candidates compared as there.
   // Cheaper by about the ratio of the two ranges (a line's feet across one
   // cell: a few percent of the range).
-  double foot(double x, double t, double ylo, double yhi) const;
+  //
+  // gap: where G_x has exactly three stationary points in [ylo, yhi], a
+  // maximum between two minima (x between the two feet of one shock, on
+  // the fold of its characteristics), *gap = G_x(right minimum) − G_x(left
+  // minimum): the foot is the left one where gap > 0 (and at gap = 0), the
+  // right one where gap < 0; gap(x) is smooth and decreasing, at the rate
+  // of the jump u_left − u_right, and vanishes at the shock.  Elsewhere NaN.
+  double foot(double x, double t, double ylo, double yhi, double* gap = nullptr) const;
   // The live images in (a, b) of u0's breaks along the characteristics from
   // their two sides (kinks, fan edges): breaks() without the shock search.
   std::vector<double> images(double a, double b, double t) const;
