@@ -396,9 +396,11 @@ std::vector<double> DiagonalLines::line_breaks_s(const LaxOleinikProfile& L, dou
 std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile& L, const Profile& data,
                                                         double a, double b, double t,
                                                         const double* level) const {
-  // The feet of the line's ends: the engine's search over the whole range;
-  // every other foot of the line lies between them.
-  const double ya = t > 0.0 ? L.foot(a, t) : a, yb = t > 0.0 ? L.foot(b, t) : b;
+  // The feet of the line's ends, which bracket every other foot of the
+  // line: a's by the engine's search over the whole range, b's over the
+  // part of it right of a's foot (about half of it).
+  const double inf = std::numeric_limits<double>::infinity();
+  const double ya = t > 0.0 ? L.foot(a, t) : a, yb = t > 0.0 ? L.foot(b, t, ya, inf) : b;
   std::vector<double> s = line_breaks_s(L, a, ya, b, yb, t);
   // Breaks within the inset e of PieceValues of an end are dropped: a shock
   // there is on either side of the end as the engine's rounding goes (a

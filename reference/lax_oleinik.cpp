@@ -147,6 +147,7 @@ double LaxOleinikProfile::foot(double x, double t, double ylo, double yhi, doubl
   // within rounding of it, stays inside) and kept inside the range.
   const double pad = 1e-12 * (1 + std::abs(x));
   const double lo = x - t * f_.df(umax_) - pad, hi = x - t * f_.df(umin_) + pad;
+  ylo = std::max(lo, ylo), yhi = std::min(hi, yhi);  // ylo = −∞, yhi = ∞: no bound that side
   const double pad_y = 1e-12 * (1 + std::abs(ylo) + std::abs(yhi));
   const double a = std::max(lo, ylo - pad_y), b = std::min(hi, yhi + pad_y);
   if (!(b > a)) return foot(x, t);  // not a bracket of x's foot after all

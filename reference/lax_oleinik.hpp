@@ -40,6 +40,7 @@ class LaxOleinikProfile final : public Profile {
   // nondecreasing in x, so only [ylo, yhi] is searched, at the sampling
   // density of foot(x, t) over its whole range [x − t f'(umax),
   // x − t f'(umin)] (so at least as fine), and candidates compared as there.
+  // ylo = −∞ or yhi = ∞: no bound on that side.
   // Cheaper by about the ratio of the two ranges (a line's feet across one
   // cell: a few percent of the range).
   //
