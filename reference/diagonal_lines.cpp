@@ -259,6 +259,22 @@ class DiagonalLines::PieceValues {
     }
     ua2_ = solve(sa_ + e_), ub2_ = solve(sb_ - e_);
   }
+  // The roots of u = k on [a + e, b − e], through the feet: y(s) increases
+  // there, so u(s) = u0(y(s)) = k where u0(y) = k, at s = X(y).  The search
+  // of extremum_roots (its samples, extrema and root pairs) on u0 over
+  // [y(a + e), y(b − e)] finds them at a value of u0 per step instead of a
+  // root solve (~4 values) per value of u: the level search cost 3/4 of the
+  // values of u0 otherwise.  false (roots untouched) where the piece has no
+  // such bracket (a fan, a short piece, landings out of order): search u.
+  bool level_roots(double k, double noise, std::vector<double>& roots) const {
+    if (!bracket_ || !monotone_) return false;
+    const auto h = [&](double y) { return data_.value(y, 0.0) - k; };
+    for (double y : extremum_roots(h, ya_, yb_, kLevelSamples, noise))
+      roots.push_back(y + t_ * f_.df(data_.value(y, 0.0)));
+    std::sort(roots.begin(), roots.end());
+    return true;
+  }
+
   double operator()(double s) const {
     if (!bracket_) return L_.value(s, t_);
     if (s < sa_) return ua_ + (ua2_ - ua_) * (s - sa_) / e_;
@@ -429,13 +445,17 @@ std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile&
     }
     // Roots of u = k: kinks of |k − u|^p (as quadrature.cpp).
     const double k = *level;
-    const auto h = [&](double v) { return (*u)(v) - k; };
+    const double noise = kLevelNoise * std::abs(k);
+    std::vector<double> roots;
+    if (!u->level_roots(k, noise, roots)) {
+      const auto h = [&](double v) { return (*u)(v) - k; };
+      roots = extremum_roots(h, s[i], s[i + 1], kLevelSamples, noise);
+    }
     // Roots within the inset of a piece's end are dropped, as breaks are
     // (a level curve crossing the cell's edge put a root within ulps of the
     // line's end for a range of c, where it flickered the count): the kink
     // of |k − u|^p left inside the piece costs ~|u'| e².
-    auto r = clip_sorted(extremum_roots(h, s[i], s[i + 1], kLevelSamples, kLevelNoise * std::abs(k)),
-                         s[i] + end, s[i + 1] - end);
+    auto r = clip_sorted(roots, s[i] + end, s[i + 1] - end);
     r.insert(r.begin(), s[i]);
     r.push_back(s[i + 1]);
     for (std::size_t j = 0; j + 1 < r.size(); ++j)
