@@ -214,8 +214,9 @@ std::vector<double> DiagonalLines::radial_breaks(const Point<2>&, double, double
 // data crosses: the characteristics from the feet between y(a) and y(b) do
 // not cross before t, so φ(y) = y + t f'(u0(y)) − s increases there and its
 // one root in [y(a), y(b)] is the foot of s — a bracketed root (TOMS 748,
-// ~10 evaluations of u0) instead of the engine's global search over all
-// candidate feet.  The ends' feet are the engine's, taken e = 1e-9 (b − a)
+// a few evaluations of u0) instead of the engine's global search over all
+// candidate feet.  The ends' feet are the engine's (searched between the
+// line's end feet), taken e = 1e-9 (b − a)
 // + 1e-12 inside the piece: its ends may be shocks, where the foot jumps, and
 // the engine's minimiser switches sides where two G values agree to their
 // rounding (~1e-14), not exactly at the shock it lists (at 4e-14 inside, on

@@ -18,8 +18,11 @@
 // box cells are integrated in (s, c) (own_cells.hpp), where the cell is a
 // diamond with Jacobian 1.  Inner integral (fixed c): over the diamond's
 // s-interval, split at the line's shocks — found on every line, by bisection
-// on its foot map (a smooth line costs two feet), to 4e-16 — and the images
-// of the data's breaks, and for ∫|k − u|^p at the roots of u = k.  Outer
+// on its foot map (a smooth line costs two feet), led by the root of the
+// gap between a shock's two branches once both are seen, to 4e-16 — and
+// the images of the data's breaks, and for ∫|k − u|^p at the roots of
+// u = k (searched on the data over the piece's feet).  Each line of a cell
+// is solved once, for the outer splits, the outer rules and every p.  Outer
 // integral I(c) = ∫ g(u(s, c)) ds: split at the diamond's corners and at
 // the changes of the number of inner splitting points seen on 8 lines per
 // half diamond, then adaptive Gauss–Kronrod whose every rule compares its
@@ -30,8 +33,10 @@
 // throws, and so does one whose error estimate exceeds 1e3 × 1e-12 of
 // |cell| max|g| (as quadrature.cpp).  Measured: within 2e-14 of |cell|
 // max|u| on every cell tested (the target is 1e-12; a shock the line test
-// misses is not certified against, see reference/README.md), 2–75 ms a cell
-// for ∫u: tests/reference/diagonal_lines_test.cpp, reference/README.md.
+// misses is not certified against, see reference/README.md); 0.65–11 ms a
+// cell for ∫u and 4–57 ms for ∫|k − u|^p, p = 1 and 2 together (medians of
+// smooth and shocked cells, Burgers sine-product data, t = 0.25, h = 0.04):
+// tests/reference/diagonal_lines_test.cpp, reference/README.md.
 #pragma once
 
 #include <memory>
