@@ -328,7 +328,7 @@ class DiagonalLines::PieceValues {
 // both, of opposite signs) the interval is not halved but split at the
 // ends of the last interval the bisection would reach, found from the root
 // of the gap (TOMS 748: the gap is smooth, nearly linear), which then holds
-// the shock and leaves smooth sides: ~10 feet a shock instead of ~45.  The
+// the shock and leaves smooth sides: ~9 feet a shock instead of ~45.  The
 // splits are only a choice of where to look: each part is tested and
 // searched as before, so a shock the root misses is still found.
 std::vector<double> DiagonalLines::line_shocks(const LaxOleinikProfile& L, double a, double ya0, double b,
