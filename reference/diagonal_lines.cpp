@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 
@@ -13,6 +14,7 @@
 #include "reference/piece_integral.hpp"
 #include "reference/profile.hpp"
 #include "reference/quadrature.hpp"
+#include "reference/roots.hpp"
 
 namespace sphconv::reference {
 namespace {
@@ -36,6 +38,8 @@ constexpr double kOuterResolution = 1e-14, kCrossingResolution = 1e-14;
 // more values of u0 a test, a small part of one foot (the engine's search
 // evaluates u0 ~100 times).
 constexpr int kSmoothSamples = 16;
+// Feet sampled per piece to bracket its root solves (PieceValues).
+constexpr int kFootSamples = 32;
 // Outer Gauss–Kronrod bisections (a count split takes one too), and lines
 // per cell before the cell is reported.
 constexpr unsigned kOuterDepth = 30;
@@ -210,8 +214,9 @@ std::vector<double> DiagonalLines::radial_breaks(const Point<2>&, double, double
 // data crosses: the characteristics from the feet between y(a) and y(b) do
 // not cross before t, so φ(y) = y + t f'(u0(y)) − s increases there and its
 // one root in [y(a), y(b)] is the foot of s — a bracketed root (TOMS 748,
-// ~10 evaluations of u0) instead of the engine's global search over all
-// candidate feet.  The ends' feet are the engine's, taken e = 1e-9 (b − a)
+// a few evaluations of u0) instead of the engine's global search over all
+// candidate feet.  The ends' feet are the engine's (searched between the
+// line's end feet), taken e = 1e-9 (b − a)
 // + 1e-12 inside the piece: its ends may be shocks, where the foot jumps, and
 // the engine's minimiser switches sides where two G values agree to their
 // rounding (~1e-14), not exactly at the shock it lists (at 4e-14 inside, on
@@ -223,36 +228,75 @@ std::vector<double> DiagonalLines::radial_breaks(const Point<2>&, double, double
 // Gauss–Kronrod to tanh–sinh, whose nodes crowd the ends: 9 s for one cell
 // of ∫|k − u| (846,663 of 906,342 values by the engine's search), 0.1 s now.
 // A fan (y(a) = y(b)) and a piece shorter than 4e take the engine's value.
+//
+// The landing points X(y) = y + t f'(u0(y)) of kFootSamples + 1 feet evenly
+// spaced in [y(a + e), y(b − e)] are computed once per piece (one value of
+// u0 each): X increases there, so the foot of s lies between the two samples
+// whose landings bracket s, and the root is solved on that bracket, its ends'
+// φ known (a root costs ~3 values of u0 instead of ~6 on the whole bracket,
+// whose ends it evaluated again on every call).  Should the sampled
+// landings not increase (the piece is not what it should be), each root is
+// solved on the whole bracket as before.
 double inset(double a, double b) { return 1e-9 * (b - a) + 1e-12 * (1 + std::abs(a) + std::abs(b)); }
 
 class DiagonalLines::PieceValues {
  public:
+  // [ylo, yhi]: feet of points at or beyond a and b (the line's ends).
   PieceValues(const LaxOleinikProfile& L, const Profile& data, const ScalarFlux& f, double a, double b,
-              double t)
+              double t, double ylo, double yhi)
       : L_(L), data_(data), f_(f), t_(t) {
     e_ = inset(a, b);
     if (!(b - a > 4 * e_)) return;
     sa_ = a + e_, sb_ = b - e_;
-    ya_ = L.foot(sa_, t), yb_ = L.foot(sb_, t);
+    ya_ = L.foot(sa_, t, ylo, yhi), yb_ = L.foot(sb_, t, ylo, yhi);
     if (!(yb_ > ya_)) return;
     bracket_ = true;
     ua_ = data_.value(ya_, 0.0), ub_ = data_.value(yb_, 0.0);
+    y_.resize(kFootSamples + 1), X_.resize(kFootSamples + 1);
+    for (int j = 0; j <= kFootSamples; ++j) {
+      y_[j] = j == 0 ? ya_ : j == kFootSamples ? yb_ : ya_ + (yb_ - ya_) * j / kFootSamples;
+      X_[j] = y_[j] + t_ * f_.df(data_.value(y_[j], 0.0));
+      if (j > 0 && !(X_[j] > X_[j - 1])) monotone_ = false;
+    }
     ua2_ = solve(sa_ + e_), ub2_ = solve(sb_ - e_);
   }
+  // The roots of u = k on [a + e, b − e], through the feet: y(s) increases
+  // there, so u(s) = u0(y(s)) = k where u0(y) = k, at s = X(y).  The search
+  // of extremum_roots (its samples, extrema and root pairs) on u0 over
+  // [y(a + e), y(b − e)] finds them at a value of u0 per step instead of a
+  // root solve (~4 values) per value of u: the level search cost 3/4 of the
+  // values of u0 otherwise.  false (roots untouched) where the piece has no
+  // such bracket (a fan, a short piece, landings out of order): search u.
+  bool level_roots(double k, double noise, std::vector<double>& roots) const {
+    if (!bracket_ || !monotone_) return false;
+    const auto h = [&](double y) { return data_.value(y, 0.0) - k; };
+    for (double y : extremum_roots(h, ya_, yb_, kLevelSamples, noise))
+      roots.push_back(y + t_ * f_.df(data_.value(y, 0.0)));
+    std::sort(roots.begin(), roots.end());
+    return true;
+  }
+
   double operator()(double s) const {
     if (!bracket_) return L_.value(s, t_);
     if (s < sa_) return ua_ + (ua2_ - ua_) * (s - sa_) / e_;
     if (s > sb_) return ub_ + (ub_ - ub2_) * (s - sb_) / e_;
-    return solve(s);
+    // Remembered: the integrals of every p visit the same nodes.
+    const auto [it, fresh] = memo_.try_emplace(s, 0.0);
+    if (fresh) it->second = solve(s);
+    return it->second;
   }
 
  private:
   double solve(double s) const {
     const auto phi = [&](double y) { return y + t_ * f_.df(data_.value(y, 0.0)) - s; };
-    const double pa = phi(ya_), pb = phi(yb_);
+    // φ at the ends is X − s there (the same rounding as phi itself).
+    const double pa = X_.front() - s, pb = X_.back() - s;
     if (!(pa < 0.0)) return ua_;  // s at sa_ up to rounding
     if (!(pb > 0.0)) return ub_;
-    return data_.value(bracketed_root(phi, ya_, yb_, pa, pb), 0.0);
+    if (!monotone_) return data_.value(bracketed_root(phi, ya_, yb_, pa, pb), 0.0);
+    // X_[j] <= s < X_[j + 1], 0 <= j < kFootSamples.
+    const std::size_t j = std::upper_bound(X_.begin(), X_.end(), s) - X_.begin() - 1;
+    return data_.value(bracketed_root(phi, y_[j], y_[j + 1], X_[j] - s, X_[j + 1] - s), 0.0);
   }
 
   const LaxOleinikProfile& L_;
@@ -261,6 +305,9 @@ class DiagonalLines::PieceValues {
   double t_, e_ = 0.0, sa_ = 0.0, sb_ = 0.0, ya_ = 0.0, yb_ = 0.0;
   double ua_ = 0.0, ub_ = 0.0, ua2_ = 0.0, ub2_ = 0.0;
   bool bracket_ = false;
+  std::vector<double> y_, X_;  // sampled feet and their landings
+  bool monotone_ = true;
+  mutable std::unordered_map<double, double> memo_;  // s -> u(s) solved
 };
 
 // The shocks of a line in (a, b), by bisection on its foot map y*(s) (non-
@@ -272,29 +319,92 @@ class DiagonalLines::PieceValues {
 // inside a piece), every shock whose absorbed feet hold one of the samples
 // is found, however close to the next; and a smooth line costs two feet,
 // not 33, so no line needs to skip the search.
-std::vector<double> DiagonalLines::line_shocks(const LaxOleinikProfile& L, double a, double b,
-                                               double t) const {
+//
+// The foot of a split point is searched between its interval's end feet
+// only (the foot map is nondecreasing): the engine's search over the feet
+// of the line's cell width or of the shock's absorbed feet, not over the
+// whole range t (f'(umax) − f'(umin)).  And where both ends of an interval
+// lie on the fold of one shock (LaxOleinikProfile::foot's gap known at
+// both, of opposite signs) the interval is not halved but split at the
+// ends of the last interval the bisection would reach, found from the root
+// of the gap (TOMS 748: the gap is smooth, nearly linear), which then holds
+// the shock and leaves smooth sides: ~9 feet a shock instead of ~45.  The
+// splits are only a choice of where to look: each part is tested and
+// searched as before, so a shock the root misses is still found.
+std::vector<double> DiagonalLines::line_shocks(const LaxOleinikProfile& L, double a, double ya0, double b,
+                                               double yb0, double t) const {
   std::vector<double> out;
   if (!(t > 0.0) || !(b > a)) return out;
-  const auto search = [&](auto&& self, double xa, double ya, double xb, double yb) -> void {
-    if (L.smooth_between(xa, ya, xb, yb, t, kSmoothSamples)) return;
-    const double xm = 0.5 * (xa + xb);
-    if (xb - xa <= 4e-16 * (1 + std::abs(xa)) || !(xm > xa && xm < xb)) {
+  struct Foot {
+    double x, y;
+    double gap;  // NaN: not on a fold (or not asked)
+    bool asked;  // whether gap is known: not for the line's ends until needed
+  };
+  const double unknown = std::numeric_limits<double>::quiet_NaN();
+  const auto search = [&](auto&& self, Foot p, Foot q) -> void {
+    if (L.smooth_between(p.x, p.y, q.x, q.y, t, kSmoothSamples)) return;
+    const double xm = 0.5 * (p.x + q.x);
+    if (q.x - p.x <= 4e-16 * (1 + std::abs(p.x)) || !(xm > p.x && xm < q.x)) {
       out.push_back(xm);
       return;
     }
-    const double ym = L.foot(xm, t);
-    self(self, xa, ya, xm, ym);
-    self(self, xm, ym, xb, yb);
+    const auto at = [&](double x) {
+      Foot f{x, 0.0, unknown, true};
+      f.y = L.foot(x, t, p.y, q.y, &f.gap);
+      return f;
+    };
+    // The gap at a line's end (its foot the global search's, kept): asked
+    // once its interval holds a shock, else a shock next to that end (a
+    // count bisection's lines, where a shock leaves through the cell's
+    // edge) were bisected all the way from the other end.
+    for (Foot* f : {&p, &q})
+      if (!f->asked) L.foot(f->x, t, p.y, q.y, &f->gap), f->asked = true;
+    if (p.gap > 0.0 && q.gap < 0.0) {
+      bool fold = true;  // every gap on the way known
+      const auto gap = [&](double x) {
+        double g = unknown;
+        L.foot(x, t, p.y, q.y, &g);
+        if (std::isnan(g)) fold = false, g = 0.0;  // 0 ends the solve
+        return g;
+      };
+      const double r = bracketed_root(gap, p.x, q.x, p.gap, q.gap);
+      if (fold) {
+        // The interval the bisection would end in, taking at each midpoint
+        // the side r is on: the shock is then listed where the bisection
+        // would list it (at that interval's midpoint), wherever r falls in
+        // it.
+        double lo = p.x, hi = q.x;
+        for (;;) {
+          const double mid = 0.5 * (lo + hi);
+          if (hi - lo <= 4e-16 * (1 + std::abs(lo)) || !(mid > lo && mid < hi)) break;
+          (r < mid ? hi : lo) = mid;
+        }
+        std::vector<Foot> ends{p};
+        if (lo > p.x) ends.push_back(at(lo));
+        if (hi < q.x) ends.push_back(at(hi));
+        ends.push_back(q);
+        for (std::size_t i = 0; i + 1 < ends.size(); ++i) self(self, ends[i], ends[i + 1]);
+        return;
+      }
+    }
+    const Foot m = at(xm);
+    self(self, p, m);
+    self(self, m, q);
   };
-  search(search, a, L.foot(a, t), b, L.foot(b, t));
+  search(search, Foot{a, ya0, unknown, false}, Foot{b, yb0, unknown, false});
   return out;
 }
 
 std::vector<double> DiagonalLines::line_breaks_s(const LaxOleinikProfile& L, double a, double b,
                                                  double t) const {
   if (!(t > 0.0)) return L.breaks(a, b, t);  // the data's
-  auto out = line_shocks(L, a, b, t);
+  return line_breaks_s(L, a, L.foot(a, t), b, L.foot(b, t), t);
+}
+
+std::vector<double> DiagonalLines::line_breaks_s(const LaxOleinikProfile& L, double a, double ya, double b,
+                                                 double yb, double t) const {
+  if (!(t > 0.0)) return L.breaks(a, b, t);  // the data's
+  auto out = line_shocks(L, a, ya, b, yb, t);
   const auto im = L.images(a, b, t);
   out.insert(out.end(), im.begin(), im.end());
   return clip_sorted(out, a, b);
@@ -303,7 +413,12 @@ std::vector<double> DiagonalLines::line_breaks_s(const LaxOleinikProfile& L, dou
 std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile& L, const Profile& data,
                                                         double a, double b, double t,
                                                         const double* level) const {
-  std::vector<double> s = line_breaks_s(L, a, b, t);
+  // The feet of the line's ends, which bracket every other foot of the
+  // line: a's by the engine's search over the whole range, b's over the
+  // part of it right of a's foot (about half of it).
+  const double inf = std::numeric_limits<double>::infinity();
+  const double ya = t > 0.0 ? L.foot(a, t) : a, yb = t > 0.0 ? L.foot(b, t, ya, inf) : b;
+  std::vector<double> s = line_breaks_s(L, a, ya, b, yb, t);
   // Breaks within the inset e of PieceValues of an end are dropped: a shock
   // there is on either side of the end as the engine's rounding goes (a
   // shock along an edge of the cell lies on the ends of all lines), and the
@@ -320,7 +435,7 @@ std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile&
   std::vector<Piece> out;
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
     if (!(s[i + 1] > s[i])) continue;
-    auto u = std::make_shared<PieceValues>(L, data, f_, s[i], s[i + 1], t);
+    auto u = std::make_shared<PieceValues>(L, data, f_, s[i], s[i + 1], t, ya, yb);
     // No level search on a piece shorter than 4 insets (between shocks
     // about to merge, or next to one within a few e of an end): its values
     // are the engine's, which near a shock return either side's state, and
@@ -331,13 +446,17 @@ std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile&
     }
     // Roots of u = k: kinks of |k − u|^p (as quadrature.cpp).
     const double k = *level;
-    const auto h = [&](double v) { return (*u)(v) - k; };
+    const double noise = kLevelNoise * std::abs(k);
+    std::vector<double> roots;
+    if (!u->level_roots(k, noise, roots)) {
+      const auto h = [&](double v) { return (*u)(v) - k; };
+      roots = extremum_roots(h, s[i], s[i + 1], kLevelSamples, noise);
+    }
     // Roots within the inset of a piece's end are dropped, as breaks are
     // (a level curve crossing the cell's edge put a root within ulps of the
     // line's end for a range of c, where it flickered the count): the kink
     // of |k − u|^p left inside the piece costs ~|u'| e².
-    auto r = clip_sorted(extremum_roots(h, s[i], s[i + 1], kLevelSamples, kLevelNoise * std::abs(k)),
-                         s[i] + end, s[i + 1] - end);
+    auto r = clip_sorted(roots, s[i] + end, s[i + 1] - end);
     r.insert(r.begin(), s[i]);
     r.push_back(s[i + 1]);
     for (std::size_t j = 0; j + 1 < r.size(); ++j)
@@ -346,14 +465,62 @@ std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile&
   return out;
 }
 
+class DiagonalLines::CellLines {
+ public:
+  struct Line {
+    LineData data;
+    std::unique_ptr<LaxOleinikProfile> L;
+    std::vector<Piece> pieces;  // they refer to data and *L
+  };
+  CellLines(const DiagonalLines& owner, const Box<2>& cell, double t, const double* level)
+      : o_(owner), cell(cell), t(t), has_level(level != nullptr), k(level ? *level : 0.0) {}
+  // Line c over the diamond's s-range x ∈ [max(x0, y0 + c), min(x1, y1 + c)],
+  // s = x − c/2; nullptr where it misses the cell.
+  const Line* at(double c) {
+    auto& slot = lines_[c];
+    if (!slot) {
+      const double a = std::max(cell.lo[0], cell.lo[1] + c) - 0.5 * c;
+      const double b = std::min(cell.hi[0], cell.hi[1] + c) - 0.5 * c;
+      if (!(b > a)) return nullptr;
+      slot = std::make_unique<Line>(Line{LineData(o_, c), o_.line(c), {}});
+      slot->pieces = o_.pieces(*slot->L, slot->data, a, b, t, level());
+    }
+    return slot.get();
+  }
+  // The number of splitting points of the inner integral on line c.
+  std::size_t count(double c) {
+    const Line* l = at(c);
+    return l ? l->pieces.size() - 1 : 0;
+  }
+  const double* level() const { return has_level ? &k : nullptr; }
+
+ private:
+  const DiagonalLines& o_;
+
+ public:
+  const Box<2> cell;
+  const double t;
+  const bool has_level;
+  const double k;
+
+ private:
+  std::unordered_map<double, std::unique_ptr<Line>> lines_;
+};
+
 std::vector<double> DiagonalLines::outer_splits(const Box<2>& cell, double t,
                                                 const double* level) const {
+  CellLines lines(*this, cell, t, level);
+  return outer_splits(lines);
+}
+
+std::vector<double> DiagonalLines::outer_splits(CellLines& lines) const {
+  const Box<2>& cell = lines.cell;
   const double x0 = cell.lo[0], x1 = cell.hi[0], y0 = cell.lo[1], y1 = cell.hi[1];
   const double cL = x0 - y1, cR = x1 - y0;
   // The diamond's s-range on line c: x ∈ [max(x0, y0 + c), min(x1, y1 + c)],
   // s = x − c/2.  Its ends are kinked in c at the corners c = x0 − y0,
   // x1 − y1.
-  const auto count = [&](double c) { return split_count(cell, c, t, level); };
+  const auto count = [&](double c) { return lines.count(c); };
   std::vector<double> out = clip_sorted({x0 - y0, x1 - y1}, cL, cR);
   std::vector<double> edges = out;
   edges.insert(edges.begin(), cL);
@@ -365,18 +532,10 @@ std::vector<double> DiagonalLines::outer_splits(const Box<2>& cell, double t,
   return clip_sorted(out, cL, cR);
 }
 
-std::size_t DiagonalLines::split_count(const Box<2>& cell, double c, double t,
-                                       const double* level) const {
-  const double a = std::max(cell.lo[0], cell.lo[1] + c) - 0.5 * c;
-  const double b = std::min(cell.hi[0], cell.hi[1] + c) - 0.5 * c;
-  if (!(b > a)) return 0;
-  const LineData data(*this, c);
-  const auto L = line(c);
-  return pieces(*L, data, a, b, t, level).size() - 1;
-}
-
-double DiagonalLines::integrate(const Box<2>& cell, double t, const double* level, double p,
-                                std::vector<double> c) const {
+double DiagonalLines::integrate(CellLines& lines, double p, std::vector<double> c) const {
+  const Box<2>& cell = lines.cell;
+  const double t = lines.t;
+  const double* level = lines.level();
   const double x0 = cell.lo[0], x1 = cell.hi[0], y0 = cell.lo[1], y1 = cell.hi[1];
   const double cL = x0 - y1, cR = x1 - y0;
   const double k = level ? *level : 0.0;
@@ -397,9 +556,11 @@ double DiagonalLines::integrate(const Box<2>& cell, double t, const double* leve
     std::snprintf(w, sizeof w, " (|k - u|^p, k = %.17g, p = %g)", k, p);
     what = w;
   }
-  long lines = 0;
+  // Lines asked for by this p (solved now or before): the budget bounds the
+  // outer integral's work for each p as it did when each solved its own.
+  long asked = 0;
   const auto charge = [&] {
-    if (++lines > kLineBudget) {
+    if (++asked > kLineBudget) {
       char msg[400];
       std::snprintf(msg, sizeof msg,
                     "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g%s: more than %ld lines "
@@ -414,11 +575,10 @@ double DiagonalLines::integrate(const Box<2>& cell, double t, const double* leve
   const auto inner = [&](double c) {
     charge();
     const double a = std::max(x0, y0 + c) - 0.5 * c, b = std::min(x1, y1 + c) - 0.5 * c;
-    if (!(b > a)) return visited.emplace_back(c, 0), 0.0;
-    const LineData data(*this, c);
-    const auto L = line(c);
+    const auto* line = lines.at(c);
+    if (!line) return visited.emplace_back(c, 0), 0.0;
     double sum = 0.0, line_error = 0.0;
-    const auto ps = pieces(*L, data, a, b, t, level);
+    const auto& ps = line->pieces;
     for (const auto& q : ps) {
       double err = 0.0;
       sum += piece_integral([&](double v) { return g((*q.u)(v)); }, q.lo, q.hi, b - a, kRule, &err,
@@ -431,8 +591,7 @@ double DiagonalLines::integrate(const Box<2>& cell, double t, const double* leve
   };
   const auto count = [&](double c) {
     charge();
-    const auto n = split_count(cell, c, t, level);
-    return n;
+    return lines.count(c);
   };
   // The outer integral over (lo, hi), whose lines' split counts at the ends
   // are nlo and nhi: Gauss–Kronrod 21, its nodes' counts compared with the
@@ -524,7 +683,8 @@ bool DiagonalLines::data_cell(const Box<2>& cell, double t) const {
 
 double DiagonalLines::own_cell_integral(const Box<2>& cell, double t) const {
   if (data_cell(cell, t)) return cell_integral(*u0_, cell, 0.0);
-  return integrate(cell, t, nullptr, 0.0, outer_splits(cell, t, nullptr));
+  CellLines lines(*this, cell, t, nullptr);
+  return integrate(lines, 0.0, outer_splits(lines));
 }
 
 std::vector<double> DiagonalLines::own_cell_deviations(const Box<2>& cell, double t, double k,
@@ -532,10 +692,13 @@ std::vector<double> DiagonalLines::own_cell_deviations(const Box<2>& cell, doubl
   for (double p : ps)
     if (!(p >= 1.0)) throw std::invalid_argument("cell_deviation: p >= 1");
   if (data_cell(cell, t)) return cell_deviations(*u0_, cell, 0.0, k, ps);
-  // One set of outer splits (breaks and level crossings) for every p.
-  const auto splits = outer_splits(cell, t, &k);
+  // One set of outer splits (breaks and level crossings) and of lines for
+  // every p: the p after the first find their lines solved (and, where
+  // their inner rules agree, their nodes' values too).
+  CellLines lines(*this, cell, t, &k);
+  const auto splits = outer_splits(lines);
   std::vector<double> out;
-  for (double p : ps) out.push_back(integrate(cell, t, &k, p, splits));
+  for (double p : ps) out.push_back(integrate(lines, p, splits));
   return out;
 }
 

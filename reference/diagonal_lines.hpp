@@ -18,8 +18,11 @@
 // box cells are integrated in (s, c) (own_cells.hpp), where the cell is a
 // diamond with Jacobian 1.  Inner integral (fixed c): over the diamond's
 // s-interval, split at the line's shocks — found on every line, by bisection
-// on its foot map (a smooth line costs two feet), to 4e-16 — and the images
-// of the data's breaks, and for ∫|k − u|^p at the roots of u = k.  Outer
+// on its foot map (a smooth line costs two feet), led by the root of the
+// gap between a shock's two branches once both are seen, to 4e-16 — and
+// the images of the data's breaks, and for ∫|k − u|^p at the roots of
+// u = k (searched on the data over the piece's feet).  Each line of a cell
+// is solved once, for the outer splits, the outer rules and every p.  Outer
 // integral I(c) = ∫ g(u(s, c)) ds: split at the diamond's corners and at
 // the changes of the number of inner splitting points seen on 8 lines per
 // half diamond, then adaptive Gauss–Kronrod whose every rule compares its
@@ -30,8 +33,10 @@
 // throws, and so does one whose error estimate exceeds 1e3 × 1e-12 of
 // |cell| max|g| (as quadrature.cpp).  Measured: within 2e-14 of |cell|
 // max|u| on every cell tested (the target is 1e-12; a shock the line test
-// misses is not certified against, see reference/README.md), 2–75 ms a cell
-// for ∫u: tests/reference/diagonal_lines_test.cpp, reference/README.md.
+// misses is not certified against, see reference/README.md); 0.65–11 ms a
+// cell for ∫u and 4–57 ms for ∫|k − u|^p, p = 1 and 2 together (medians of
+// smooth and shocked cells, Burgers sine-product data, t = 0.25, h = 0.04):
+// tests/reference/diagonal_lines_test.cpp, reference/README.md.
 #pragma once
 
 #include <memory>
@@ -90,8 +95,12 @@ class DiagonalLines final : public Field<2>, public OwnCells<2> {
   std::vector<double> data_breaks(double c, double a, double b) const;
   class PieceValues;
   // The shocks of the line L in (a, b) (the foot map bisected), and with
-  // the images of the data's breaks: the line's breaks in s.
-  std::vector<double> line_shocks(const LaxOleinikProfile& L, double a, double b, double t) const;
+  // the images of the data's breaks: the line's breaks in s.  ya, yb: the
+  // feet of a and b (t > 0), which bracket every foot in between.
+  std::vector<double> line_shocks(const LaxOleinikProfile& L, double a, double ya, double b, double yb,
+                                  double t) const;
+  std::vector<double> line_breaks_s(const LaxOleinikProfile& L, double a, double ya, double b, double yb,
+                                    double t) const;
   std::vector<double> line_breaks_s(const LaxOleinikProfile& L, double a, double b, double t) const;
   // The pieces of the inner integral on a line over (a, b): between its
   // breaks (shocks, images of the data's breaks) and, for a level, the roots
@@ -102,11 +111,13 @@ class DiagonalLines final : public Field<2>, public OwnCells<2> {
   };
   std::vector<Piece> pieces(const LaxOleinikProfile& line, const Profile& data, double a, double b,
                             double t, const double* level) const;
-  // The number of splitting points of the inner integral on line c.
-  std::size_t split_count(const Box<2>& cell, double c, double t, const double* level) const;
+  // The lines of one cell (at one t and level), each solved once: the
+  // outer splits, the outer integral's nodes and its count bisections, and
+  // the integrals of every p ask for the same c many times over.
+  class CellLines;
+  std::vector<double> outer_splits(CellLines& lines) const;
   // ∫ g(u) over the cell in (s, c), the outer integral split at c.
-  double integrate(const Box<2>& cell, double t, const double* level, double p,
-                   std::vector<double> c) const;
+  double integrate(CellLines& lines, double p, std::vector<double> c) const;
   bool data_cell(const Box<2>& cell, double t) const;
 
   std::shared_ptr<const Field<2>> u0_;
