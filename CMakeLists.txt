@@ -37,8 +37,10 @@ find_package(OpenMP REQUIRED)
 
 option(SPHCONV_ONLY_REFERENCE "Build reference/ and its tests only" OFF)
 
-# -O3 -march=native instead of -O2 (this machine's vector units; the binary
-# then runs only on CPUs like it).  The regression baselines hold either way
+# -O3 -march=native instead of -O2 (this machine's vector units everywhere;
+# the binary then runs only on CPUs like it).  The default build's pair loops
+# use the vector units too, through copies chosen at load time
+# (lib/method/isa_clones.hpp).  The regression baselines hold either way
 # (tests/baselines/README.md gives the spread).
 option(SPHCONV_NATIVE "Build with -O3 -march=native" OFF)
 if(SPHCONV_NATIVE)
