@@ -49,6 +49,9 @@ FluxChoice flux_choice(const Scene& s) {
 }
 
 double thread_cpu_seconds() { return this_thread_cpu_seconds(); }  // lib/method/slab_schedule.hpp
+
+namespace {
+
 // This thread's CPU seconds and those the cell quadrature's other threads
 // have spent for it (lib/harness/cell_quadrature.hpp): the clock of the
 // initial averages and the norms, which run their cells on the run's threads.
@@ -69,8 +72,6 @@ struct QuadratureThreads {
   QuadratureThreads(const QuadratureThreads&) = delete;
   QuadratureThreads& operator=(const QuadratureThreads&) = delete;
 };
-
-namespace {
 
 // The cell of a moving particle at time t.  Without advection it is the
 // initial cell.  With advection: a ring cell (disc) is turned by the angle its
