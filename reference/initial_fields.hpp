@@ -5,7 +5,9 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <optional>
 
+#include "reference/box_integral.hpp"
 #include "reference/profile.hpp"
 
 namespace sphconv::reference {
@@ -84,7 +86,7 @@ class ConstantField final : public Field<dim> {
 
 // base + amplitude exp(−|x − center|² / width²): smooth, no breaks.
 template <int dim>
-class GaussianField final : public Field<dim> {
+class GaussianField final : public Field<dim>, public BoxIntegral<dim> {
  public:
   GaussianField(const Point<dim>& c, double width, double amplitude,
                 double base)
@@ -93,6 +95,21 @@ class GaussianField final : public Field<dim> {
     double r2 = 0.0;
     for (int i = 0; i < dim; ++i) r2 += (x[i] - c_[i]) * (x[i] - c_[i]);
     return b_ + A_ * std::exp(-r2 / (w_ * w_));
+  }
+  // b |B| + A Π_i ∫_{lo_i}^{hi_i} exp(−(x − c_i)²/w²) dx, each factor
+  // (√π w / 2)(erf β − erf α) with α, β the ends over w; taken as a
+  // difference of erfc on the side of c where both ends lie, so that a cell
+  // far in the tail keeps its relative accuracy.
+  std::optional<double> box_integral(const Box<dim>& cell, double) const override {
+    double volume = 1.0, product = 1.0;
+    for (int i = 0; i < dim; ++i) {
+      const double a = (cell.lo[i] - c_[i]) / w_, b = (cell.hi[i] - c_[i]) / w_;
+      const double d = a >= 0.0 ? std::erfc(a) - std::erfc(b) : b <= 0.0 ? std::erfc(-b) - std::erfc(-a)
+                                                                         : std::erf(b) - std::erf(a);
+      product *= 0.5 * std::sqrt(std::numbers::pi) * w_ * d;
+      volume *= cell.hi[i] - cell.lo[i];
+    }
+    return b_ * volume + A_ * product;
   }
 
  private:

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/box_integral.hpp"
 #include "reference/chebyshev_cell.hpp"
 #include "reference/level_tangency.hpp"
 #include "reference/own_cells.hpp"
@@ -313,6 +314,8 @@ double cell_integral_adaptive(const Field<dim>& u, const Box<dim>& cell, double 
 template <int dim>
 double cell_integral(const Field<dim>& u, const Box<dim>& cell, double t) {
   if (auto* own = dynamic_cast<const OwnCells<dim>*>(&u)) return own->own_cell_integral(cell, t);
+  if (auto* closed = dynamic_cast<const BoxIntegral<dim>*>(&u))
+    if (const auto v = closed->box_integral(cell, t)) return *v;
   if (auto* plane = plane_wave_cells(u, t))
     if (const auto v = plane->integral(cell)) return *v;
   const ChebyshevCell<dim> fixed(u, cell, t);
