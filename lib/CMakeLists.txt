@@ -21,13 +21,21 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/harness/provenance.cpp P
 # only whether an operation whose result is discarded may run: the checksums
 # of `sphconv bench` are bitwise the same with and without it).  The loops
 # are compiled for AVX2 and AVX-512 as well as the baseline and chosen at
-# load time (lib/method/isa_clones.hpp); -ffp-contract=off keeps every copy
-# to the same bits.  Only the baseline copy, which runs
+# load time (lib/method/isa_clones.hpp); -ffp-contract=off on the whole
+# method layer (below) keeps every copy to the same bits.  Only the baseline
+# copy, which runs
 # on a CPU without AVX2, is slower for -fno-trapping-math: in SSE2's two
 # doubles the vectorised selections ran slower than the scalar branches
 # (stored pairs, Godunov 214 against 310 M pairs/s; docs/performance.md).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/method/flux_kernel.cpp PROPERTIES COMPILE_OPTIONS
-  "-fno-trapping-math;-ffp-contract=off")
+  -fno-trapping-math)
+# No a·b + c fused into an FMA anywhere in the method layer: the vector
+# copies of the pair loops (which have FMA: AVX-512) and a build with
+# -march=native would otherwise each round differently, and the bitwise
+# promises (stored = on the fly, 1 = 2 threads, a translation's shortcut =
+# the general motion) would hold only within one copy.  In the default
+# build's baseline code there is no FMA to fuse, so nothing changes there.
+set(SPHCONV_METHOD_FP_OPTIONS -ffp-contract=off)
 
 # suffix "" is the library; "_faults" the same with the test-only defects of
 # lib/method/fault_injection.hpp compiled in (only tests/regression's
@@ -63,6 +71,7 @@ set(_method_deps Eigen3::Eigen Boost::boost GSL::gsl OpenMP::OpenMP_CXX)
 add_library(sphconv_method_shared OBJECT ${SPHCONV_METHOD_SHARED_SOURCES})
 target_include_directories(sphconv_method_shared PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphconv_method_shared PUBLIC ${_method_deps})
+target_compile_options(sphconv_method_shared PRIVATE ${SPHCONV_METHOD_FP_OPTIONS})
 
 add_library(sphconv_harness_shared OBJECT ${SPHCONV_HARNESS_SOURCES})
 target_include_directories(sphconv_harness_shared PUBLIC ${PROJECT_SOURCE_DIR})
@@ -83,6 +92,7 @@ foreach(suffix IN ITEMS "" "_faults")
   target_include_directories(sphconv_method${suffix} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphconv>)
   target_link_libraries(sphconv_method${suffix} PUBLIC ${_method_deps})
+  target_compile_options(sphconv_method${suffix} PRIVATE ${SPHCONV_METHOD_FP_OPTIONS})
 
   add_library(sphconv_harness${suffix} STATIC ${_all} $<TARGET_OBJECTS:sphconv_harness_shared>)
   target_link_libraries(sphconv_harness${suffix} PUBLIC sphconv_method${suffix} sphconv_reference PkgConfig::TOMLPP

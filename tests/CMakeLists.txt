@@ -19,11 +19,12 @@ target_link_libraries(lib_tests PRIVATE sphconv_harness GTest::gtest_main)
 target_compile_definitions(lib_tests PRIVATE SPHCONV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SPHCONV_BINARY="$<TARGET_FILE:sphconv>"
                                              SPHCONV_VERSION="${PROJECT_VERSION}")
 add_dependencies(lib_tests sphconv)
-# The scalar loops this test compares the pair loops with bitwise: without
-# contraction, as lib/method/flux_kernel.cpp is compiled (in a build with FMA,
-# -DSPHCONV_NATIVE=ON, g++ would otherwise fuse the test's a·b + c).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/flux_kernel_bits_test.cpp PROPERTIES COMPILE_OPTIONS
-  -ffp-contract=off)
+# Without contraction, as the method layer is compiled: tests that compare
+# bitwise what they compute inline (the scalar loops of
+# flux_kernel_bits_test.cpp, pair_flux against the flux's own g) would
+# otherwise see g++ fuse a·b + c differently at two sites in a build with
+# FMA (-DSPHCONV_NATIVE=ON).
+target_compile_options(lib_tests PRIVATE -ffp-contract=off)
 gtest_discover_tests(lib_tests DISCOVERY_TIMEOUT 60)
 
 # The two layers of lib/: the method alone links and runs (it links only

@@ -6,8 +6,9 @@
 // stays a binary that runs on any x86-64.
 //
 // The same bits from every copy: no a·b + c is contracted into an FMA
-// (-ffp-contract=off on lib/method/flux_kernel.cpp) and no sum is
-// reassociated, so the copies do the same IEEE operations in the same order.
+// (-ffp-contract=off on the method layer, lib/CMakeLists.txt) and no sum is
+// reassociated, so the copies do the same IEEE operations in the same order
+// (tests/lib/flux_kernel_bits_test.cpp against plain scalar loops).
 // particles.csv is bitwise the same as with the -O2 loops before the clones
 // (six scenes: lattice, stored, moving, ghosts, forces, finite volumes), and
 // so are the checksums of `sphconv bench`.  Measured on the benchmark's 2D
