@@ -1,10 +1,10 @@
 #include "reference/lax_oleinik.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-
 
 #include "reference/gauss_kronrod_unit.hpp"
 #include "reference/period_budget.hpp"
@@ -29,6 +29,8 @@ LaxOleinikProfile::LaxOleinikProfile(std::shared_ptr<const Profile> u0,
                                      double period, double p0)
     : u0_(std::move(u0)), f_(std::move(f)), umin_(umin), umax_(umax),
       L_(period), p0_(p0) {
+  static std::atomic<std::uint64_t> profiles{0};
+  id_ = ++profiles;
   // Exact where the flux knows the range of f'' (polynomial, sine, cosine);
   // otherwise f'' sampled at 65 points.
   bool convex = true;
@@ -134,14 +136,71 @@ LaxOleinikProfile::Candidate LaxOleinikProfile::best(double x, double t) const {
 double LaxOleinikProfile::value(double x, double t) const {
   if (t <= 0.0) return u0_->value(x, 0.0);
   if (umin_ == umax_) return umin_;
-  return best(x, t).w;
+  return best_anywhere(x, t).w;
 }
 
-double LaxOleinikProfile::foot(double x, double t) const { return best(x, t).y; }
+double LaxOleinikProfile::foot(double x, double t) const { return best_anywhere(x, t).y; }
 
-double LaxOleinikProfile::foot(double x, double t, double ylo, double yhi, double* gap) const {
+LaxOleinikProfile::Candidate LaxOleinikProfile::best_anywhere(double x, double t) const {
+  double ylo = 0.0, yhi = 0.0;
+  if (grid_bracket(x, t, &ylo, &yhi)) return best_between(x, t, ylo, yhi, nullptr);
+  return best(x, t);
+}
+
+const std::vector<double>* LaxOleinikProfile::foot_grid(double t) const {
+  thread_local struct {
+    std::uint64_t id = 0;
+    double t = 0.0;
+    std::shared_ptr<const std::vector<double>> grid;
+  } last;
+  if (last.id == id_ && last.t == t) return last.grid.get();
+  std::shared_ptr<const std::vector<double>> grid;
+  bool found = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = grids_.find(t);
+    if (it != grids_.end()) grid = it->second, found = true;
+  }
+  if (!found) {
+    // Outside the lock, as the shocks (two threads may both compute it;
+    // the results are identical).
+    try {
+      auto y = std::make_shared<std::vector<double>>(kFootGrid + 1);
+      for (int i = 0; i < kFootGrid; ++i) (*y)[i] = best(p0_ + L_ * i / kFootGrid, t).y;
+      (*y)[kFootGrid] = (*y)[0] + L_;
+      grid = std::move(y);
+    } catch (const std::runtime_error&) {
+      grid = nullptr;  // a grid point without a foot: each search takes the whole range, and reports it
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (grids_.size() > 64) grids_.clear();
+    grids_[t] = grid;
+  }
+  last.id = id_, last.t = t, last.grid = std::move(grid);
+  return last.grid.get();
+}
+
+bool LaxOleinikProfile::grid_bracket(double x, double t, double* ylo, double* yhi) const {
+  if (!(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
+  const double s = (x - p0_) / L_, k = std::floor(s);
+  if (!std::isfinite(s) || std::abs(k) > 1e12) return false;  // far periods: kL would round the grid away
+  const std::vector<double>* grid = foot_grid(t);
+  if (!grid) return false;
+  const long M = kFootGrid;
+  const long i = std::clamp(static_cast<long>(std::floor((s - k) * M)), 0L, M - 1);
+  // The grid's periodic extension: y*(X_j) for any j.
+  const auto Y = [&](long j) {
+    const long q = j < 0 ? -1 : j > M ? 1 : 0;
+    return (*grid)[j - q * M] + static_cast<double>(q) * L_;
+  };
+  *ylo = Y(i - 1) + k * L_;
+  *yhi = Y(i + 2) + k * L_;
+  return true;
+}
+
+LaxOleinikProfile::Candidate LaxOleinikProfile::best_between(double x, double t, double ylo, double yhi,
+                                                             double* gap) const {
   if (gap) *gap = std::numeric_limits<double>::quiet_NaN();
-  if (t <= 0.0 || umin_ == umax_) return foot(x, t);
   // As best(x, t): the whole range (its width sets the sampling density) and
   // its pad; the bracket is padded alike (a foot at ylo itself, found
   // within rounding of it, stays inside) and kept inside the range.
@@ -150,14 +209,22 @@ double LaxOleinikProfile::foot(double x, double t, double ylo, double yhi, doubl
   ylo = std::max(lo, ylo), yhi = std::min(hi, yhi);  // ylo = −∞, yhi = ∞: no bound that side
   const double pad_y = 1e-12 * (1 + std::abs(ylo) + std::abs(yhi));
   const double a = std::max(lo, ylo - pad_y), b = std::min(hi, yhi + pad_y);
-  if (!(b > a)) return foot(x, t);  // not a bracket of x's foot after all
+  if (!(b > a)) return best(x, t);  // not a bracket of x's foot after all
   const auto c = candidates(x, t, a, b, hi - lo);
   if (c.empty())
     throw std::runtime_error("lax-oleinik: no foot found (data out of bounds?)");
   // G is measured from the first candidate (c[0].G = 0), the comparison
   // best() makes.
   if (gap && c.size() == 3 && c[1].G > std::max(c[0].G, c[2].G)) *gap = c[2].G - c[0].G;
-  return std::min_element(c.begin(), c.end(), [](const Candidate& p, const Candidate& q) { return p.G < q.G; })->y;
+  return *std::min_element(c.begin(), c.end(), [](const Candidate& p, const Candidate& q) { return p.G < q.G; });
+}
+
+double LaxOleinikProfile::foot(double x, double t, double ylo, double yhi, double* gap) const {
+  if (t <= 0.0 || umin_ == umax_) {
+    if (gap) *gap = std::numeric_limits<double>::quiet_NaN();
+    return foot(x, t);
+  }
+  return best_between(x, t, ylo, yhi, gap).y;
 }
 
 // Without a shock in (xa, xb), the feet in (ya, yb) are carried monotonically

@@ -11,9 +11,11 @@
 // only ∫ u0 between them (Gauss–Kronrod on u0's pieces).
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <vector>
 
 #include "reference/flux.hpp"
 #include "reference/profile.hpp"
@@ -73,7 +75,28 @@ class LaxOleinikProfile final : public Profile {
   std::vector<Candidate> candidates(double x, double t, double ylo,
                                     double yhi, double span) const;
   Candidate best(double x, double t, double ylo, double yhi, double span) const;
+  // The whole-range search: x's foot in [x − t f'(umax), x − t f'(umin)].
   Candidate best(double x, double t) const;
+  // The search in the bracket [ylo, yhi] of x's foot (padded, and clipped
+  // to the whole range), sampled at the whole range's density; *gap as in
+  // foot(x, t, ylo, yhi, gap) unless null.
+  Candidate best_between(double x, double t, double ylo, double yhi, double* gap) const;
+  // value() and foot(): the search in the grid's bracket (grid_bracket)
+  // where there is one, else the whole range.
+  Candidate best_anywhere(double x, double t) const;
+  // Periodic data: the feet of kFootGrid + 1 evenly spaced points of one
+  // period at time t, each by the whole-range search, computed once per t
+  // (null where there is no period, or a grid point had no foot).  y* is
+  // nondecreasing in x and y*(x + L) = y*(x) + L, so the feet of the grid
+  // points one grid step beyond either end of x's grid cell bracket x's
+  // foot (the step of margin absorbs the rounding of x − kL), and each
+  // later evaluation searches that bracket only: a few hundredths of the
+  // whole range away from shocks, at least the whole range's sampling
+  // density everywhere.  The pointer is this thread's and stays valid until
+  // its next call.
+  const std::vector<double>* foot_grid(double t) const;
+  bool grid_bracket(double x, double t, double* ylo, double* yhi) const;
+  static constexpr int kFootGrid = 256;
   double integral(double a, double b) const;  // ∫_a^b u0
   double inverse_speed(double v, double lo, double hi) const;
   std::vector<double> shocks(double a, double b, double t) const;
@@ -85,6 +108,10 @@ class LaxOleinikProfile final : public Profile {
   // cell.  Guarded by a mutex, so the profile stays usable from threads.
   mutable std::mutex mutex_;
   mutable std::map<double, std::vector<double>> cache_;
+  // foot_grid()'s tables per time, under the same mutex, and the number
+  // that tells this profile's tables from another's in a thread's memo.
+  mutable std::map<double, std::shared_ptr<const std::vector<double>>> grids_;
+  std::uint64_t id_;
 };
 
 // Reflection ξ -> −ξ: a profile with flux c f, c < 0, is the reflection of

@@ -1,0 +1,71 @@
+// The foot grid of periodic Lax–Oleinik solutions (lax_oleinik.hpp): every
+// evaluation searches only the bracket that the feet of its grid cell's
+// neighbours give.  It must find the foot the search of the whole range
+// finds, in smooth parts, in fans, next to shocks and periods away, and the
+// value there must be Burgers' (x − y*)/t.  (Exactly at a shock the two
+// minima tie, and either foot is right: those points are left out.)
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "reference/flux.hpp"
+#include "reference/initial_fields.hpp"
+#include "reference/lax_oleinik.hpp"
+
+namespace sphconv::reference {
+namespace {
+
+struct Data {
+  const char* name;
+  std::shared_ptr<const Profile> u0;
+  double umin, umax;
+};
+
+void expect_whole_range_feet(const Data& d, double t) {
+  const LaxOleinikProfile u(d.u0, make_flux({"burgers", {}}), d.umin, d.umax, 1.0, 0.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto shocks = u.breaks(0.0, 1.0, t);
+  std::vector<double> xs;
+  for (int i = 0; i <= 4000; ++i) xs.push_back(-2.5 + 5.0 * i / 4000);
+  // Next to each shock of the first period, on both sides.
+  for (double s : shocks)
+    for (double dx : {-1e-9, -1e-12, 1e-12, 1e-9}) xs.push_back(s + dx);
+  xs.push_back(37.25);  // periods away
+  int compared = 0;
+  for (double x : xs) {
+    const double r = x - std::floor(x);
+    bool at_shock = false;
+    for (double s : shocks) at_shock = at_shock || std::abs(r - s) < 1e-14;
+    if (at_shock) continue;
+    const double y_grid = u.foot(x, t), y_all = u.foot(x, t, -inf, inf);
+    EXPECT_NEAR(y_grid, y_all, 1e-13 * (1 + std::abs(y_all))) << d.name << " x = " << x << ", t = " << t;
+    // A foot at a jump of u0 stands δ = 1e-12 (1 + |y|) off it
+    // (lax_oleinik.cpp), where (x − y)/t is off by δ/t: not compared.
+    if (d.u0->breaks(y_all - 1e-10, y_all + 1e-10, 0.0).empty()) {
+      EXPECT_NEAR(u.value(x, t), (x - y_all) / t, 1e-12) << d.name << " x = " << x << ", t = " << t;
+    }
+    ++compared;
+  }
+  EXPECT_GE(compared, 3990);  // all but the few points at a shock
+}
+
+TEST(LaxOleinikFootGrid, FindsTheWholeRangesFootEverywhere) {
+  const Data sine{"sine", std::make_shared<SineProfile>(1.0, 0.5), -0.5, 1.5};
+  const Data square{"square",
+                    std::make_shared<PeriodicProfile>(
+                        std::make_shared<PiecewiseConstantProfile>(std::vector<double>{0.25, 0.75},
+                                                                   std::vector<double>{0.0, 1.0, 0.0}),
+                        0.0, 1.0),
+                    0.0, 1.0};
+  // Sine: smooth (the shock forms at t = 1/(2π)), one shock, and later;
+  // square: fan and shock apart (t = 0.4), the fan caught by the shock (1.3).
+  for (double t : {0.05, 0.4, 1.3}) {
+    expect_whole_range_feet(sine, t);
+    expect_whole_range_feet(square, t);
+  }
+}
+
+}  // namespace
+}  // namespace sphconv::reference
