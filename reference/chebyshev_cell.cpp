@@ -131,6 +131,16 @@ std::vector<double> roots(const std::vector<double>& a, double lo, double hi) {
   const auto d = derivative(a);
   const auto P = [&](double x) { return value(a, x); };
   const auto D = [&](double x) { return value(d, x); };
+  // The common case of a small cell, first: P of one sign on [−1, 1] (no
+  // root), or strictly monotone there (P' of one sign: one root at most,
+  // bracketed by the ends).  The sampling below costs 16 (n + 1) series
+  // evaluations; these two tests, two.
+  if (sign_margin(a) > 0.0) return out;
+  if (sign_margin(d) > 0.0) {
+    const double p_lo = P(lo), p_hi = P(hi);
+    if (p_lo != 0.0 && p_hi != 0.0 && (p_lo > 0) != (p_hi > 0)) out.push_back(bracketed_root(P, lo, hi, p_lo, p_hi));
+    return out;
+  }
   // Eight samples per degree: a polynomial of degree n has at most n roots
   // and n − 1 extrema, so a sign change of P or P' between two samples is
   // almost always one root or one extremum.
