@@ -165,9 +165,17 @@ const std::vector<double>* LaxOleinikProfile::foot_grid(double t) const {
     // Outside the lock, as the shocks (two threads may both compute it;
     // the results are identical).
     try {
+      // Eight points by the whole-range search, then each level's midpoints
+      // in the bracket of their two neighbours' feet (y* nondecreasing):
+      // 8 whole-range searches and 248 short ones, not 256 whole-range ones.
+      constexpr int coarse = kFootGrid / 8;
       auto y = std::make_shared<std::vector<double>>(kFootGrid + 1);
-      for (int i = 0; i < kFootGrid; ++i) (*y)[i] = best(p0_ + L_ * i / kFootGrid, t).y;
-      (*y)[kFootGrid] = (*y)[0] + L_;
+      std::vector<double>& Y = *y;
+      for (int i = 0; i < kFootGrid; i += coarse) Y[i] = best(p0_ + L_ * i / kFootGrid, t).y;
+      Y[kFootGrid] = Y[0] + L_;
+      for (int step = coarse; step > 1; step /= 2)
+        for (int i = step / 2; i < kFootGrid; i += step)
+          Y[i] = best_between(p0_ + L_ * i / kFootGrid, t, Y[i - step / 2], Y[i + step / 2], nullptr).y;
       grid = std::move(y);
     } catch (const std::runtime_error&) {
       grid = nullptr;  // a grid point without a foot: each search takes the whole range, and reports it

@@ -85,7 +85,8 @@ class LaxOleinikProfile final : public Profile {
   // where there is one, else the whole range.
   Candidate best_anywhere(double x, double t) const;
   // Periodic data: the feet of kFootGrid + 1 evenly spaced points of one
-  // period at time t, each by the whole-range search, computed once per t
+  // period at time t, computed once per t (eight by the whole-range search,
+  // the others between their neighbours' feet)
   // (null where there is no period, or a grid point had no foot).  y* is
   // nondecreasing in x and y*(x + L) = y*(x) + L, so the feet of the grid
   // points one grid step beyond either end of x's grid cell bracket x's
