@@ -5,9 +5,34 @@
 #include "reference/domain.hpp"
 #include "reference/exact_kinds.hpp"
 #include "reference/flux.hpp"
+#include "reference/initial.hpp"
 #include "reference/translated.hpp"
 
 namespace sphconv::reference {
+namespace {
+
+// P(ξ − s t, 0): a profile carried at the speed s.  A plane wave
+// P(w·x − c) translated by V t is the plane wave of this profile with
+// s = w·V; built as one, its box cells take the 1D rule of
+// plane_wave_cell.hpp (their integrals along ξ) instead of the nested
+// adaptive path, which has to search each cell for the front.
+class CarriedProfile final : public Profile {
+ public:
+  CarriedProfile(std::shared_ptr<const Profile> p, double speed) : p_(std::move(p)), s_(speed) {}
+  double value(double xi, double t) const override { return p_->value(xi - s_ * t, 0.0); }
+  std::vector<double> breaks(double a, double b, double t) const override {
+    const double d = s_ * t;
+    auto out = p_->breaks(a - d, b - d, 0.0);
+    for (double& v : out) v += d;
+    return clip_sorted(out, a, b);
+  }
+
+ private:
+  std::shared_ptr<const Profile> p_;
+  double s_;
+};
+
+}  // namespace
 
 template <int dim>
 std::unique_ptr<Field<dim>> make_linear_advection(const ParamReader&,
@@ -23,6 +48,16 @@ std::unique_ptr<Field<dim>> make_linear_advection(const ParamReader&,
       throw ParameterError("periodic", "an interval or a box");
     box = domain_box<dim>(d);
   }
+  // Plane-wave data on the line (not wrapped into a box, whose seams would
+  // cut the wave) in 2D and 3D: the wave carried along.
+  if constexpr (dim >= 2)
+    if (!box)
+      if (const auto plane = make_plane_initial<dim>(problem.initial)) {
+        double speed = 0.0;
+        for (int i = 0; i < dim; ++i) speed += plane->w()[i] * V[i];
+        return std::make_unique<PlaneWave<dim>>(std::make_shared<CarriedProfile>(plane->profile_ptr(), speed),
+                                                plane->w(), plane->shift());
+      }
   std::shared_ptr<const Field<dim>> u0 = make_initial<dim>(problem.initial);
   return std::make_unique<Translated<dim>>(u0, V, box);
 }
