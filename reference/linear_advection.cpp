@@ -1,11 +1,14 @@
 // Exact kind "linear-advection": u(x, t) = u0(x − V t) for F = V u (flux
 // "linear"), on the line or wrapped into the periodic box of the domain.
+#include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "reference/domain.hpp"
 #include "reference/exact_kinds.hpp"
 #include "reference/flux.hpp"
 #include "reference/initial.hpp"
+#include "reference/initial_fields.hpp"
 #include "reference/translated.hpp"
 
 namespace sphconv::reference {
@@ -32,6 +35,30 @@ class CarriedProfile final : public Profile {
   double s_;
 };
 
+// The period of a profile in ξ (sine data: 1; periodic profiles: theirs),
+// or 0 where it has none this code knows.
+double profile_period(const Profile& p) {
+  if (dynamic_cast<const SineProfile*>(&p)) return 1.0;
+  if (const auto* q = dynamic_cast<const PeriodicProfile*>(&p)) return q->period();
+  return 0.0;
+}
+
+// Whether the plane wave P(w·x − c) has the periods of the box: w_i L_i a
+// whole multiple of P's period on every axis (to 1e-12), so that wrapping
+// x − V t into the box changes nothing but round-off.
+template <int dim>
+bool box_periodic(const PlaneWave<dim>& u, const Box<dim>& box) {
+  const double T = profile_period(u.profile());
+  for (int i = 0; i < dim; ++i) {
+    const double wl = u.w()[i] * (box.hi[i] - box.lo[i]);
+    if (wl == 0.0) continue;
+    if (!(T > 0.0)) return false;
+    const double q = wl / T;
+    if (!(std::abs(q - std::round(q)) <= 1e-12 * std::max(1.0, std::abs(q)))) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 template <int dim>
@@ -48,11 +75,12 @@ std::unique_ptr<Field<dim>> make_linear_advection(const ParamReader&,
       throw ParameterError("periodic", "an interval or a box");
     box = domain_box<dim>(d);
   }
-  // Plane-wave data on the line (not wrapped into a box, whose seams would
-  // cut the wave) in 2D and 3D: the wave carried along.
+  // Plane-wave data in 2D and 3D, on the line or with the periods of the
+  // box (which wrapping would otherwise cut at its seams): the wave carried
+  // along.
   if constexpr (dim >= 2)
-    if (!box)
-      if (const auto plane = make_plane_initial<dim>(problem.initial)) {
+    if (const auto plane = make_plane_initial<dim>(problem.initial))
+      if (!box || box_periodic(*plane, *box)) {
         double speed = 0.0;
         for (int i = 0; i < dim; ++i) speed += plane->w()[i] * V[i];
         return std::make_unique<PlaneWave<dim>>(std::make_shared<CarriedProfile>(plane->profile_ptr(), speed),

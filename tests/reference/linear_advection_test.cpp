@@ -93,6 +93,30 @@ TEST(LinearAdvection, PlaneWaveDataStayAPlaneWave) {
     }
 }
 
+// In a periodic box, a plane wave with the box's periods is carried as a
+// plane wave too (values as the wrapped composition, to round-off); one
+// without them (a sine of period 0.7 on the unit box) stays wrapped.
+TEST(LinearAdvection, BoxPeriodicPlaneWavesStayPlaneWaves) {
+  Problem p;
+  p.flux = {"linear", {}};
+  p.velocity = {1.0, 0.5};
+  p.domain = {"box", {{"lo", std::vector<double>{0, 0}}, {"hi", std::vector<double>{1, 1}}}};
+  p.periodic = true;
+  p.initial = {"sine", {{"wavenumber", std::vector<double>{1.0, 2.0}}, {"offset", 0.5}}};
+  auto u = make_exact<2>({"linear-advection", {}}, p);
+  ASSERT_NE(dynamic_cast<const PlaneWave<2>*>(u.get()), nullptr);
+  const Box<2> box{{0.0, 0.0}, {1.0, 1.0}};
+  const Translated<2> wrapped(make_initial<2>(p.initial), {1.0, 0.5}, box);
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j <= 10; ++j) {
+      const Point<2> x{i / 10.0, j / 10.0};
+      EXPECT_NEAR((*u)(x, 1.37), wrapped(x, 1.37), 1e-14) << x[0] << ", " << x[1];
+    }
+  p.initial = {"sine", {{"period", std::vector<double>{0.7, 1.0}}}};
+  auto v = make_exact<2>({"linear-advection", {}}, p);
+  EXPECT_EQ(dynamic_cast<const PlaneWave<2>*>(v.get()), nullptr);
+}
+
 TEST(LinearAdvection, RejectsNonlinearFlux) {
   auto p = periodic_1d({"sine", {}}, 1.0);
   p.flux = {"burgers", {}};
