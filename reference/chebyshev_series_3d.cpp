@@ -192,7 +192,7 @@ std::optional<double> monotone_piece(const Tensor& A, int m, double scale) {
     for (std::size_t i = 0; i + 1 < inner.size(); ++i) {
       const double len = inner[i + 1] - inner[i];
       double err = 0.0, L1 = 0.0;
-      sum += gauss_kronrod_unit(F, inner[i], inner[i + 1], kGkDepth, kTol, &err, &L1, kTol * len * 2.0 * scale);
+      sum += gauss_kronrod_unit<15>(F, inner[i], inner[i + 1], kGkDepth, kTol, &err, &L1, kTol * len * 2.0 * scale);
       if (!(err <= 1e2 * kTol * std::max(L1, len * 2.0 * scale))) failed = true;
     }
     return sum;
@@ -201,7 +201,7 @@ std::optional<double> monotone_piece(const Tensor& A, int m, double scale) {
   for (std::size_t i = 0; i + 1 < splits.size(); ++i) {
     const double len = splits[i + 1] - splits[i];
     double err = 0.0, L1 = 0.0;
-    total += gauss_kronrod_unit(G, splits[i], splits[i + 1], kGkDepth, kTol, &err, &L1, kTol * len * 4.0 * scale);
+    total += gauss_kronrod_unit<15>(G, splits[i], splits[i + 1], kGkDepth, kTol, &err, &L1, kTol * len * 4.0 * scale);
     if (!(err <= 1e2 * kTol * std::max(L1, len * 4.0 * scale))) return std::nullopt;
   }
   if (failed) return std::nullopt;

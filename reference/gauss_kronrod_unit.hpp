@@ -24,11 +24,11 @@ namespace sphconv::reference {
 
 namespace detail {
 
-template <class G>
-double gk21_bisect(const G& g, double lo, double hi, unsigned levels,
-                   double tol, double inherited, double floor, double* error,
-                   double* L1) {
-  using GK = boost::math::quadrature::gauss_kronrod<double, 21>;
+template <unsigned Points, class G>
+double gk_bisect(const G& g, double lo, double hi, unsigned levels,
+                 double tol, double inherited, double floor, double* error,
+                 double* L1) {
+  using GK = boost::math::quadrature::gauss_kronrod<double, Points>;
   double err = 0.0, l1 = 0.0;
   double estimate = GK::integrate(g, lo, hi, 0, tol, &err, &l1);
   const double rel = std::abs(estimate * tol);
@@ -36,10 +36,10 @@ double gk21_bisect(const G& g, double lo, double hi, unsigned levels,
   if (levels && rel < err && inherited < err && floor < err) {
     const double mid = (lo + hi) / 2;
     double err2 = 0.0, l12 = 0.0;
-    estimate = gk21_bisect(g, lo, mid, levels - 1, tol, inherited / 2,
-                           floor / 2, &err, &l1);
-    estimate += gk21_bisect(g, mid, hi, levels - 1, tol, inherited / 2,
-                            floor / 2, &err2, &l12);
+    estimate = gk_bisect<Points>(g, lo, mid, levels - 1, tol, inherited / 2,
+                                 floor / 2, &err, &l1);
+    estimate += gk_bisect<Points>(g, mid, hi, levels - 1, tol, inherited / 2,
+                                  floor / 2, &err2, &l12);
     err += err2;
     l1 += l12;
   }
@@ -50,7 +50,9 @@ double gk21_bisect(const G& g, double lo, double hi, unsigned levels,
 
 }  // namespace detail
 
-template <class F>
+// Points: the Kronrod rule's (21 by default; 15 where a smooth integrand is
+// asked on many short pieces).
+template <unsigned Points = 21, class F>
 double gauss_kronrod_unit(const F& f, double a, double b, unsigned depth,
                           double tol, double* error = nullptr,
                           double* L1 = nullptr, double abs_tol = 0.0) {
@@ -63,7 +65,7 @@ double gauss_kronrod_unit(const F& f, double a, double b, unsigned depth,
   double err = 0.0, l1 = 0.0;
   const auto g = [&](double s) { return f(m + r * s); };
   const double v =
-      detail::gk21_bisect(g, -1.0, 1.0, depth, tol, 0.0, abs_tol / std::abs(r), &err, &l1);
+      detail::gk_bisect<Points>(g, -1.0, 1.0, depth, tol, 0.0, abs_tol / std::abs(r), &err, &l1);
   if (error) *error = err * r;
   if (L1) *L1 = l1 * r;
   return v * r;
