@@ -91,6 +91,10 @@ class GaussianField final : public Field<dim>, public BoxIntegral<dim> {
   GaussianField(const Point<dim>& c, double width, double amplitude,
                 double base)
       : c_(c), w_(width), A_(amplitude), b_(base) {}
+  const Point<dim>& center() const { return c_; }
+  double width() const { return w_; }
+  double amplitude() const { return A_; }
+  double base() const { return b_; }
   double operator()(const Point<dim>& x, double) const override {
     double r2 = 0.0;
     for (int i = 0; i < dim; ++i) r2 += (x[i] - c_[i]) * (x[i] - c_[i]);

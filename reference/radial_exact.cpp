@@ -48,6 +48,8 @@
 #include "reference/exact_kinds.hpp"
 #include "reference/flux.hpp"
 #include "reference/initial.hpp"
+#include "reference/initial_fields.hpp"
+#include "reference/moving_gaussian.hpp"
 #include "reference/profile.hpp"
 
 namespace sphconv::reference {
@@ -328,7 +330,25 @@ std::unique_ptr<Field<dim>> make_radial_linear_exact(const ParamReader& r, const
       throw ParameterError("b", "a number (the inflow datum) or [boundary] data = \"constant\" for inflow (scale < 0)");
     wall = w;
   }
-  return std::make_unique<RadialLinear<dim>>(make_initial<dim>(problem.initial), c, s, wall, b.value_or(0.0));
+  auto u0 = make_initial<dim>(problem.initial);
+  // Outflow of an isotropic Gaussian: e^{−d s t} u0(c + (x − c) k), k = e^{−s t},
+  // is the Gaussian about c + (p − c)/k of width w/k, amplitude and base
+  // times e^{−d s t} (moving_gaussian.hpp): one exp a point instead of three.
+  if (!wall)
+    if (const auto* g = dynamic_cast<const GaussianField<dim>*>(u0.get())) {
+      using P = typename MovingGaussian<dim>::Parameters;
+      const P at0{g->center(), g->width(), g->amplitude(), g->base()};
+      return std::make_unique<MovingGaussian<dim>>([c, s, at0](double t) {
+        const double k = std::exp(-s * t), decay = std::exp(-s * dim * t);
+        P p = at0;
+        for (int i = 0; i < dim; ++i) p.center[i] = c[i] + (at0.center[i] - c[i]) / k;
+        p.width = at0.width / k;
+        p.amplitude = at0.amplitude * decay;
+        p.base = at0.base * decay;
+        return p;
+      });
+    }
+  return std::make_unique<RadialLinear<dim>>(std::move(u0), c, s, wall, b.value_or(0.0));
 }
 
 template <int dim>

@@ -18,6 +18,8 @@
 
 #include "reference/exact_kinds.hpp"
 #include "reference/initial.hpp"
+#include "reference/initial_fields.hpp"
+#include "reference/moving_gaussian.hpp"
 #include "reference/slotted_disc.hpp"
 
 namespace sphconv::reference {
@@ -57,6 +59,14 @@ struct RigidRotation {
     Point<dim> y = rotate<dim>(-omega * t, axis, d);
     for (int i = 0; i < dim; ++i) y[i] += center[i];
     return y;
+  }
+  // R(ωt)(y − c) + c: where the data at y went by time t.
+  Point<dim> forward(const Point<dim>& y, double t) const {
+    Point<dim> d{};
+    for (int i = 0; i < dim; ++i) d[i] = y[i] - center[i];
+    Point<dim> x = rotate<dim>(omega * t, axis, d);
+    for (int i = 0; i < dim; ++i) x[i] += center[i];
+    return x;
   }
 };
 
@@ -188,7 +198,19 @@ std::unique_ptr<Field<dim>> make_rotation_exact(const ParamReader& r,
     if (kind != "gaussian" && kind != "affine")
       throw ParameterError("kind", std::string("[initial] ") + (dim == 2 ? "slotted-disc, " : "") +
                                        "a plane wave, gaussian or affine for rotation");
-    return std::make_unique<RotatedSmooth<dim>>(make_initial<dim>(problem.initial), rot);
+    auto u0 = make_initial<dim>(problem.initial);
+    // An isotropic Gaussian rotates into the Gaussian about the rotated
+    // centre (moving_gaussian.hpp): one exp a point instead of a rotation.
+    if (const auto* g = dynamic_cast<const GaussianField<dim>*>(u0.get())) {
+      using P = typename MovingGaussian<dim>::Parameters;
+      const P at0{g->center(), g->width(), g->amplitude(), g->base()};
+      return std::make_unique<MovingGaussian<dim>>([rot, at0](double t) {
+        P p = at0;
+        p.center = rot.forward(at0.center, t);
+        return p;
+      });
+    }
+    return std::make_unique<RotatedSmooth<dim>>(std::move(u0), rot);
   }
 }
 
