@@ -133,7 +133,11 @@ SourceTree source_tree(const std::string& dir) {
     return t;
   }
   t.commit = first_line(head.output);
-  const Command status = run_command("git -C " + shell_quote(dir) + " status --porcelain --untracked-files=no");
+  // The committed study results are outputs, not sources: a sweep that
+  // rewrites them (one study after another in a regeneration) leaves the
+  // build's tree as clean as it found it.
+  const Command status = run_command("git -C " + shell_quote(dir) +
+                                     " status --porcelain --untracked-files=no -- . ':(exclude)studies/results'");
   if (status.status != 0) {
     t.note = "git status in " + dir + " failed: " + first_line(status.output);
     return t;

@@ -68,7 +68,8 @@ TEST(Provenance, SummaryRecordsTheCommitAtRunTimeAndTheCommandLine) {
   ASSERT_EQ(head_code, 0) << "the source tree is not a git work tree";
   EXPECT_NE(json.find(member("git_commit", trimmed(head))), std::string::npos) << json;
   const auto [status, status_code] =
-      shell(std::string("git -C ") + SPHCONV_SOURCE_DIR + " status --porcelain --untracked-files=no");
+      shell(std::string("git -C ") + SPHCONV_SOURCE_DIR +
+            " status --porcelain --untracked-files=no -- . ':(exclude)studies/results'");
   ASSERT_EQ(status_code, 0);
   EXPECT_NE(json.find(std::string("\"git_dirty\": ") + (status.empty() ? "false" : "true")), std::string::npos) << json;
   EXPECT_NE(json.find(member("command_line", std::string(SPHCONV_BINARY) + args)), std::string::npos) << json;
@@ -88,6 +89,11 @@ TEST(Provenance, DirtyFlagFollowsTrackedFilesOfATemporaryClone) {
   EXPECT_FALSE(*t.dirty) << t.note;
   // An untracked file is not a change to the tree the build came from.
   std::ofstream(clone / "untracked.txt") << "x\n";
+  t = source_tree(clone.string());
+  ASSERT_TRUE(t.dirty.has_value());
+  EXPECT_FALSE(*t.dirty);
+  // Nor is a rewritten study result (an output of the harness).
+  std::ofstream(clone / "studies" / "results" / "wp-shock.md", std::ios::app) << "\na regenerated line\n";
   t = source_tree(clone.string());
   ASSERT_TRUE(t.dirty.has_value());
   EXPECT_FALSE(*t.dirty);
