@@ -102,18 +102,11 @@ get_directory_property(_options COMPILE_OPTIONS)
 list(JOIN _options " " SPHCONV_COMPILE_OPTIONS)
 set(SPHCONV_COMPILER "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} (${CMAKE_CXX_COMPILER})")
 
-# The commit the binaries name (lib/harness/build_identity.cpp): a header that
-# every build refreshes (cmake/git_commit.cmake), not a configure-time value.
-set(SPHCONV_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
-set(SPHCONV_GIT_COMMIT_HEADER ${SPHCONV_GENERATED_DIR}/sphconv_git_commit.hpp)
-file(MAKE_DIRECTORY ${SPHCONV_GENERATED_DIR})
-execute_process(COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${SPHCONV_GIT_COMMIT_HEADER}
-                        -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake)
-add_custom_target(sphconv_git_commit
-                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${SPHCONV_GIT_COMMIT_HEADER}
-                          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
-                  BYPRODUCTS ${SPHCONV_GIT_COMMIT_HEADER}
-                  COMMENT "the commit the binaries name")
+execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE SPHCONV_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SPHCONV_GIT_COMMIT)
+  set(SPHCONV_GIT_COMMIT "unknown")
+endif()
 
 # What cmake --install covers (cmake/install.cmake): not the instrumented
 # builds (sanitizers, fuzzing), and not a reference-only build.

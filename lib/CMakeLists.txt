@@ -78,9 +78,8 @@ target_include_directories(sphconv_harness_shared PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphconv_harness_shared PUBLIC ${_method_deps} sphconv_reference PkgConfig::TOMLPP
                       nlohmann_json::nlohmann_json)
 target_link_libraries(sphconv_harness_shared PRIVATE CLI11::CLI11)  # its version macro only (provenance.cpp)
-target_compile_definitions(sphconv_harness_shared PRIVATE SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}")
-target_include_directories(sphconv_harness_shared PRIVATE ${SPHCONV_GENERATED_DIR})  # sphconv_git_commit.hpp
-add_dependencies(sphconv_harness_shared sphconv_git_commit)
+target_compile_definitions(sphconv_harness_shared PRIVATE SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}"
+                           SPHCONV_GIT_COMMIT="${SPHCONV_GIT_COMMIT}")
 
 foreach(suffix IN ITEMS "" "_faults")
   if(suffix STREQUAL "_faults")

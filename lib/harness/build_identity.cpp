@@ -6,10 +6,7 @@
 #ifndef SPHCONV_BUILD_INFO
 #define SPHCONV_BUILD_INFO "unknown"
 #endif
-// SPHCONV_GIT_COMMIT: `git rev-parse HEAD` at the last build (cmake/git_commit.cmake).
-#if __has_include("sphconv_git_commit.hpp")
-#include "sphconv_git_commit.hpp"
-#else
+#ifndef SPHCONV_GIT_COMMIT
 #define SPHCONV_GIT_COMMIT "unknown"
 #endif
 

@@ -44,25 +44,9 @@ TEST(CliVersion, PrintsVersionCommitBuildAndExecutableHash) {
                                "; build " + sphconv::build_info() + "; executable fnv1a64:" +
                                sphconv::hex64(sphconv::fnv1a64(bytes)) + "\n";
   EXPECT_EQ(o.text, expected);
-  // The commit is the build-time `git rev-parse HEAD` (40 hex digits) in
+  // The commit is the configure-time `git rev-parse HEAD` (40 hex digits) in
   // a checkout; "unknown" only outside one.
   EXPECT_TRUE(sphconv::git_commit().size() == 40 || sphconv::git_commit() == "unknown") << sphconv::git_commit();
-}
-
-// The commit is the build's, not the last configure's: a binary rebuilt after
-// a commit names it (cmake/git_commit.cmake).  Built and run at the checkout's
-// HEAD, as CI does, the two agree; a commit made since the last build fails
-// this until the next build.
-TEST(CliVersion, NamesTheCommitOfTheBuild) {
-  FILE* p = popen((std::string("git -C ") + SPHCONV_SOURCE_DIR + " rev-parse HEAD 2>/dev/null").c_str(), "r");
-  ASSERT_TRUE(p);
-  char buf[128] = {};
-  const std::size_t n = fread(buf, 1, sizeof buf - 1, p);
-  const int status = pclose(p);
-  std::string head(buf, n);
-  while (!head.empty() && (head.back() == '\n' || head.back() == '\r')) head.pop_back();
-  if (status != 0 || head.size() != 40) GTEST_SKIP() << "not a git checkout";
-  EXPECT_EQ(sphconv::git_commit(), head) << "rebuild after committing";
 }
 
 }  // namespace
