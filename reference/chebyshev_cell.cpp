@@ -135,8 +135,10 @@ std::vector<double> roots(const std::vector<double>& a, double lo, double hi) {
   // root), or strictly monotone there (P' of one sign: one root at most,
   // bracketed by the ends).  The sampling below costs 16 (n + 1) series
   // evaluations; these two tests, two.
-  if (sign_margin(a) > 0.0) return out;
-  if (sign_margin(d) > 0.0) {
+  // (The margins bound P on [−1, 1]; an interval reaching past it is sampled.)
+  const bool inside = lo >= -1.0 && hi <= 1.0;
+  if (inside && sign_margin(a) > 0.0) return out;
+  if (inside && sign_margin(d) > 0.0) {
     const double p_lo = P(lo), p_hi = P(hi);
     if (p_lo != 0.0 && p_hi != 0.0 && (p_lo > 0) != (p_hi > 0)) out.push_back(bracketed_root(P, lo, hi, p_lo, p_hi));
     return out;

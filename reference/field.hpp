@@ -107,6 +107,14 @@ class Field {
     (void)c, (void)r0, (void)r1, (void)t;
     return {};
   }
+
+  // Says that many evaluations at time t follow: the cell quadrature calls it
+  // once before the cells of the initial averages or the error norms, so
+  // that a field whose evaluation is a search can build per-time tables
+  // (the periodic Lax–Oleinik solutions' foot grid, lax_oleinik.hpp).  Not
+  // calling it changes values by round-off at most.  Called from one
+  // thread, before the cells go to the others.
+  virtual void prepare(double t) const { (void)t; }
 };
 
 // breaks() for a field whose line_breaks answers in every direction: the

@@ -147,6 +147,34 @@ LaxOleinikProfile::Candidate LaxOleinikProfile::best_anywhere(double x, double t
   return best(x, t);
 }
 
+void LaxOleinikProfile::prepare(double t) const {
+  if (!(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (grids_.count(t)) return;
+  }
+  std::shared_ptr<const std::vector<double>> grid;
+  try {
+    // Eight points by the whole-range search, then each level's midpoints
+    // in the bracket of their two neighbours' feet (y* nondecreasing):
+    // 8 whole-range searches and 248 short ones, not 256 whole-range ones.
+    constexpr int coarse = kFootGrid / 8;
+    auto y = std::make_shared<std::vector<double>>(kFootGrid + 1);
+    std::vector<double>& Y = *y;
+    for (int i = 0; i < kFootGrid; i += coarse) Y[i] = best(p0_ + L_ * i / kFootGrid, t).y;
+    Y[kFootGrid] = Y[0] + L_;
+    for (int step = coarse; step > 1; step /= 2)
+      for (int i = step / 2; i < kFootGrid; i += step)
+        Y[i] = best_between(p0_ + L_ * i / kFootGrid, t, Y[i - step / 2], Y[i + step / 2], nullptr).y;
+    grid = std::move(y);
+  } catch (const std::runtime_error&) {
+    grid = nullptr;  // a grid point without a foot: each search takes the whole range, and reports it
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (grids_.size() > 64) grids_.clear();
+  grids_[t] = grid;
+}
+
 const std::vector<double>* LaxOleinikProfile::foot_grid(double t) const {
   thread_local struct {
     std::uint64_t id = 0;
@@ -155,34 +183,11 @@ const std::vector<double>* LaxOleinikProfile::foot_grid(double t) const {
   } last;
   if (last.id == id_ && last.t == t) return last.grid.get();
   std::shared_ptr<const std::vector<double>> grid;
-  bool found = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto it = grids_.find(t);
-    if (it != grids_.end()) grid = it->second, found = true;
-  }
-  if (!found) {
-    // Outside the lock, as the shocks (two threads may both compute it;
-    // the results are identical).
-    try {
-      // Eight points by the whole-range search, then each level's midpoints
-      // in the bracket of their two neighbours' feet (y* nondecreasing):
-      // 8 whole-range searches and 248 short ones, not 256 whole-range ones.
-      constexpr int coarse = kFootGrid / 8;
-      auto y = std::make_shared<std::vector<double>>(kFootGrid + 1);
-      std::vector<double>& Y = *y;
-      for (int i = 0; i < kFootGrid; i += coarse) Y[i] = best(p0_ + L_ * i / kFootGrid, t).y;
-      Y[kFootGrid] = Y[0] + L_;
-      for (int step = coarse; step > 1; step /= 2)
-        for (int i = step / 2; i < kFootGrid; i += step)
-          Y[i] = best_between(p0_ + L_ * i / kFootGrid, t, Y[i - step / 2], Y[i + step / 2], nullptr).y;
-      grid = std::move(y);
-    } catch (const std::runtime_error&) {
-      grid = nullptr;  // a grid point without a foot: each search takes the whole range, and reports it
-    }
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (grids_.size() > 64) grids_.clear();
-    grids_[t] = grid;
+    if (it == grids_.end()) return nullptr;  // not prepared: not remembered either, so a later prepare(t) is seen
+    grid = it->second;
   }
   last.id = id_, last.t = t, last.grid = std::move(grid);
   return last.grid.get();

@@ -30,6 +30,9 @@ class LaxOleinikProfile final : public Profile {
                     double umin, double umax, double period, double p0);
 
   double value(double x, double t) const override;
+  // Periodic data: builds the foot grid of t (foot_grid below), which
+  // every later evaluation at t then uses.
+  void prepare(double t) const override;
   // Shocks (located to full precision by bisection on where the minimiser
   // jumps) and the images of u0's breaks along characteristics (kinks, fan
   // edges).
@@ -84,17 +87,19 @@ class LaxOleinikProfile final : public Profile {
   // value() and foot(): the search in the grid's bracket (grid_bracket)
   // where there is one, else the whole range.
   Candidate best_anywhere(double x, double t) const;
-  // Periodic data: the feet of kFootGrid + 1 evenly spaced points of one
-  // period at time t, computed once per t (eight by the whole-range search,
-  // the others between their neighbours' feet)
-  // (null where there is no period, or a grid point had no foot).  y* is
-  // nondecreasing in x and y*(x + L) = y*(x) + L, so the feet of the grid
-  // points one grid step beyond either end of x's grid cell bracket x's
-  // foot (the step of margin absorbs the rounding of x − kL), and each
-  // later evaluation searches that bracket only: a few hundredths of the
-  // whole range away from shocks, at least the whole range's sampling
-  // density everywhere.  The pointer is this thread's and stays valid until
-  // its next call.
+  // Periodic data, after prepare(t): the feet of kFootGrid + 1 evenly
+  // spaced points of one period at time t (eight by the whole-range search,
+  // the others between their neighbours' feet); null before prepare(t), or
+  // where a grid point had no foot.  y* is nondecreasing in x and
+  // y*(x + L) = y*(x) + L, so the feet of the grid points one grid step
+  // beyond either end of x's grid cell bracket x's foot (the step of margin
+  // absorbs the rounding of s = (x − p0)/L), and each later evaluation
+  // searches that bracket only: a few hundredths of the whole range away
+  // from shocks, at least the whole range's sampling density everywhere.
+  // Built only on request: an exact trace at the boundary asks a few
+  // points at each of many times, where a grid per time would cost more
+  // than it saves.  The pointer is this thread's and stays valid until its
+  // next call.
   const std::vector<double>* foot_grid(double t) const;
   bool grid_bracket(double x, double t, double* ylo, double* yhi) const;
   static constexpr int kFootGrid = 256;
@@ -126,6 +131,7 @@ class ReflectedProfile final : public Profile {
     for (double& v : r) v = -v;
     return clip_sorted(r, a, b);
   }
+  void prepare(double t) const override { p_->prepare(t); }
 
  private:
   std::shared_ptr<const Profile> p_;

@@ -48,7 +48,10 @@ class MovingGaussian final : public Field<dim>, public BoxIntegral<dim> {
       double t = 0.0;
       Parameters p;
     } last;
-    if (last.id != id_ || last.t != t) last.id = id_, last.t = t, last.p = at_(t);
+    if (last.id != id_ || last.t != t) {
+      last.p = at_(t);  // first: a throw leaves the memo as it was
+      last.id = id_, last.t = t;
+    }
     return last.p;
   }
   static std::uint64_t next_id() {

@@ -27,6 +27,8 @@ class Profile {
     (void)a, (void)b, (void)t;
     return {};
   }
+  // Field::prepare for a profile.
+  virtual void prepare(double t) const { (void)t; }
 };
 
 // Keeps the points of v inside the open interval (a, b), sorted and unique.
@@ -61,6 +63,7 @@ class PeriodicProfile final : public Profile {
     }
     return clip_sorted(out, a, b);
   }
+  void prepare(double t) const override { base_->prepare(t); }
   double period() const { return L_; }
   double origin() const { return p0_; }
   const Profile& base() const { return *base_; }
@@ -142,6 +145,7 @@ class PlaneWave final : public Field<dim> {
       return clip_sorted(out, r0, r1);
     }
   }
+  void prepare(double t) const override { p_->prepare(t); }
   double xi(const Point<dim>& x) const {
     double s = -c_;
     for (int i = 0; i < dim; ++i) s += w_[i] * x[i];

@@ -334,7 +334,9 @@ std::unique_ptr<Field<dim>> make_radial_linear_exact(const ParamReader& r, const
   // Outflow of an isotropic Gaussian: e^{−d s t} u0(c + (x − c) k), k = e^{−s t},
   // is the Gaussian about c + (p − c)/k of width w/k, amplitude and base
   // times e^{−d s t} (moving_gaussian.hpp): one exp a point instead of three.
-  if (!wall)
+  // For scenes that end by s t = 300 (1/k stays far from overflow; past
+  // s t ≈ 700 the moved centre and width would be infinite).
+  if (!wall && problem.t_end > 0.0 && s * problem.t_end <= 300.0)
     if (const auto* g = dynamic_cast<const GaussianField<dim>*>(u0.get())) {
       using P = typename MovingGaussian<dim>::Parameters;
       const P at0{g->center(), g->width(), g->amplitude(), g->base()};

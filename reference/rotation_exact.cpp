@@ -9,8 +9,9 @@
 // same equation); ω (default 1), c (default 0) and, in 3D, n (default e_z,
 // normalised) are read from that table.  Discontinuous data keep exact
 // breaks: slotted discs (2D) and plane waves are rotated as such (a plane
-// wave stays one, its normal turned by R(ωt)); smooth data (gaussian,
-// affine) are rotated pointwise.  On a ball (3D) data with breaks are
+// wave stays one, its normal turned by R(ωt)); an isotropic Gaussian stays
+// the Gaussian about the rotated centre (moving_gaussian.hpp); affine data
+// are rotated pointwise.  On a ball (3D) data with breaks are
 // refused: the cell integrals over cube ∩ ball (ball_cell.hpp) are for
 // fields smooth in each cell.
 #include <cmath>
@@ -50,7 +51,7 @@ struct RigidRotation {
   Point<3> axis{0.0, 0.0, 1.0};
   // R(−ωt)(x − c) + c: where the data at x at time t started.
   Point<dim> back(const Point<dim>& x, double t) const {
-    if constexpr (dim == 2) {  // the 2D kind's own order of operations (its results stay bitwise)
+    if constexpr (dim == 2) {  // the 2D kind's own order of operations (its affine data's results stay bitwise)
       const double a = -omega * t, dx = x[0] - center[0], dy = x[1] - center[1];
       return {center[0] + std::cos(a) * dx - std::sin(a) * dy, center[1] + std::sin(a) * dx + std::cos(a) * dy};
     }

@@ -164,6 +164,7 @@ double& quadrature_worker_seconds() {
 
 template <int dim>
 void set_cell_averages(ParticleSet<dim>& p, const reference::Field<dim>& u0, double t) {
+  u0.prepare(t);  // before the cells go to the threads
   for_each_cell(p.size(), [&](std::size_t k) { p.u[k] = Cell<dim>{p, k}.average(u0, t); });
 }
 
@@ -172,6 +173,7 @@ ErrorNorms error_norms(const ParticleSet<dim>& p, const reference::Field<dim>& e
                        const PeriodicBox<dim>& box, double delta, const std::vector<double>& p_loc) {
   ErrorNorms e;
   e.loc_distance = delta;
+  exact.prepare(t);  // before the cells go to the threads (reference::Field::prepare)
   const double inf = std::numeric_limits<double>::infinity();
   // The whole domain, and K_δ.
   Vec<dim> lo = Vec<dim>::Constant(-inf), hi = Vec<dim>::Constant(inf), klo = box.lo, khi = box.hi;

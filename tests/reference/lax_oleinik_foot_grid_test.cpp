@@ -25,6 +25,7 @@ struct Data {
 
 void expect_whole_range_feet(const Data& d, double t) {
   const LaxOleinikProfile u(d.u0, make_flux({"burgers", {}}), d.umin, d.umax, 1.0, 0.0);
+  u.prepare(t);  // the grid of t, as the cell quadrature asks for it
   const double inf = std::numeric_limits<double>::infinity();
   const auto shocks = u.breaks(0.0, 1.0, t);
   std::vector<double> xs;

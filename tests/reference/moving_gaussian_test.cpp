@@ -35,6 +35,7 @@ Problem ball(Spec field) {
   p.velocity_field = std::move(field);
   p.initial = gaussian;
   p.domain = {"ball", {{"center", std::vector<double>{0, 0, 0}}, {"radius", 1.0}}};
+  p.t_end = 3.0;
   return p;
 }
 
