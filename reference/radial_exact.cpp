@@ -337,19 +337,13 @@ std::unique_ptr<Field<dim>> make_radial_linear_exact(const ParamReader& r, const
   // For scenes that end by s t = 300 (1/k stays far from overflow; past
   // s t ≈ 700 the moved centre and width would be infinite).
   if (!wall && problem.t_end > 0.0 && s * problem.t_end <= 300.0)
-    if (const auto* g = dynamic_cast<const GaussianField<dim>*>(u0.get())) {
-      using P = typename MovingGaussian<dim>::Parameters;
-      const P at0{g->center(), g->width(), g->amplitude(), g->base()};
-      return std::make_unique<MovingGaussian<dim>>([c, s, at0](double t) {
+    if (const auto* g = dynamic_cast<const GaussianField<dim>*>(u0.get()))
+      return std::make_unique<MovingGaussian<dim>>([c, s, g0 = *g](double t) {
         const double k = std::exp(-s * t), decay = std::exp(-s * dim * t);
-        P p = at0;
-        for (int i = 0; i < dim; ++i) p.center[i] = c[i] + (at0.center[i] - c[i]) / k;
-        p.width = at0.width / k;
-        p.amplitude = at0.amplitude * decay;
-        p.base = at0.base * decay;
-        return p;
+        Point<dim> center;
+        for (int i = 0; i < dim; ++i) center[i] = c[i] + (g0.center()[i] - c[i]) / k;
+        return GaussianField<dim>(center, g0.width() / k, g0.amplitude() * decay, g0.base() * decay);
       });
-    }
   return std::make_unique<RadialLinear<dim>>(std::move(u0), c, s, wall, b.value_or(0.0));
 }
 

@@ -202,15 +202,10 @@ std::unique_ptr<Field<dim>> make_rotation_exact(const ParamReader& r,
     auto u0 = make_initial<dim>(problem.initial);
     // An isotropic Gaussian rotates into the Gaussian about the rotated
     // centre (moving_gaussian.hpp): one exp a point instead of a rotation.
-    if (const auto* g = dynamic_cast<const GaussianField<dim>*>(u0.get())) {
-      using P = typename MovingGaussian<dim>::Parameters;
-      const P at0{g->center(), g->width(), g->amplitude(), g->base()};
-      return std::make_unique<MovingGaussian<dim>>([rot, at0](double t) {
-        P p = at0;
-        p.center = rot.forward(at0.center, t);
-        return p;
+    if (const auto* g = dynamic_cast<const GaussianField<dim>*>(u0.get()))
+      return std::make_unique<MovingGaussian<dim>>([rot, g0 = *g](double t) {
+        return GaussianField<dim>(rot.forward(g0.center(), t), g0.width(), g0.amplitude(), g0.base());
       });
-    }
     return std::make_unique<RotatedSmooth<dim>>(std::move(u0), rot);
   }
 }
