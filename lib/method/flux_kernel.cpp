@@ -5,6 +5,7 @@
 
 #include "lib/method/fault_injection.hpp"
 #include "lib/method/isa_clones.hpp"
+#include "lib/method/near_candidates.hpp"
 #include "lib/method/pair_geometry.hpp"
 #include "lib/method/terms_kernel.hpp"
 
@@ -42,27 +43,43 @@ struct RowBuffer {
 
 // (The pointers are restrict and the sums locals: otherwise every store to
 // rate[l] may alias the row's sums and buffers, and they are reloaded per pair.)
-inline void scatter(const RowBuffer& buf, std::size_t n, const std::uint32_t* __restrict L, RowSums& row,
-                    double* __restrict rate, double* __restrict c_max) {
-  const double* __restrict flow = buf.flow;
-  const double* __restrict c_kl = buf.c_kl;
-  const double* __restrict c_lk = buf.c_lk;
-  double sum = row.rate, c = row.c;
+// With CFL sums (pairs on the fly: (54) summed by the same loop), also
+// Σ_l w_l 2|A| into the row's gamma and w_k 2|A| into gamma[l], in pair
+// order as add_cfl_sums takes them; the arrays are distinct, so taking them
+// in one pass changes no sum.
+template <bool cfl_sums = false>
+inline void scatter(const double* __restrict flow, const double* __restrict c_kl, const double* __restrict c_lk,
+                    std::size_t n, const std::uint32_t* __restrict L, RowSums& row, double* __restrict rate,
+                    double* __restrict c_max, const double* __restrict coef = nullptr,
+                    const double* __restrict w = nullptr, double* __restrict gamma = nullptr) {
+  double sum = row.rate, c = row.c, g = row.gamma;
+  const double wk = row.wk;
   for (std::size_t j = 0; j < n; ++j) {
     const std::uint32_t l = L[j];
     sum += flow[j];
     rate[l] -= flow[j];
     c = std::max(c, c_kl[j]);
     c_max[l] = std::max(c_max[l], c_lk[j]);
+    if constexpr (cfl_sums) {
+      g += w[l] * coef[j];
+      gamma[l] += wk * coef[j];
+    }
   }
   row.rate = sum, row.c = c;
+  if constexpr (cfl_sums) row.gamma = g;
 }
 
-// The on-the-fly pairs of (35): the cell list hands over each pair of row k
-// (l, d = x_l − x_k, r²); a chunk of them gets its geometry as
-// build_pair_geometry computes it (lib/method/pair_geometry.hpp), then the
-// contribution above, then the scatter: the same operations in the same
-// order as the stored loop, so both give the same bits.
+// The on-the-fly pairs of (35): the cell list hands over each cell's
+// candidates (or, on a periodic axis of one cell, each pair of row k: l,
+// d = x_l − x_k, r²).  The near ones gather in a chunk of up to kRowChunk
+// pairs (lib/method/near_candidates.hpp), several rows of about twenty pairs
+// each, so that the maps over it run on full vectors.  A flush gives the
+// chunk its geometry as build_pair_geometry computes it
+// (lib/method/pair_geometry.hpp) and the contributions above, then takes the
+// rows in turn: each one's scatter, and its sums added to k once the row is
+// complete (a row cut by the chunk's end goes on in the next).  The same
+// operations in the same order as the stored loop, so both give the same
+// bits.
 template <int dim, class G>
 struct OnTheFlyVisitor {
   OnTheFlyVisitor(const G& g_, const OnTheFlyPairs<dim>& in_, bool constant, const Vec<dim>& v0, const double* w_,
@@ -75,29 +92,103 @@ struct OnTheFlyVisitor {
   const Vec<dim> velocity;  // V when it depends neither on x nor on t
   const double *w, *u;
   double *rate, *c_max, *gamma;
-  RowSums row{};
-  std::size_t n = 0;
-  std::uint32_t l_of[kRowChunk];
-  double d2_of[kRowChunk];
-  Vec<dim> d_of[kRowChunk];
-  double coef_of[kRowChunk], s_of[kRowChunk], r_of[kRowChunk];
-  RowBuffer buf;
 
-  void begin_row(std::uint32_t k) {
-    row = {k, u[k], w[k], 0.0, 0.0, c_max[k]};
-    n = 0;
+  // The chunk: n pairs (l, d = x_l − x_k axis by axis, |d|²) and the rows
+  // k they belong to, row i's pairs from row_begin[i] to row_end(i).
+  std::size_t n = 0;
+  alignas(64) std::uint32_t l_of[kRowChunk];
+  alignas(64) double d_of[dim][kRowChunk];
+  alignas(64) double d2_of[kRowChunk];
+  alignas(64) double coef_of[kRowChunk], s_of[kRowChunk], r_of[kRowChunk], uk_of[kRowChunk], wk_of[kRowChunk];
+  RowBuffer buf;
+  static constexpr std::size_t kRows = kRowChunk;
+  std::size_t rows = 0;
+  std::uint32_t row_k[kRows], row_begin[kRows];
+  bool last_row_open = false;  // the last row's pairs may go on
+  bool first_row_carried = false;
+  RowSums carried{};  // the sums of a row cut by the previous chunk's end
+
+  std::size_t row_end(std::size_t i) const { return i + 1 < rows ? row_begin[i + 1] : n; }
+  NearChunk<dim> chunk() {
+    NearChunk<dim> c{l_of, {}, d2_of};
+    for (int i = 0; i < dim; ++i) c.d[i] = d_of[i];
+    return c;
   }
+  void begin_row(std::uint32_t k) {
+    if (rows == kRows) flush();
+    row_k[rows] = k, row_begin[rows] = static_cast<std::uint32_t>(n);
+    ++rows;
+    last_row_open = true;
+  }
+  void end_row(std::uint32_t) { last_row_open = false; }
+  // After the slab's last row.
+  void finish() {
+    if (rows > 0) flush();
+  }
+  // A pair found on a periodic axis of one cell (minimum image per candidate).
   void pair(std::uint32_t, std::uint32_t l, const Vec<dim>& d, double d2) {
     l_of[n] = l;
-    d_of[n] = d;
+    for (int i = 0; i < dim; ++i) d_of[i][n] = d[i];
     d2_of[n] = d2;
     if (++n == kRowChunk) flush();
   }
+
+  // The rows of one cell's points, their near candidates found without a
+  // branch on nearness: eight at a time by AVX-512 where the CPU has it.
+  void cell(const CellCandidates<dim>& c) {
+#ifdef SPHCONV_NEAR_CANDIDATES_AVX512
+    if (near_candidates_use_avx512()) return cell_rows_avx512(c);
+#endif
+    cell_rows<false>(c);
+  }
+#ifdef SPHCONV_NEAR_CANDIDATES_AVX512
+  // (flatten: the rows and the filter inlined, compiled for AVX-512.)
+  __attribute__((target("avx512f,avx512vl"), flatten)) void cell_rows_avx512(const CellCandidates<dim>& c) {
+    cell_rows<true>(c);
+  }
+#endif
+  template <bool avx512>
+  inline void cell_rows(const CellCandidates<dim>& c) {
+    CandidateRun<dim> run{c.x, c.id, Vec<dim>::Zero(), c.r2};
+    const Vec<dim> none = Vec<dim>::Zero();
+    for (std::uint32_t a = c.begin; a < c.end; ++a) {
+      for (int i = 0; i < dim; ++i) run.xk[i] = c.x[i][a];
+      begin_row(c.id[a]);
+      std::size_t m = near_run<avx512, false>(run, none, a + 1, c.end, n);
+      for (int q = 0; q < c.forward; ++q)
+        m = near_run<avx512, true>(run, c.shift[q], c.forward_begin[q], c.forward_end[q], m);
+      n = m;
+      end_row(c.id[a]);
+    }
+  }
+  // The near ones of e0 .. e1 appended to the chunk (m pairs in it), which
+  // is flushed whenever it has no room; returns the chunk's count.
+  template <bool avx512, bool shifted>
+  inline std::size_t near_run(const CandidateRun<dim>& run, const Vec<dim>& s, std::uint32_t e0, std::uint32_t e1,
+                              std::size_t m) {
+    const NearChunk<dim> out = chunk();
+#ifdef SPHCONV_NEAR_CANDIDATES_AVX512
+    if constexpr (avx512) {
+      for (std::uint32_t e = e0; e < e1; e += 8) {
+        if (m > kRowChunk - 8) n = m, flush(), m = n;
+        m = near_candidates_avx512<dim, shifted>(run, s, e, e1, out, m);
+      }
+      return m;
+    }
+#endif
+    while (e0 < e1) {
+      const std::uint32_t take = static_cast<std::uint32_t>(std::min<std::size_t>(e1 - e0, kRowChunk - m));
+      m = near_candidates_scalar<dim, shifted>(run, s, e0, e0 + take, out, m);
+      e0 += take;
+      if (m == kRowChunk) n = m, flush(), m = n;
+    }
+    return m;
+  }
+
   SPHCONV_VECTOR_CLONES void flush() {
     const std::size_t count = n;
     const std::uint32_t* __restrict ls = l_of;
     const double* __restrict d2s = d2_of;
-    const Vec<dim>* __restrict ds = d_of;
     double* __restrict coefs = coef_of;
     double* __restrict ss = s_of;
     const double* __restrict wl = w;
@@ -109,41 +200,64 @@ struct OnTheFlyVisitor {
 #pragma omp simd
     for (std::size_t j = 0; j < count; ++j) coefs[j] *= 2.0;
     if (constant_velocity) {
+      // V·n with n = pair_direction(d, r), axis by axis as Vec::dot sums.
+      const double* __restrict d0 = d_of[0];
 #pragma omp simd
-      for (std::size_t j = 0; j < count; ++j) ss[j] = velocity.dot(pair_direction(ds[j], rs[j]));
+      for (std::size_t j = 0; j < count; ++j) {
+        const double r = rs[j], inv = 1.0 / r;
+        double dot = velocity[0] * (r > 0.0 ? d0[j] * inv : 0.0);
+        for (int i = 1; i < dim; ++i) dot += velocity[i] * (r > 0.0 ? d_of[i][j] * inv : 0.0);
+        ss[j] = dot;
+      }
     } else {
-      for (std::size_t j = 0; j < count; ++j)
-        ss[j] = (*in.velocity)(in.cells->box().wrap((*in.x)[row.k] + 0.5 * ds[j]), in.t)
-                    .dot(pair_direction(ds[j], rs[j]));
+      for (std::size_t i = 0; i < rows; ++i) {
+        const Vec<dim>& xk = (*in.x)[row_k[i]];
+        for (std::size_t j = row_begin[i]; j < row_end(i); ++j) {
+          Vec<dim> d;
+          for (int a = 0; a < dim; ++a) d[a] = d_of[a][j];
+          ss[j] = (*in.velocity)(in.cells->box().wrap(xk + 0.5 * d), in.t).dot(pair_direction(d, rs[j]));
+        }
+      }
     }
-    const double wk = row.wk, uk = row.uk;
+    // u_k and w_k pair by pair, row by row (contiguous: not gathered by k).
+    double* __restrict uks = uk_of;
+    double* __restrict wks = wk_of;
+    for (std::size_t i = 0; i < rows; ++i) {
+      const std::uint32_t k = row_k[i];
+      const double uk = u[k], wk = w[k];
+      for (std::size_t j = row_begin[i]; j < row_end(i); ++j) uks[j] = uk, wks[j] = wk;
+    }
     double* __restrict flow = buf.flow;
     double* __restrict c_kl = buf.c_kl;
     double* __restrict c_lk = buf.c_lk;
 #pragma omp simd
     for (std::size_t j = 0; j < count; ++j) {
       const std::uint32_t l = ls[j];
-      const auto c = contribution(g, wk, wl[l], coefs[j], ss[j], uk, ul[l]);
+      const auto c = contribution(g, wks[j], wl[l], coefs[j], ss[j], uks[j], ul[l]);
       flow[j] = c.flow;
       c_kl[j] = c.c_kl;
       c_lk[j] = c.c_lk;
     }
-    scatter(buf, count, ls, row, rate, c_max);
-    // (54): the CFL sums, in pair order as add_cfl_sums takes them.
+    // The rows in turn: scatter with (54)'s CFL sums, and k's sums once its
+    // row is complete.
     double* __restrict gam = gamma;
-    double sum = row.gamma;
-    for (std::size_t j = 0; j < count; ++j) {
-      sum += wl[ls[j]] * coefs[j];
-      gam[ls[j]] += wk * coefs[j];
+    for (std::size_t i = 0; i < rows; ++i) {
+      const std::uint32_t k = row_k[i];
+      const std::size_t b = row_begin[i], e = row_end(i);
+      RowSums row = i == 0 && first_row_carried ? carried : RowSums{k, u[k], w[k], 0.0, 0.0, c_max[k]};
+      scatter<true>(flow + b, c_kl + b, c_lk + b, e - b, ls + b, row, rate, c_max, coefs + b, wl, gam);
+      if (i + 1 < rows || !last_row_open) {
+        rate[k] += row.rate;
+        gamma[k] += row.gamma;
+        c_max[k] = row.c;
+      } else {
+        carried = row;
+      }
     }
-    row.gamma = sum;
+    first_row_carried = rows > 0 && last_row_open;
+    if (first_row_carried) row_k[0] = row_k[rows - 1], row_begin[0] = 0;
+    rows = first_row_carried ? 1 : 0;
     n = 0;
-  }
-  void end_row(std::uint32_t k) {
-    flush();
-    rate[k] += row.rate;
-    gamma[k] += row.gamma;
-    c_max[k] = row.c;
   }
 };
 
@@ -245,7 +359,7 @@ class FluxKernelOf final : public FluxKernel {
           c_kl[j] = c.c_kl;
           c_lk[j] = c.c_lk;
         }
-        scatter(buf, n, L + q, row, mass_rate, c_max);
+        scatter(flow, c_kl, c_lk, n, L + q, row, mass_rate, c_max);
       }
       p = row_end;
       mass_rate[k] += row.rate;
@@ -262,6 +376,7 @@ class FluxKernelOf final : public FluxKernel {
     for_each_slab(p.passes, [&](long j) {
       OnTheFlyVisitor<dim, G> visitor(g_, p, constant, v0, w, u, rate, c_max, gamma);
       p.cells->for_each_pair_in_slab(j, *p.x, visitor);
+      visitor.finish();
     });
   }
 

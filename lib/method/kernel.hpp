@@ -85,7 +85,7 @@ class Kernel {
   // |∇ζ^ε| at distance r, the magnitude |A_kl| of the pair terms of (35).
   // out[j] = gradient_norm(r[j]): the same arithmetic, the switch on the
   // kind outside the loop so that the loop vectorises.
-  void gradient_norms(const double* __restrict r, double* __restrict out, std::size_t n) const {
+  [[gnu::always_inline]] void gradient_norms(const double* __restrict r, double* __restrict out, std::size_t n) const {
     const auto run = [&](KernelKind kind) {
 #pragma omp simd
       for (std::size_t j = 0; j < n; ++j)

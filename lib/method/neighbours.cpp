@@ -62,8 +62,13 @@ void CellList<dim>::bin(const std::vector<Vec<dim>>& x) const {
   }
   for (std::size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];
   sorted_.resize(x.size());
+  for (auto& xi : sorted_coord_) xi.resize(x.size());
   std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
-  for (std::size_t k = 0; k < x.size(); ++k) sorted_[next[cell_[k]]++] = static_cast<std::uint32_t>(k);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const std::uint32_t e = next[cell_[k]]++;
+    sorted_[e] = static_cast<std::uint32_t>(k);
+    for (int i = 0; i < dim; ++i) sorted_coord_[i][e] = x[k][i];
+  }
 }
 
 template <int dim>

@@ -50,6 +50,23 @@ struct PairList {
   }
 };
 
+// The candidates of the points of one cell, for a visitor that finds its
+// pairs itself: the points begin .. end in cell order, with coordinates
+// x[i][e] and particles id[e]; for each, first the later points of the cell
+// (d = x_e − x_k), then those of each forward cell q in turn (d = (x_e − x_k)
+// + shift[q]); the pairs are those with |d|² < r2, in that order.
+template <int dim>
+struct CellCandidates {
+  static constexpr int max_forward = (dim == 1 ? 3 : dim == 2 ? 9 : 27) / 2;
+  std::array<const double*, dim> x{};
+  const std::uint32_t* id = nullptr;
+  double r2 = 0.0;
+  std::uint32_t begin = 0, end = 0;
+  int forward = 0;
+  std::array<std::uint32_t, max_forward> forward_begin{}, forward_end{};
+  std::array<Vec<dim>, max_forward> shift{};
+};
+
 template <int dim>
 class CellList {
  public:
@@ -67,7 +84,10 @@ class CellList {
   // the pairs of a slab (concurrently for different slabs) until the next bin.
   void bin(const std::vector<Vec<dim>>& x) const;
   // visitor.begin_row(k), visitor.pair(k, l, d, r²) for every pair of row k,
-  // visitor.end_row(k), for every point k of slab j (in cell order).
+  // visitor.end_row(k), for every point k of slab j (in cell order).  A
+  // visitor with cell(const CellCandidates&) is instead handed each cell's
+  // candidates, to find the same pairs in the same order (below), except on
+  // a periodic axis of one cell.
   template <class Visitor>
   void for_each_pair_in_slab(long j, const std::vector<Vec<dim>>& x, Visitor& visitor) const;
 
@@ -92,7 +112,9 @@ class CellList {
   std::array<bool, dim> min_image_{};  // periodic axis of one cell: round per candidate
   std::vector<std::array<int, dim>> forward_;  // the forward offsets o
   // Scratch of bin: reused, so a rebuild every step allocates nothing.
+  // sorted_coord_[i][e] = x[sorted_[e]][i]: a cell's candidates contiguous.
   mutable std::vector<std::uint32_t> start_, sorted_, cell_;
+  mutable std::array<std::vector<double>, dim> sorted_coord_;
 };
 
 // The same pairs by testing all N(N−1)/2 of them (k < l): the oracle of the tests.
@@ -116,7 +138,7 @@ void CellList<dim>::for_each_pair_in_slab(long j, const std::vector<Vec<dim>>& x
   const std::size_t per_slab = cells_per_slab();
   const double r2 = radius_ * radius_;
   const Vec<dim> L = box_.length();
-  constexpr int max_forward = (dim == 1 ? 3 : dim == 2 ? 9 : 27) / 2;
+  constexpr int max_forward = CellCandidates<dim>::max_forward;
   std::array<std::size_t, max_forward> cells{};
   std::array<Vec<dim>, max_forward> shift{};
   for (std::size_t c = static_cast<std::size_t>(j) * per_slab; c < static_cast<std::size_t>(j + 1) * per_slab; ++c) {
@@ -158,6 +180,22 @@ void CellList<dim>::for_each_pair_in_slab(long j, const std::vector<Vec<dim>>& x
     };
     bool any_min_image = false;
     for (int i = 0; i < dim; ++i) any_min_image = any_min_image || min_image_[i];
+    if constexpr (requires { visitor.cell(CellCandidates<dim>{}); }) {
+      if (!any_min_image) {
+        CellCandidates<dim> cc;
+        for (int i = 0; i < dim; ++i) cc.x[i] = sorted_coord_[i].data();
+        cc.id = sorted_.data();
+        cc.r2 = r2;
+        cc.begin = start_[c], cc.end = start_[c + 1];
+        cc.forward = count;
+        for (int q = 0; q < count; ++q) {
+          cc.forward_begin[q] = start_[cells[q]], cc.forward_end[q] = start_[cells[q] + 1];
+          cc.shift[q] = shift[q];
+        }
+        visitor.cell(cc);
+        continue;
+      }
+    }
     for (std::uint32_t a = start_[c]; a < start_[c + 1]; ++a) {
       const std::uint32_t k = sorted_[a];
       const Vec<dim> xk = x[k];

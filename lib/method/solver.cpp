@@ -337,13 +337,16 @@ void Solver<dim>::move_particles(double t, double tau) {
     const double dt = tau / substeps;
     const Vec<dim> dx = dt / 6.0 * (k1 + 2.0 * k1 + 2.0 * k1 + k1);
     const double dlog_w = dt / 6.0 * (d1 + 2.0 * d1 + 2.0 * d1 + d1);
+    // Divergence-free (every translation): log w stays 0 and w_k *= e^0 = 1
+    // changes no bit, so the exp per particle is left out.
+    const bool volume_preserving = dlog_w == 0.0;
     parallel_blocks(static_cast<long>(particles_.size()), [&](long kk) {
       const auto k = static_cast<std::size_t>(kk);
       Vec<dim> x = particles_.x[k];
       double log_w = 0.0;
       for (int i = 0; i < substeps; ++i) x += dx, log_w += dlog_w;
       particles_.x[k] = config_.box.wrap(x);
-      particles_.w[k] *= std::exp(log_w);
+      if (!volume_preserving) particles_.w[k] *= std::exp(log_w);
     });
     return;
   }

@@ -10,25 +10,31 @@
 
 #include "lib/method/boundary_model.hpp"
 #include "lib/method/domain.hpp"
+#include "lib/method/near_candidates.hpp"
 #include "lib/method/particles.hpp"
 #include "lib/method/solver.hpp"
 
 namespace sphconv {
 namespace {
 
+// The particle spacing and support radius of a case; 0: the defaults below.
+struct Spacing {
+  double h = 0.0, eps = 0.0;
+};
+
 template <int dim>
 std::vector<double> run(PairStorage storage, int threads, bool moving, NumericalFluxKind nf, bool space_dependent,
-                        double* mass_drift = nullptr) {
+                        double* mass_drift = nullptr, Spacing spacing = {}) {
   omp_set_num_threads(threads);
   PeriodicBox<dim> box;
   box.periodic.fill(true);
-  auto p = make_jittered_lattice(box, dim == 1 ? 0.002 : dim == 2 ? 0.02 : 0.08, 0.5, 7);
+  auto p = make_jittered_lattice(box, spacing.h > 0.0 ? spacing.h : dim == 1 ? 0.002 : dim == 2 ? 0.02 : 0.08, 0.5, 7);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   for (double& u : p.u) u = U(rng);
   SolverConfig<dim> c;
   c.box = box;
-  c.eps = dim == 1 ? 0.011 : dim == 2 ? 0.07 : 0.25;
+  c.eps = spacing.eps > 0.0 ? spacing.eps : dim == 1 ? 0.011 : dim == 2 ? 0.07 : 0.25;
   c.cfl = 0.5;
   if (space_dependent)
     c.velocity = std::make_shared<SineField<dim>>(1.0, 0.0, 1.0);
@@ -47,14 +53,14 @@ std::vector<double> run(PairStorage storage, int threads, bool moving, Numerical
 }
 
 template <int dim>
-void expect_same_bits(bool moving, NumericalFluxKind nf, bool space_dependent) {
+void expect_same_bits(bool moving, NumericalFluxKind nf, bool space_dependent, Spacing spacing = {}) {
   double drift = 0.0;
-  const auto ref = run<dim>(PairStorage::stored, 1, moving, nf, space_dependent, &drift);
+  const auto ref = run<dim>(PairStorage::stored, 1, moving, nf, space_dependent, &drift, spacing);
   EXPECT_LT(drift, 1e-13);
-  const auto stored2 = run<dim>(PairStorage::stored, 2, moving, nf, space_dependent);
-  const auto fly1 = run<dim>(PairStorage::on_the_fly, 1, moving, nf, space_dependent, &drift);
+  const auto stored2 = run<dim>(PairStorage::stored, 2, moving, nf, space_dependent, nullptr, spacing);
+  const auto fly1 = run<dim>(PairStorage::on_the_fly, 1, moving, nf, space_dependent, &drift, spacing);
   EXPECT_LT(drift, 1e-13);
-  const auto fly2 = run<dim>(PairStorage::on_the_fly, 2, moving, nf, space_dependent);
+  const auto fly2 = run<dim>(PairStorage::on_the_fly, 2, moving, nf, space_dependent, nullptr, spacing);
   ASSERT_EQ(ref.size(), fly1.size());
   std::size_t differ_threads = 0, differ_fly = 0, differ_fly2 = 0;
   for (std::size_t k = 0; k < ref.size(); ++k) {
@@ -76,6 +82,25 @@ TEST(PairStorage, SameBits2D) {
 TEST(PairStorage, SameBits3D) { expect_same_bits<3>(false, NumericalFluxKind::rusanov, false); }
 TEST(PairStorage, SameBitsSpaceDependentVelocity) { expect_same_bits<2>(false, NumericalFluxKind::godunov, true); }
 TEST(PairStorage, SameBitsMovingParticles) { expect_same_bits<2>(true, NumericalFluxKind::godunov, false); }
+
+// The scalar form of the on-the-fly candidate filter (taken on a CPU without
+// AVX-512; lib/method/near_candidates.hpp), forced here: the same bits too.
+TEST(PairStorage, SameBitsWithTheScalarCandidateFilter) {
+  near_candidates_scalar_only() = true;
+  expect_same_bits<1>(false, NumericalFluxKind::godunov, false);
+  expect_same_bits<2>(false, NumericalFluxKind::godunov, false);
+  expect_same_bits<3>(false, NumericalFluxKind::rusanov, false);
+  expect_same_bits<2>(true, NumericalFluxKind::godunov, true);
+  near_candidates_scalar_only() = false;
+}
+
+// A support so wide that each periodic axis is one cell: the minimum image
+// per candidate, the pairs handed over one by one (rows of 100 to 200 pairs,
+// cut by the chunk's end).
+TEST(PairStorage, SameBitsWhenAnAxisIsOneCell) {
+  expect_same_bits<1>(false, NumericalFluxKind::godunov, false, {0.004, 0.4});
+  expect_same_bits<2>(true, NumericalFluxKind::rusanov, false, {0.05, 0.4});
+}
 
 TEST(PairStorage, OnTheFlyRefusesABoundaryModel) {
   PeriodicBox<1> box;
