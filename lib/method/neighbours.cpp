@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "lib/method/slab_schedule.hpp"
+
 namespace sphconv {
 
 template <int dim>
@@ -54,12 +56,14 @@ void CellList<dim>::bin(const std::vector<Vec<dim>>& x) const {
   std::size_t ncells = 1;
   for (int i = 0; i < dim; ++i) ncells *= static_cast<std::size_t>(n_[i]);
   // Counting sort of the points by cell (stable): start_[c] .. start_[c+1] in sorted_.
+  // Each point's cell on the threads of the run (a rebuild every step of
+  // moving particles: this was the largest part of it left on one thread),
+  // then the counts in point order.
   cell_.resize(x.size());
+  parallel_blocks(static_cast<long>(x.size()),
+                  [&](long k) { cell_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(cell_of(x[k])); });
   start_.assign(ncells + 1, 0);
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    cell_[k] = static_cast<std::uint32_t>(cell_of(x[k]));
-    ++start_[cell_[k] + 1];
-  }
+  for (std::size_t k = 0; k < x.size(); ++k) ++start_[cell_[k] + 1];
   for (std::size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];
   sorted_.resize(x.size());
   for (auto& xi : sorted_coord_) xi.resize(x.size());

@@ -453,7 +453,7 @@ StepReport Solver<dim>::step(double t_max) {
       growth += div * (std::abs(flux_->physical(1.0, 0.0)) + bound_ * flux_->max_abs_df(-bound_, bound_));
   }
   bound_ += tau * growth;
-  for (std::size_t k = 0; k < n; ++k) u[k] -= tau * mass_rate_[k] / w[k];
+  parallel_blocks(static_cast<long>(n), [&](long k) { u[k] -= tau * mass_rate_[k] / w[k]; });
   if (config_.advection) {
     const auto [lo, hi] = std::minmax_element(u.begin(), u.end());
     if (lo != u.end()) report.convex_lo = *lo, report.convex_hi = *hi;
