@@ -87,7 +87,8 @@ class CellList {
   // visitor.end_row(k), for every point k of slab j (in cell order).  A
   // visitor with cell(const CellCandidates&) is instead handed each cell's
   // candidates, to find the same pairs in the same order (below), except on
-  // a periodic axis of one cell.
+  // a periodic axis of one cell; it reads the coordinates as bin() copied
+  // them.
   template <class Visitor>
   void for_each_pair_in_slab(long j, const std::vector<Vec<dim>>& x, Visitor& visitor) const;
 
