@@ -248,7 +248,7 @@ struct OnTheFlyVisitor {
       scatter<true>(flow + b, c_kl + b, c_lk + b, e - b, ls + b, row, rate, c_max, coefs + b, wl, gam);
       if (i + 1 < rows || !last_row_open) {
         rate[k] += row.rate;
-        gamma[k] += row.gamma;
+        gam[k] += row.gamma;  // (through gam: the restrict pointer of the scatter's writes)
         c_max[k] = row.c;
       } else {
         carried = row;

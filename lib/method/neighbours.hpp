@@ -123,9 +123,11 @@ template <int dim>
 void brute_force_pairs(const PeriodicBox<dim>& box, double radius, const std::vector<Vec<dim>>& x,
                        PairList<dim>& out);
 
-// A candidate to the visitor if it is within the radius.  (Handing every
-// candidate to the on-the-fly loop and keeping the near ones without a branch
-// was measured slower: 59 against 75 M pairs/s.)
+// A candidate to the visitor if it is within the radius.  (The on-the-fly
+// loop does not come here: it takes whole cells, cell(), and keeps the near
+// candidates without a branch, lib/method/near_candidates.hpp.  Handing it
+// every candidate one by one through a visitor's member count had been
+// measured slower: 59 against 75 M pairs/s.)
 template <class Visitor, int dim>
 [[gnu::always_inline]] inline void offer(Visitor& visitor, std::uint32_t k, std::uint32_t l, const Vec<dim>& d,
                                          double r2) {

@@ -10,8 +10,13 @@
 
 #include "lib/method/boundary_model.hpp"
 #include "lib/method/domain.hpp"
+#include "lib/method/flux_kernel.hpp"
+#include "lib/method/neighbours.hpp"
 #include "lib/method/near_candidates.hpp"
+#include "lib/method/pair_geometry.hpp"
 #include "lib/method/particles.hpp"
+#include "lib/method/slab_schedule.hpp"
+#include "lib/method/vector_field.hpp"
 #include "lib/method/solver.hpp"
 
 namespace sphconv {
@@ -85,13 +90,88 @@ TEST(PairStorage, SameBitsMovingParticles) { expect_same_bits<2>(true, Numerical
 
 // The scalar form of the on-the-fly candidate filter (taken on a CPU without
 // AVX-512; lib/method/near_candidates.hpp), forced here: the same bits too.
+// Sets the scalar-only mode of the candidate filter for a scope.
+class ScalarCandidates {
+ public:
+  explicit ScalarCandidates(bool on) { near_candidates_scalar_only() = on; }
+  ~ScalarCandidates() { near_candidates_scalar_only() = false; }
+};
+
 TEST(PairStorage, SameBitsWithTheScalarCandidateFilter) {
-  near_candidates_scalar_only() = true;
+  const ScalarCandidates mode(true);
   expect_same_bits<1>(false, NumericalFluxKind::godunov, false);
   expect_same_bits<2>(false, NumericalFluxKind::godunov, false);
   expect_same_bits<3>(false, NumericalFluxKind::rusanov, false);
   expect_same_bits<2>(true, NumericalFluxKind::godunov, true);
-  near_candidates_scalar_only() = false;
+}
+TEST(PairStorage, SameBitsMovingWithASpaceDependentVelocity) {
+  expect_same_bits<2>(true, NumericalFluxKind::godunov, true);
+}
+
+// The right-hand side itself, not only u after some steps (C and the CFL
+// sums reach u only through the largest Γ_k C_k): mass rate, C_k and
+// Γ_k = Σ_l w_l 2|A_kl| of every particle, on the fly against stored pairs
+// with add_cfl_sums, bitwise.  Random points: rows of every length, empty
+// ones, many short rows in one chunk and rows across several chunks.
+// Returns the mean number of pairs a row.
+template <int dim>
+double expect_same_right_hand_side(std::size_t n, double eps, NumericalFluxKind nf, bool scalar) {
+  const ScalarCandidates mode(scalar);
+  PeriodicBox<dim> box;
+  box.periodic.fill(true);
+  std::mt19937_64 rng(17 + dim);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  std::vector<Vec<dim>> x(n);
+  for (auto& p : x)
+    for (int i = 0; i < dim; ++i) p[i] = U(rng) * U(rng);  // denser towards 0: row lengths vary
+  std::vector<double> u(n), w(n);
+  for (std::size_t k = 0; k < n; ++k) u[k] = 2.0 * U(rng) - 1.0, w[k] = (0.5 + U(rng)) / static_cast<double>(n);
+  const CellList<dim> cells(box, eps);
+  const Kernel<dim> kernel(KernelKind::wendland_c2, eps);
+  const ConstantField<dim> V(Vec<dim>::LinSpaced(0.3, 1.1));
+  const auto flux = make_flux_kernel({FluxKind::burgers, 1.0, nf});
+
+  PairGeometry<dim> geometry;
+  build_pair_geometry(cells, kernel, x, geometry);
+  PairTerms terms;
+  terms.k.assign(geometry.list.k.begin(), geometry.list.k.end());
+  terms.l.assign(geometry.list.l.begin(), geometry.list.l.end());
+  terms.slab_start = geometry.list.slab_start;
+  terms.passes = slab_passes(cells.slabs(), true);
+  for (std::size_t p = 0; p < geometry.size(); ++p) {
+    terms.coef.push_back(2.0 * geometry.abs_a[p]);
+    terms.s.push_back(V(geometry.mid[p], 0.0).dot(geometry.n[p]));
+  }
+  std::vector<double> rate(n, 0.0), c(n, 0.0), gamma(n, 0.0);
+  flux->pairs(terms, w.data(), u.data(), rate.data(), c.data());
+  add_cfl_sums(terms, w.data(), gamma.data());
+
+  cells.bin(x);
+  const OnTheFlyPairs<dim> fly{&cells, &x, &kernel, &V, 0.0, slab_passes(cells.slabs(), true)};
+  std::vector<double> rate2(n, 0.0), c2(n, 0.0), gamma2(n, 0.0);
+  flux->pairs(fly, w.data(), u.data(), rate2.data(), c2.data(), gamma2.data());
+
+  std::size_t differ = 0, empty = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    differ += rate[k] != rate2[k] || c[k] != c2[k] || gamma[k] != gamma2[k];
+    empty += gamma[k] == 0.0;
+  }
+  EXPECT_EQ(differ, 0u) << dim << "D, " << n << " points, " << geometry.size() << " pairs";
+  EXPECT_GT(empty, 0u);  // some rows without pairs
+  return static_cast<double>(geometry.size()) / static_cast<double>(n);
+}
+
+TEST(PairStorage, SameRightHandSideOnTheFly) {
+  for (bool scalar : {false, true}) {
+    // Sparse, slabs of a few hundred points: where they are sparsest a chunk
+    // fills with 64 rows before it has 64 pairs (seen by counting once).
+    EXPECT_LT(expect_same_right_hand_side<3>(8000, 0.03, NumericalFluxKind::godunov, scalar), 4.0);
+    EXPECT_GT(expect_same_right_hand_side<1>(3000, 0.002, NumericalFluxKind::godunov, scalar), 4.0);
+    EXPECT_GT(expect_same_right_hand_side<2>(4000, 0.03, NumericalFluxKind::godunov, scalar), 10.0);
+    EXPECT_GT(expect_same_right_hand_side<2>(4000, 0.03, NumericalFluxKind::rusanov, scalar), 10.0);
+    // Rows across chunks: ~60 pairs a row on average, hundreds where the points are dense.
+    EXPECT_GT(expect_same_right_hand_side<3>(6000, 0.12, NumericalFluxKind::rusanov, scalar), 30.0);
+  }
 }
 
 // A support so wide that each periodic axis is one cell: the minimum image
