@@ -53,6 +53,14 @@ std::size_t CellList<dim>::cell_of(const Vec<dim>& x) const {
 
 template <int dim>
 void CellList<dim>::bin(const std::vector<Vec<dim>>& x) const {
+  sort_into_cells(x);
+  for (auto& xi : sorted_coord_) xi.resize(x.size());
+  for (std::size_t e = 0; e < x.size(); ++e)
+    for (int i = 0; i < dim; ++i) sorted_coord_[i][e] = x[sorted_[e]][i];
+}
+
+template <int dim>
+void CellList<dim>::sort_into_cells(const std::vector<Vec<dim>>& x) const {
   std::size_t ncells = 1;
   for (int i = 0; i < dim; ++i) ncells *= static_cast<std::size_t>(n_[i]);
   // Counting sort of the points by cell (stable): start_[c] .. start_[c+1] in sorted_.
@@ -66,18 +74,13 @@ void CellList<dim>::bin(const std::vector<Vec<dim>>& x) const {
   for (std::size_t k = 0; k < x.size(); ++k) ++start_[cell_[k] + 1];
   for (std::size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];
   sorted_.resize(x.size());
-  for (auto& xi : sorted_coord_) xi.resize(x.size());
   std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    const std::uint32_t e = next[cell_[k]]++;
-    sorted_[e] = static_cast<std::uint32_t>(k);
-    for (int i = 0; i < dim; ++i) sorted_coord_[i][e] = x[k][i];
-  }
+  for (std::size_t k = 0; k < x.size(); ++k) sorted_[next[cell_[k]]++] = static_cast<std::uint32_t>(k);
 }
 
 template <int dim>
 std::vector<std::uint32_t> CellList<dim>::cell_order(const std::vector<Vec<dim>>& x) const {
-  bin(x);
+  sort_into_cells(x);  // (not bin: the caller permutes the points and bins them again)
   return sorted_;
 }
 

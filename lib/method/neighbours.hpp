@@ -75,6 +75,7 @@ class CellList {
   CellList(const PeriodicBox<dim>& box, double radius);
 
   // The permutation that sorts points into cell order (stable within a cell).
+  // It does not bin them: bin() before enumerating their pairs.
   std::vector<std::uint32_t> cell_order(const std::vector<Vec<dim>>& x) const;
 
   // All pairs of points closer than the radius; `out` keeps its capacity.
@@ -105,6 +106,8 @@ class CellList {
 
  private:
   std::size_t cell_of(const Vec<dim>& x) const;
+  // The counting sort of bin (start_, sorted_), without the coordinates' copy.
+  void sort_into_cells(const std::vector<Vec<dim>>& x) const;
 
   PeriodicBox<dim> box_;
   double radius_;
