@@ -359,6 +359,8 @@ int main(int argc, char** argv) {
   bench->add_flag("!--no-plain", bench_config.plain, "skip the plain loop");
   bench->add_flag("--compare-rebuild", bench_config.compare_rebuild,
                   "static particles: also time the steps with the geometry rebuilt every step, and the ratio");
+  bench->add_flag("--compare-threads", bench_config.compare_threads,
+                  "also time the steps on one thread, in turn with the --threads ones: the speed-up and the bitwise check");
 
   std::vector<std::string> wp_dirs;
   std::string wp_out, wp_norm = "L1", wp_title;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <ctime>
 #include <numeric>
 #include <random>
@@ -161,21 +162,39 @@ std::string bench_in(const BenchConfig& c) {
   // plain loop's.
   std::vector<double> u_before(solver.particles().u);
   std::vector<double> wall, cpu;
-  double rate_checksum = 0.0;
-  for (int r = 0; r < c.repeats; ++r) {
+  const auto timed_step = [](Solver<dim>& s, int threads, std::vector<double>& wall_of, std::vector<double>& cpu_of) {
+    omp_set_num_threads(threads);
     const double c0 = process_cpu_seconds();
     const auto w0 = std::chrono::steady_clock::now();
-    solver.step(std::numeric_limits<double>::infinity());
-    wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
-    cpu.push_back(process_cpu_seconds() - c0);
+    s.step(std::numeric_limits<double>::infinity());
+    wall_of.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
+    cpu_of.push_back(process_cpu_seconds() - c0);
+  };
+  if (c.compare_threads && c.threads < 2) throw std::invalid_argument("bench: --compare-threads needs --threads 2 or more");
+  // The one-thread solver of --compare-threads (built before any step, from the same particles).
+  std::unique_ptr<Solver<dim>> one;
+  if (c.compare_threads) one = std::make_unique<Solver<dim>>(config, input, make_flux_kernel(choice));
+  std::vector<double> one_wall, one_cpu;
+  double rate_checksum = 0.0;
+  for (int r = 0; r < c.repeats; ++r) {
+    // One step of each in turn, the first of the pair alternating.
+    if (one && r % 2 == 1) timed_step(*one, 1, one_wall, one_cpu);
+    timed_step(solver, c.threads, wall, cpu);
+    if (one && r % 2 == 0) timed_step(*one, 1, one_wall, one_cpu);
     if (r == 0 && !c.moving)
       for (std::size_t k = 0; k < u_before.size(); ++k)
         rate_checksum += std::abs(solver.particles().w[k] * (u_before[k] - solver.particles().u[k]) / config.tau);
   }
+  omp_set_num_threads(c.threads);
+  // u in creation order (ids), for the checksum and the bitwise comparisons.
+  const auto by_id = [](const Solver<dim>& s) {
+    std::vector<double> v(s.particles().size());
+    for (std::size_t k = 0; k < v.size(); ++k) v[s.particles().id[k]] = s.particles().u[k];
+    return v;
+  };
   // Checksum: Σ_k |u_k| in creation order after the steps (the same for
   // stored, on the fly and any number of threads, to the last bit).
-  std::vector<double> u_by_id(solver.particles().size());
-  for (std::size_t k = 0; k < u_by_id.size(); ++k) u_by_id[solver.particles().id[k]] = solver.particles().u[k];
+  const std::vector<double> u_by_id = by_id(solver);
   double checksum = 0.0;
   for (double v : u_by_id) checksum += std::abs(v - 0.5);
 
@@ -218,11 +237,21 @@ std::string bench_in(const BenchConfig& c) {
       rebuilt.step(std::numeric_limits<double>::infinity());
       forced_cpu.push_back(process_cpu_seconds() - c0);
     }
-    std::vector<double> forced_by_id(rebuilt.particles().size());
-    for (std::size_t k = 0; k < forced_by_id.size(); ++k) forced_by_id[rebuilt.particles().id[k]] = rebuilt.particles().u[k];
+    const std::vector<double> forced_by_id = by_id(rebuilt);
     o["rebuild_every_step_cpu_seconds_per_step"] = median(forced_cpu);
     o["static_over_rebuild_time_per_step"] = step_cpu / median(forced_cpu);
     o["rebuild_every_step_bitwise_equal"] = forced_by_id == u_by_id;
+  }
+  if (one) {
+    // Speed-up: the median of the step pairs' ratios (each pair run within
+    // milliseconds of each other) and the ratio of the medians.
+    std::vector<double> ratio(wall.size());
+    for (std::size_t r = 0; r < wall.size(); ++r) ratio[r] = one_wall[r] / wall[r];
+    o["one_thread_seconds_per_step"] = median(one_wall);
+    o["one_thread_cpu_seconds_per_step"] = median(one_cpu);
+    o["thread_speedup"] = median(ratio);
+    o["thread_speedup_of_medians"] = median(one_wall) / step_wall;
+    o["threads_bitwise_equal"] = by_id(*one) == u_by_id;
   }
   if (c.plain) {
     std::vector<double> rate(input.size()), cm(input.size()), gamma(input.size());

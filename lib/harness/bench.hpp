@@ -25,13 +25,20 @@ struct BenchConfig {
   // Static particles only: also time the same steps with the geometry rebuilt
   // every step (SolverConfig::rebuild_every_step), and report the ratio.
   bool compare_rebuild = false;
+  // With threads > 1: also time the same steps on one thread, a second solver
+  // from the same particles stepped in turn with the first (one step each,
+  // alternately first), so that both see the same minute of a shared
+  // machine; report the speed-up and whether the two give the same bits.
+  bool compare_threads = false;
 };
 
 // One JSON object (a single line): N, mean neighbours, median seconds per
 // step (wall and CPU of all threads), unordered pairs per second, bytes per
 // particle (resident memory of the solver), a checksum of the right-hand
 // side, and the plain loop's figures and the ratio (with compare_rebuild,
-// also the forced-rebuild figures and static / forced-rebuild time per step).
+// also the forced-rebuild figures and static / forced-rebuild time per step;
+// with compare_threads, the one-thread figures, the speed-up and the bitwise
+// check).
 std::string run_pair_loop_benchmark(const BenchConfig& config);
 
 }  // namespace sphconv
