@@ -1,7 +1,9 @@
 #include "lib/method/neighbours.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <stdexcept>
+#include <string>
 
 #include "lib/method/slab_schedule.hpp"
 
@@ -54,6 +56,22 @@ std::size_t CellList<dim>::cell_of(const Vec<dim>& x) const {
 template <int dim>
 void CellList<dim>::bin(const std::vector<Vec<dim>>& x) const {
   sort_into_cells(x);
+  copy_sorted_coordinates(x);
+}
+
+template <int dim>
+void CellList<dim>::bin_in_cell_order(const std::vector<Vec<dim>>& x) const {
+  if (x.size() != sorted_.size())
+    throw std::logic_error("CellList::bin_in_cell_order: " + std::to_string(x.size()) + " points, the last cell_order had " +
+                           std::to_string(sorted_.size()));
+  // The stable counting sort of points already in cell order is the
+  // identity, and the starts of the cells are those of the unpermuted points.
+  std::iota(sorted_.begin(), sorted_.end(), 0u);
+  copy_sorted_coordinates(x);
+}
+
+template <int dim>
+void CellList<dim>::copy_sorted_coordinates(const std::vector<Vec<dim>>& x) const {
   for (auto& xi : sorted_coord_) xi.resize(x.size());
   for (std::size_t e = 0; e < x.size(); ++e)
     for (int i = 0; i < dim; ++i) sorted_coord_[i][e] = x[sorted_[e]][i];

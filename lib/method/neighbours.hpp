@@ -84,6 +84,13 @@ class CellList {
   // Sorts the points into the cells; for_each_pair_in_slab then enumerates
   // the pairs of a slab (concurrently for different slabs) until the next bin.
   void bin(const std::vector<Vec<dim>>& x) const;
+  // The same for x = the points of the last cell_order() permuted by its
+  // result: they are in cell order, so their sort is known (the identity,
+  // the same cells' starts) and only the coordinates are copied — the sort
+  // and every point's cell are not computed a second time (a moving step
+  // re-sorts and then bins the same points).  std::logic_error if x has not
+  // as many points as that cell_order() had.
+  void bin_in_cell_order(const std::vector<Vec<dim>>& x) const;
   // visitor.begin_row(k), visitor.pair(k, l, d, r²) for every pair of row k,
   // visitor.end_row(k), for every point k of slab j (in cell order).  A
   // visitor with cell(const CellCandidates&) is instead handed each cell's
@@ -108,6 +115,7 @@ class CellList {
   std::size_t cell_of(const Vec<dim>& x) const;
   // The counting sort of bin (start_, sorted_), without the coordinates' copy.
   void sort_into_cells(const std::vector<Vec<dim>>& x) const;
+  void copy_sorted_coordinates(const std::vector<Vec<dim>>& x) const;
 
   PeriodicBox<dim> box_;
   double radius_;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <stdexcept>
+#include <vector>
 #include <utility>
 
 #include "lib/method/neighbours.hpp"
@@ -83,6 +85,83 @@ TEST(Neighbours, CutOffIsStrict) {
   cells.find_pairs(p.x, pairs);
   EXPECT_EQ(pairs.size(), p.size());  // only nearest neighbours: N pairs on a ring
   for (double r : pairs.r) EXPECT_EQ(r, 0.125);
+}
+
+// What a visitor is handed, recorded: every pair (the pair() form) and every
+// cell's candidates with their coordinates (the cell() form).
+template <int dim>
+struct RecordPairs {
+  std::vector<double> seen;
+  void begin_row(std::uint32_t k) { seen.push_back(-1.0 - k); }
+  void end_row(std::uint32_t) {}
+  void pair(std::uint32_t k, std::uint32_t l, const Vec<dim>& d, double d2) {
+    seen.insert(seen.end(), {double(k), double(l), d2});
+    for (int i = 0; i < dim; ++i) seen.push_back(d[i]);
+  }
+};
+template <int dim>
+struct RecordCells {
+  std::vector<double> seen;
+  void begin_row(std::uint32_t) {}
+  void end_row(std::uint32_t) {}
+  void pair(std::uint32_t, std::uint32_t, const Vec<dim>&, double) {}
+  void cell(const CellCandidates<dim>& c) {
+    const auto run = [&](std::uint32_t e0, std::uint32_t e1) {
+      seen.insert(seen.end(), {double(e0), double(e1)});
+      for (std::uint32_t e = e0; e < e1; ++e) {
+        seen.push_back(c.id[e]);
+        for (int i = 0; i < dim; ++i) seen.push_back(c.x[i][e]);
+      }
+    };
+    run(c.begin, c.end);
+    for (int q = 0; q < c.forward; ++q) run(c.forward_begin[q], c.forward_end[q]);
+  }
+};
+
+template <int dim, class Visitor>
+std::vector<double> visit(const CellList<dim>& cells, const std::vector<Vec<dim>>& x) {
+  Visitor v;
+  for (long j = 0; j < cells.slabs(); ++j) cells.for_each_pair_in_slab(j, x, v);
+  return v.seen;
+}
+
+// Points re-sorted by cell_order and binned from that sort (a moving step's
+// rebuild) are binned as bin() bins them: the same pairs, candidates and
+// coordinates, in the same order.
+template <int dim>
+void expect_bin_in_cell_order_is_bin(double radius) {
+  PeriodicBox<dim> box;
+  box.periodic.fill(true);
+  auto p = make_jittered_lattice(box, 0.05, 0.9, 5);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> U(-0.03, 0.03);
+  const CellList<dim> sorted(box, radius), fresh(box, radius);
+  for (int step = 0; step < 3; ++step) {
+    for (auto& xk : p.x) {  // a motion that takes points out of their cells
+      for (int i = 0; i < dim; ++i) xk[i] += U(rng);
+      xk = box.wrap(xk);
+    }
+    p.permute(sorted.cell_order(p.x));
+    sorted.bin_in_cell_order(p.x);
+    fresh.bin(p.x);
+    // (One cell an axis: no cell() form, only pairs.)
+    const auto pairs = visit<dim, RecordPairs<dim>>(sorted, p.x);
+    EXPECT_GT(pairs.size(), 3 * p.size());
+    const auto fresh_pairs = visit<dim, RecordPairs<dim>>(fresh, p.x);
+    EXPECT_TRUE(pairs == fresh_pairs) << dim << "D, step " << step;
+    const auto cells_sorted = visit<dim, RecordCells<dim>>(sorted, p.x);
+    const auto cells_fresh = visit<dim, RecordCells<dim>>(fresh, p.x);
+    EXPECT_TRUE(cells_sorted == cells_fresh) << dim << "D, step " << step;
+  }
+  std::vector<Vec<dim>> fewer(p.x.begin(), p.x.end() - 1);
+  EXPECT_THROW(sorted.bin_in_cell_order(fewer), std::logic_error);
+}
+
+TEST(Neighbours, BinInCellOrderIsBin) {
+  expect_bin_in_cell_order_is_bin<1>(0.13);
+  expect_bin_in_cell_order_is_bin<2>(0.13);
+  expect_bin_in_cell_order_is_bin<3>(0.13);
+  expect_bin_in_cell_order_is_bin<2>(0.45);  // one or two cells an axis: the pair() path
 }
 
 TEST(Neighbours, PeriodicBoxMustExceedTwiceTheRadius) {
