@@ -31,13 +31,18 @@ struct PeriodicBox {
 
   // x brought back into [lo, hi) on periodic axes.
   Vec<dim> wrap(Vec<dim> x) const {
-    for (int i = 0; i < dim; ++i)
-      if (periodic[i]) {
-        const double L = hi[i] - lo[i];
-        x[i] -= L * std::floor((x[i] - lo[i]) / L);
-        if (x[i] >= hi[i]) x[i] -= L;  // round-off at the top
-      }
+    for (int i = 0; i < dim; ++i) x[i] = wrap_coordinate(i, x[i]);
     return x;
+  }
+  // Coordinate i of wrap(x), for loops that store it in place (a Vec
+  // returned by wrap and copied whole is read back as a vector from its
+  // elements' stores: a store-forwarding stall, most of a translation step).
+  double wrap_coordinate(int i, double v) const {
+    if (!periodic[i]) return v;
+    const double L = hi[i] - lo[i];
+    v -= L * std::floor((v - lo[i]) / L);
+    if (v >= hi[i]) v -= L;  // round-off at the top
+    return v;
   }
 };
 

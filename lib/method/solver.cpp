@@ -348,7 +348,7 @@ void Solver<dim>::move_particles(double t, double tau) {
       Vec<dim> x = particles_.x[k];
       double log_w = 0.0;
       for (int i = 0; i < substeps; ++i) x += dx, log_w += dlog_w;
-      particles_.x[k] = config_.box.wrap(x);
+      for (int i = 0; i < dim; ++i) particles_.x[k][i] = config_.box.wrap_coordinate(i, x[i]);
       if (!volume_preserving) particles_.w[k] *= std::exp(log_w);
     });
     return;
