@@ -99,7 +99,11 @@ struct OnTheFlyVisitor {
   alignas(64) std::uint32_t l_of[kRowChunk];
   alignas(64) double d_of[dim][kRowChunk];
   alignas(64) double d2_of[kRowChunk];
-  alignas(64) double coef_of[kRowChunk], s_of[kRowChunk], r_of[kRowChunk], uk_of[kRowChunk], wk_of[kRowChunk];
+  alignas(64) double coef_of[kRowChunk], s_of[kRowChunk], r_of[kRowChunk];
+  // u_k and w_k per pair, filled eight at a time (a row's last eight may
+  // spill up to seven past its end: the next row overwrites them).
+  static constexpr std::size_t kFill = 8;
+  alignas(64) double uk_of[kRowChunk + kFill], wk_of[kRowChunk + kFill];
   RowBuffer buf;
   static constexpr std::size_t kRows = kRowChunk;
   std::size_t rows = 0;
@@ -219,13 +223,17 @@ struct OnTheFlyVisitor {
         }
       }
     }
-    // u_k and w_k pair by pair, row by row (contiguous: not gathered by k).
+    // u_k and w_k pair by pair, row by row (contiguous: not gathered by k),
+    // in whole vectors: a row of twenty pairs is three stores, not twenty.
     double* __restrict uks = uk_of;
     double* __restrict wks = wk_of;
     for (std::size_t i = 0; i < rows; ++i) {
       const std::uint32_t k = row_k[i];
       const double uk = u[k], wk = w[k];
-      for (std::size_t j = row_begin[i]; j < row_end(i); ++j) uks[j] = uk, wks[j] = wk;
+      for (std::size_t j = row_begin[i]; j < row_end(i); j += kFill) {
+#pragma omp simd
+        for (std::size_t q = 0; q < kFill; ++q) uks[j + q] = uk, wks[j + q] = wk;
+      }
     }
     double* __restrict flow = buf.flow;
     double* __restrict c_kl = buf.c_kl;
