@@ -53,8 +53,9 @@ struct PairList {
 // The candidates of the points of one cell, for a visitor that finds its
 // pairs itself: the points begin .. end in cell order, with coordinates
 // x[i][e] and particles id[e]; for each, first the later points of the cell
-// (d = x_e − x_k), then those of each forward cell q in turn (d = (x_e − x_k)
-// + shift[q]); the pairs are those with |d|² < r2, in that order.
+// (d = x_e − x_k), then those of each forward run q in turn (d = (x_e − x_k)
+// + shift[q]; a run is one forward cell, or several contiguous in memory
+// with one shift); the pairs are those with |d|² < r2, in that order.
 template <int dim>
 struct CellCandidates {
   static constexpr int max_forward = (dim == 1 ? 3 : dim == 2 ? 9 : 27) / 2;
@@ -201,11 +202,21 @@ void CellList<dim>::for_each_pair_in_slab(long j, const std::vector<Vec<dim>>& x
         cc.id = sorted_.data();
         cc.r2 = r2;
         cc.begin = start_[c], cc.end = start_[c + 1];
-        cc.forward = count;
+        // Forward cells next to each other in memory (along the first axis,
+        // on the same side of a periodic seam) as one run: the same
+        // candidates in the same order, in fewer and longer runs (2D: 4 → 2,
+        // 3D: 13 → 5 away from the box's edges), so fewer masked tails.
+        int runs = 0;
         for (int q = 0; q < count; ++q) {
-          cc.forward_begin[q] = start_[cells[q]], cc.forward_end[q] = start_[cells[q] + 1];
-          cc.shift[q] = shift[q];
+          const std::uint32_t b0 = start_[cells[q]], b1 = start_[cells[q] + 1];
+          if (runs > 0 && cc.forward_end[runs - 1] == b0 && cc.shift[runs - 1] == shift[q]) {
+            cc.forward_end[runs - 1] = b1;
+          } else {
+            cc.forward_begin[runs] = b0, cc.forward_end[runs] = b1, cc.shift[runs] = shift[q];
+            ++runs;
+          }
         }
+        cc.forward = runs;
         visitor.cell(cc);
         continue;
       }
