@@ -27,6 +27,42 @@ std::string number(double v) {
   std::snprintf(s, sizeof s, "%.6g", v);
   return s;
 }
+
+// The step's two loops over all particles that stay on the calling thread
+// (as parallel regions, each a barrier, they cost more than they saved on
+// two threads): written so that they vectorise, for the same results.
+
+// max(0, a[k] b[k] over k), what the loop m = std::max(m, a[k] * b[k])
+// gives: the maximum of numbers is exact in any order, a NaN product is
+// passed over by every partial maximum as by std::max, and -0 never
+// displaces the +0 they start from.  Eight partial maxima, so that the loop
+// is not one chain of dependent comparisons.
+double max_product(const double* a, const double* b, std::size_t n) {
+  constexpr std::size_t lanes = 8;
+  double part[lanes] = {};
+  std::size_t k = 0;
+  for (; k + lanes <= n; k += lanes)
+#pragma GCC unroll 8
+    for (std::size_t i = 0; i < lanes; ++i) {
+      const double x = a[k + i] * b[k + i];
+      part[i] = part[i] < x ? x : part[i];  // std::max(part[i], x)
+    }
+  double m = 0.0;
+  for (; k < n; ++k) m = std::max(m, a[k] * b[k]);
+  for (double p : part) m = std::max(m, p);
+  return m;
+}
+
+// Whether some u[k] is not finite or above limit in magnitude (the blow-up
+// check's condition), without a branch per particle: |u| ≤ min(limit,
+// DBL_MAX) fails for every such u (and for NaN); the caller then finds the
+// first one with the exact condition.
+bool any_beyond(const double* u, std::size_t n, double limit) {
+  const double bound = std::min(limit, std::numeric_limits<double>::max());
+  bool out = false;
+  for (std::size_t k = 0; k < n; ++k) out |= !(std::abs(u[k]) <= bound);
+  return out;
+}
 }  // namespace
 
 BlowUp::BlowUp(const std::string& what, long step_, std::uint32_t particle_, std::vector<double> x_, double u_,
@@ -403,8 +439,7 @@ StepReport Solver<dim>::step(double t_max) {
       one_sided_.size() ? flux_->one_sided(one_sided_, w.data(), u.data(), mass_rate_.data(), c_max_.data()) : 0.0;
 
   // The local CFL bound of (46)/(54).
-  double bound = 0.0;
-  for (std::size_t k = 0; k < n; ++k) bound = std::max(bound, gamma_[k] * c_max_[k]);
+  const double bound = max_product(gamma_.data(), c_max_.data(), n);
   StepReport report;
   report.tau = config_.tau > 0.0 ? config_.tau
                : bound > 0.0     ? config_.cfl / bound
@@ -474,11 +509,12 @@ StepReport Solver<dim>::step(double t_max) {
   t_ += tau;
   ++steps_;
   const double limit = config_.blowup_factor * bound_;
-  for (std::size_t k = 0; k < n; ++k)
-    if (!std::isfinite(u[k]) || std::abs(u[k]) > limit) {
-      const Vec<dim>& xk = particles_.x[k];
-      throw BlowUp(steps_, particles_.id[k], std::vector<double>(xk.data(), xk.data() + dim), u[k], t_, limit);
-    }
+  if (any_beyond(u.data(), n, limit))
+    for (std::size_t k = 0; k < n; ++k)
+      if (!std::isfinite(u[k]) || std::abs(u[k]) > limit) {
+        const Vec<dim>& xk = particles_.x[k];
+        throw BlowUp(steps_, particles_.id[k], std::vector<double>(xk.data(), xk.data() + dim), u[k], t_, limit);
+      }
   if (config_.advection) check_quadrature();
   if (config_.advection || config_.rebuild_every_step) rebuild_geometry();
   return report;

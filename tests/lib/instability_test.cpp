@@ -5,11 +5,17 @@
 // Ω (Σ w(t) against Σ w(0)) stop the run.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
+#include "lib/method/flux_kernel.hpp"
+#include "lib/method/particles.hpp"
 #include "lib/method/solver.hpp"
+#include "lib/method/vector_field.hpp"
 #include "lib/harness/sweep.hpp"
 #include "tests/lib/scene_runs.hpp"
 
@@ -61,6 +67,43 @@ h = 0.01
 eps = 0.04
 tau = 0.001
 )";
+
+// A NaN or an infinity in u stops the step that meets it, and the report
+// names the first particle (in storage order) that is out of bounds, on
+// stored pairs and on the fly, with 1 and 2 threads.
+TEST(Instability, NonFiniteValuesStopTheFirstStep) {
+  PeriodicBox<1> box;
+  box.periodic[0] = true;
+  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity()})
+    for (PairStorage storage : {PairStorage::stored, PairStorage::on_the_fly})
+      for (int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        SolverConfig<1> c;
+        c.box = box;
+        c.eps = 0.03;
+        c.tau = 1e-4;
+        c.velocity = std::make_shared<ConstantField<1>>(Vec<1>(1.0));
+        c.pair_storage = storage;
+        ParticleSet<1> p = make_lattice(box, 0.005);
+        for (std::size_t k = 0; k < p.size(); ++k) p.u[k] = std::sin(2.0 * M_PI * p.x[k][0]);
+        p.u[157] = bad, p.u[40] = bad;  // two: the report must name the first
+        Solver<1> s(c, p, make_flux_kernel({FluxKind::burgers, 1.0, NumericalFluxKind::godunov}));
+        try {
+          s.step(1.0);
+          ADD_FAILURE() << "u = " << bad << " was stepped over";
+        } catch (const BlowUp& e) {
+          EXPECT_EQ(e.step, 1);
+          const auto& u = s.particles().u;
+          std::size_t first = 0;
+          while (first < u.size() && std::isfinite(u[first]) && std::abs(u[first]) <= e.bound) ++first;
+          ASSERT_LT(first, u.size());
+          EXPECT_EQ(e.particle, s.particles().id[first]);
+          EXPECT_FALSE(std::isfinite(e.u));
+        }
+      }
+  omp_set_num_threads(omp_get_num_procs());
+}
 
 TEST(Instability, TheBoundGrowsWithTheWeightRatioAndTheSource) {
   // t = 0.5: w(t)/w(0) down to 0.043, so u reaches ~15 from data ≤ 1 — above
