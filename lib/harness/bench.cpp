@@ -11,6 +11,7 @@
 #include <numeric>
 #include <random>
 #include <stdexcept>
+#include <thread>
 
 #include "lib/method/flux_kernel.hpp"
 #include "lib/harness/json.hpp"
@@ -137,6 +138,11 @@ std::string bench_in(const BenchConfig& c) {
     p.permute(order);
   }
   const auto input = p;  // the plain loop's particles, in the given order
+  // The caller's thread count back on every way out.
+  struct RestoreThreads {
+    int threads = omp_get_max_threads();
+    ~RestoreThreads() { omp_set_num_threads(threads); }
+  } restore_threads;
   omp_set_num_threads(c.threads);
 
   SolverConfig<dim> config;
@@ -176,11 +182,23 @@ std::string bench_in(const BenchConfig& c) {
   if (c.compare_threads) one = std::make_unique<Solver<dim>>(config, input, make_flux_kernel(choice));
   std::vector<double> one_wall, one_cpu;
   double rate_checksum = 0.0;
+  // Before a one-thread step, a pause: after a parallel region libgomp's
+  // workers spin for some milliseconds (its default wait policy) before they
+  // sleep, and a worker spinning beside the one-thread step is not what a
+  // one-thread run has (it may share the physical core, and it counts in
+  // the process's CPU time).  The two-thread step after it then pays for
+  // waking them (tens of microseconds: the speed-up errs low), and a core of
+  // a VM may run slow for a while after a pause (it errs high): see
+  // docs/performance.md, "Threads".
+  const auto one_thread_step = [&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    timed_step(*one, 1, one_wall, one_cpu);
+  };
   for (int r = 0; r < c.repeats; ++r) {
     // One step of each in turn, the first of the pair alternating.
-    if (one && r % 2 == 1) timed_step(*one, 1, one_wall, one_cpu);
+    if (one && r % 2 == 1) one_thread_step();
     timed_step(solver, c.threads, wall, cpu);
-    if (one && r % 2 == 0) timed_step(*one, 1, one_wall, one_cpu);
+    if (one && r % 2 == 0) one_thread_step();
     if (r == 0 && !c.moving)
       for (std::size_t k = 0; k < u_before.size(); ++k)
         rate_checksum += std::abs(solver.particles().w[k] * (u_before[k] - solver.particles().u[k]) / config.tau);

@@ -28,7 +28,9 @@ struct BenchConfig {
   // With threads > 1: also time the same steps on one thread, a second solver
   // from the same particles stepped in turn with the first (one step each,
   // alternately first), so that both see the same minute of a shared
-  // machine; report the speed-up and whether the two give the same bits.
+  // machine (a one-thread step after a 30 ms pause, so that the pool's
+  // workers have stopped spinning); report the speed-up and whether the two
+  // give the same bits.
   bool compare_threads = false;
 };
 

@@ -62,8 +62,8 @@ void CellList<dim>::bin(const std::vector<Vec<dim>>& x) const {
 template <int dim>
 void CellList<dim>::bin_in_cell_order(const std::vector<Vec<dim>>& x) const {
   if (x.size() != sorted_.size())
-    throw std::logic_error("CellList::bin_in_cell_order: " + std::to_string(x.size()) + " points, the last cell_order had " +
-                           std::to_string(sorted_.size()));
+    throw std::logic_error("CellList::bin_in_cell_order: " + std::to_string(x.size()) +
+                           " points, the last sort (cell_order) had " + std::to_string(sorted_.size()));
   // The stable counting sort of points already in cell order is the
   // identity, and the starts of the cells are those of the unpermuted points.
   std::iota(sorted_.begin(), sorted_.end(), 0u);

@@ -202,8 +202,9 @@ void CellList<dim>::for_each_pair_in_slab(long j, const std::vector<Vec<dim>>& x
         cc.id = sorted_.data();
         cc.r2 = r2;
         cc.begin = start_[c], cc.end = start_[c + 1];
-        // Forward cells next to each other in memory (along the first axis,
-        // on the same side of a periodic seam) as one run: the same
+        // Forward cells whose candidates follow each other in the sorted
+        // points (neighbours along the first axis, or with only empty cells
+        // between them) and that have one shift, as one run: the same
         // candidates in the same order, in fewer and longer runs (2D: 4 → 2,
         // 3D: 13 → 5 away from the box's edges), so fewer masked tails.
         int runs = 0;

@@ -2,6 +2,7 @@
 // the checksums that show a faster path computes the same thing, and the
 // one-thread comparison of --compare-threads.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <stdexcept>
 
@@ -37,7 +38,9 @@ TEST(Bench, CompareThreadsReportsTheSameBitsAsOneThread) {
     const Json single = bench(c);
     c.threads = 2;
     c.compare_threads = true;
+    const int before = omp_get_max_threads();
     const Json both = bench(c);
+    EXPECT_EQ(omp_get_max_threads(), before);  // the caller's thread count restored
     EXPECT_TRUE(both.at("threads_bitwise_equal").get<bool>());
     EXPECT_EQ(both.at("checksum").get<double>(), single.at("checksum").get<double>());
     EXPECT_GT(both.at("one_thread_seconds_per_step").get<double>(), 0.0);

@@ -74,6 +74,7 @@ tau = 0.001
 TEST(Instability, NonFiniteValuesStopTheFirstStep) {
   PeriodicBox<1> box;
   box.periodic[0] = true;
+  const int threads_before = omp_get_max_threads();
   for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
                      -std::numeric_limits<double>::infinity()})
     for (PairStorage storage : {PairStorage::stored, PairStorage::on_the_fly})
@@ -102,7 +103,7 @@ TEST(Instability, NonFiniteValuesStopTheFirstStep) {
           EXPECT_FALSE(std::isfinite(e.u));
         }
       }
-  omp_set_num_threads(omp_get_num_procs());
+  omp_set_num_threads(threads_before);
 }
 
 TEST(Instability, TheBoundGrowsWithTheWeightRatioAndTheSource) {

@@ -118,6 +118,37 @@ struct RecordCells {
   }
 };
 
+// The pairs a cell() visitor finds from its candidates, computed as the
+// pair() path computes them (d = x_l − x_k, plus the run's shift for a
+// forward run), recorded as RecordPairs records them.
+template <int dim>
+struct RecordCellPairs {
+  std::vector<double> seen;
+  void begin_row(std::uint32_t) {}
+  void end_row(std::uint32_t) {}
+  void pair(std::uint32_t, std::uint32_t, const Vec<dim>&, double) {}
+  void cell(const CellCandidates<dim>& c) {
+    const auto point = [&](std::uint32_t e) {
+      Vec<dim> p;
+      for (int i = 0; i < dim; ++i) p[i] = c.x[i][e];
+      return p;
+    };
+    for (std::uint32_t a = c.begin; a < c.end; ++a) {
+      seen.push_back(-1.0 - c.id[a]);
+      const auto offer = [&](std::uint32_t e, const Vec<dim>& d) {
+        const double d2 = d.squaredNorm();
+        if (!(d2 < c.r2)) return;
+        seen.insert(seen.end(), {double(c.id[a]), double(c.id[e]), d2});
+        for (int i = 0; i < dim; ++i) seen.push_back(d[i]);
+      };
+      for (std::uint32_t e = a + 1; e < c.end; ++e) offer(e, point(e) - point(a));
+      for (int q = 0; q < c.forward; ++q)
+        for (std::uint32_t e = c.forward_begin[q]; e < c.forward_end[q]; ++e)
+          offer(e, (point(e) - point(a)) + c.shift[q]);
+    }
+  }
+};
+
 template <int dim, class Visitor>
 std::vector<double> visit(const CellList<dim>& cells, const std::vector<Vec<dim>>& x) {
   Visitor v;
@@ -155,6 +186,35 @@ void expect_bin_in_cell_order_is_bin(double radius) {
   }
   std::vector<Vec<dim>> fewer(p.x.begin(), p.x.end() - 1);
   EXPECT_THROW(sorted.bin_in_cell_order(fewer), std::logic_error);
+}
+
+// The cell() form, whose forward cells contiguous in memory come as one run,
+// finds the pairs of the pair() form cell by cell, in its order, bitwise:
+// periodic boxes (shifted runs at the seams) and bounded ones (cells skipped
+// at the edges), sparse points (empty cells between runs).
+template <int dim>
+void expect_cell_runs_find_the_pairs(bool periodic, double h, double jitter, std::uint64_t seed) {
+  PeriodicBox<dim> box;
+  for (int i = 0; i < dim; ++i) box.lo[i] = -0.2 * i, box.hi[i] = 0.8 + 0.05 * i, box.periodic[i] = periodic;
+  auto p = make_jittered_lattice(box, h, jitter, seed);
+  std::mt19937_64 rng(seed);
+  std::vector<Vec<dim>> x;  // a third of the points dropped: some cells empty
+  for (const auto& xk : p.x)
+    if (rng() % 3 != 0) x.push_back(xk);
+  const CellList<dim> cells(box, 0.13);
+  cells.bin(x);
+  const auto pairs = visit<dim, RecordPairs<dim>>(cells, x);
+  EXPECT_GT(pairs.size(), 3 * x.size());
+  const auto from_runs = visit<dim, RecordCellPairs<dim>>(cells, x);
+  EXPECT_TRUE(from_runs == pairs) << dim << "D, periodic " << periodic;
+}
+
+TEST(Neighbours, CellRunsFindThePairsOfEachCell) {
+  for (bool periodic : {true, false}) {
+    expect_cell_runs_find_the_pairs<1>(periodic, 0.01, 0.9, 1);
+    expect_cell_runs_find_the_pairs<2>(periodic, 0.03, 0.9, 2);
+    expect_cell_runs_find_the_pairs<3>(periodic, 0.06, 0.9, 3);
+  }
 }
 
 TEST(Neighbours, BinInCellOrderIsBin) {
