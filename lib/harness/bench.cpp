@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <memory>
 #include <ctime>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -131,6 +131,7 @@ std::string bench_in(const BenchConfig& c) {
   for (std::size_t k = 0; k < p.size(); ++k)
     p.u[k] = c.data == "smooth" ? 0.5 + 0.5 * std::sin(2.0 * M_PI * p.x[k].sum()) : U(rng);
   if (c.data != "smooth" && c.data != "random") throw std::invalid_argument("bench: --data must be random or smooth");
+  if (c.compare_threads && c.threads < 2) throw std::invalid_argument("bench: --compare-threads needs --threads 2 or more");
   if (c.shuffled) {
     std::vector<std::uint32_t> order(p.size());
     std::iota(order.begin(), order.end(), 0u);
@@ -176,7 +177,6 @@ std::string bench_in(const BenchConfig& c) {
     wall_of.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
     cpu_of.push_back(process_cpu_seconds() - c0);
   };
-  if (c.compare_threads && c.threads < 2) throw std::invalid_argument("bench: --compare-threads needs --threads 2 or more");
   // The one-thread solver of --compare-threads (built before any step, from the same particles).
   std::unique_ptr<Solver<dim>> one;
   if (c.compare_threads) one = std::make_unique<Solver<dim>>(config, input, make_flux_kernel(choice));
@@ -249,12 +249,8 @@ std::string bench_in(const BenchConfig& c) {
     SolverConfig<dim> forced = config;
     forced.rebuild_every_step = true;
     Solver<dim> rebuilt(forced, input, make_flux_kernel(choice));
-    std::vector<double> forced_cpu;
-    for (int r = 0; r < c.repeats; ++r) {
-      const double c0 = process_cpu_seconds();
-      rebuilt.step(std::numeric_limits<double>::infinity());
-      forced_cpu.push_back(process_cpu_seconds() - c0);
-    }
+    std::vector<double> forced_wall, forced_cpu;
+    for (int r = 0; r < c.repeats; ++r) timed_step(rebuilt, c.threads, forced_wall, forced_cpu);
     const std::vector<double> forced_by_id = by_id(rebuilt);
     o["rebuild_every_step_cpu_seconds_per_step"] = median(forced_cpu);
     o["static_over_rebuild_time_per_step"] = step_cpu / median(forced_cpu);

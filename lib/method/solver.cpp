@@ -165,7 +165,6 @@ Solver<dim>::Solver(SolverConfig<dim> config, ParticleSet<dim> particles, std::u
 
 template <int dim>
 void Solver<dim>::rebuild_geometry() {
-  bool binned = false;  // the cell list holds the points as they are now
   if (steps_ > 0) {
     // Moving particles drift out of cell order: restore it (O(N)), so that
     // the pair loops keep neighbours close in memory.
@@ -178,8 +177,6 @@ void Solver<dim>::rebuild_geometry() {
       for (std::size_t k = 0; k < order.size(); ++k) w0[k] = w_initial_[order[k]];
       w_initial_.swap(w0);
     }
-    // Pairs on the fly: the points are binned from the sort just made.
-    if (!stored() && !lattice()) cells_.bin_in_cell_order(particles_.x), binned = true;
   }
   if (lattice()) {
     stencil_ = build_lattice_stencil<dim>(config_.box, stencil_.n, kernel_, (*config_.velocity)(Vec<dim>::Zero(), t_));
@@ -197,7 +194,10 @@ void Solver<dim>::rebuild_geometry() {
     return;
   }
   if (!stored()) {
-    if (!binned) cells_.bin(particles_.x);
+    // After the first step the points were just sorted by cell_order above:
+    // they are binned from that sort.
+    if (steps_ > 0) cells_.bin_in_cell_order(particles_.x);
+    else cells_.bin(particles_.x);
     update_directions(t_);
     return;
   }

@@ -99,12 +99,17 @@ struct RecordPairs {
     for (int i = 0; i < dim; ++i) seen.push_back(d[i]);
   }
 };
+// The rows and pairs a cell() visitor is never handed, as no-ops.
 template <int dim>
-struct RecordCells {
+struct CellsOnly {
   std::vector<double> seen;
   void begin_row(std::uint32_t) {}
   void end_row(std::uint32_t) {}
   void pair(std::uint32_t, std::uint32_t, const Vec<dim>&, double) {}
+};
+template <int dim>
+struct RecordCells : CellsOnly<dim> {
+  using CellsOnly<dim>::seen;
   void cell(const CellCandidates<dim>& c) {
     const auto run = [&](std::uint32_t e0, std::uint32_t e1) {
       seen.insert(seen.end(), {double(e0), double(e1)});
@@ -122,11 +127,8 @@ struct RecordCells {
 // pair() path computes them (d = x_l − x_k, plus the run's shift for a
 // forward run), recorded as RecordPairs records them.
 template <int dim>
-struct RecordCellPairs {
-  std::vector<double> seen;
-  void begin_row(std::uint32_t) {}
-  void end_row(std::uint32_t) {}
-  void pair(std::uint32_t, std::uint32_t, const Vec<dim>&, double) {}
+struct RecordCellPairs : CellsOnly<dim> {
+  using CellsOnly<dim>::seen;
   void cell(const CellCandidates<dim>& c) {
     const auto point = [&](std::uint32_t e) {
       Vec<dim> p;

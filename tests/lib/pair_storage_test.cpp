@@ -88,8 +88,6 @@ TEST(PairStorage, SameBits3D) { expect_same_bits<3>(false, NumericalFluxKind::ru
 TEST(PairStorage, SameBitsSpaceDependentVelocity) { expect_same_bits<2>(false, NumericalFluxKind::godunov, true); }
 TEST(PairStorage, SameBitsMovingParticles) { expect_same_bits<2>(true, NumericalFluxKind::godunov, false); }
 
-// The scalar form of the on-the-fly candidate filter (taken on a CPU without
-// AVX-512; lib/method/near_candidates.hpp), forced here: the same bits too.
 // Sets the scalar-only mode of the candidate filter for a scope.
 class ScalarCandidates {
  public:
@@ -97,6 +95,8 @@ class ScalarCandidates {
   ~ScalarCandidates() { near_candidates_scalar_only() = false; }
 };
 
+// The scalar form of the on-the-fly candidate filter (taken on a CPU without
+// AVX-512; lib/method/near_candidates.hpp), forced here: the same bits too.
 TEST(PairStorage, SameBitsWithTheScalarCandidateFilter) {
   const ScalarCandidates mode(true);
   expect_same_bits<1>(false, NumericalFluxKind::godunov, false);
