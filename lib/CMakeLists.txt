@@ -87,8 +87,17 @@ foreach(suffix IN ITEMS "" "_faults")
   else()
     set(_all "")
   endif()
-  add_library(sphconv_method${suffix} STATIC ${_all} $<TARGET_OBJECTS:sphconv_method_shared>
-              ${SPHCONV_FAULT_SENSITIVE_SOURCES})
+  # The fault-sensitive sources as an object library of their own, which
+  # depends on no other target: make starts them first.  (As sources of the
+  # static library they waited for every shared object, and the pair
+  # loops of flux_kernel.cpp, the longest compile of the build, then ran
+  # alone on one core with every test waiting for them.)
+  add_library(sphconv_method_own${suffix} OBJECT ${_all} ${SPHCONV_FAULT_SENSITIVE_SOURCES})
+  target_include_directories(sphconv_method_own${suffix} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(sphconv_method_own${suffix} PUBLIC ${_method_deps})
+  target_compile_options(sphconv_method_own${suffix} PRIVATE ${SPHCONV_METHOD_FP_OPTIONS})
+  add_library(sphconv_method${suffix} STATIC ${_all} $<TARGET_OBJECTS:sphconv_method_own${suffix}>
+              $<TARGET_OBJECTS:sphconv_method_shared>)
   target_include_directories(sphconv_method${suffix} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphconv>)
   target_link_libraries(sphconv_method${suffix} PUBLIC ${_method_deps})
@@ -98,6 +107,7 @@ foreach(suffix IN ITEMS "" "_faults")
   target_link_libraries(sphconv_harness${suffix} PUBLIC sphconv_method${suffix} sphconv_reference PkgConfig::TOMLPP
                         nlohmann_json::nlohmann_json)
 endforeach()
+target_compile_definitions(sphconv_method_own_faults PRIVATE SPHCONV_FAULT_INJECTION)
 target_compile_definitions(sphconv_method_faults PUBLIC SPHCONV_FAULT_INJECTION)
 add_library(sphconv::method ALIAS sphconv_method)
 add_library(sphconv::harness ALIAS sphconv_harness)

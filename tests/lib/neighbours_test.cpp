@@ -162,10 +162,10 @@ std::vector<double> visit(const CellList<dim>& cells, const std::vector<Vec<dim>
 // rebuild) are binned as bin() bins them: the same pairs, candidates and
 // coordinates, in the same order.
 template <int dim>
-void expect_bin_in_cell_order_is_bin(double radius) {
+void expect_bin_in_cell_order_is_bin(double radius, double spacing = 0.05) {
   PeriodicBox<dim> box;
   box.periodic.fill(true);
-  auto p = make_jittered_lattice(box, 0.05, 0.9, 5);
+  auto p = make_jittered_lattice(box, spacing, 0.9, 5);
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> U(-0.03, 0.03);
   const CellList<dim> sorted(box, radius), fresh(box, radius);
@@ -222,7 +222,9 @@ TEST(Neighbours, CellRunsFindThePairsOfEachCell) {
 TEST(Neighbours, BinInCellOrderIsBin) {
   expect_bin_in_cell_order_is_bin<1>(0.13);
   expect_bin_in_cell_order_is_bin<2>(0.13);
-  expect_bin_in_cell_order_is_bin<3>(0.13);
+  // (3D: 15³ points, ~31 neighbours each, 7 cells an axis; 20³ took 40 s
+  // under the sanitizers.)
+  expect_bin_in_cell_order_is_bin<3>(0.13, 1.0 / 15);
   expect_bin_in_cell_order_is_bin<2>(0.45);  // one or two cells an axis: the pair() path
 }
 
