@@ -5,6 +5,7 @@
 
 #include "lib/method/fault_injection.hpp"
 #include "lib/method/isa_clones.hpp"
+#include "lib/method/max_product.hpp"
 #include "lib/method/near_candidates.hpp"
 #include "lib/method/pair_geometry.hpp"
 #include "lib/method/terms_kernel.hpp"
@@ -294,9 +295,9 @@ class FluxKernelOf final : public FluxKernel {
     on_the_fly(p, w, u, rate, c_max, gamma);
   }
 
-  void pairs(const LatticeStencil& p, const double* w, const double* u, double* rate,
-             double* c_max) const override {
-    lattice(p, w, u, rate, c_max);
+  double pairs(const LatticeStencil& p, const double* w, const double* u, const double* gamma, double* rate,
+               double* c_max) const override {
+    return lattice(p, w, u, gamma, rate, c_max);
   }
 
   double one_sided(const OneSidedTerms& t, const double* w, const double* u, double* mass_rate,
@@ -392,20 +393,25 @@ class FluxKernelOf final : public FluxKernel {
   // axis on the threads, in each row the offsets in their order, and for
   // each offset the sites of the row in up to three runs of contiguous l
   // (the periodic wrap of the last axis), each a vectorised map with k's
-  // sums in place.
-  void lattice(const LatticeStencil& st, const double* w, const double* u, double* rate, double* c_max) const {
+  // sums in place.  A row's sites are its own (a gather writes only k), so
+  // the row is zeroed first and its part of the bound taken last, on the
+  // thread that sums it.
+  double lattice(const LatticeStencil& st, const double* w, const double* u, const double* gamma, double* rate,
+                 double* c_max) const {
     const long m = st.n.back();
     const long rows = static_cast<long>(st.sites()) / std::max(1L, m);
-    parallel_blocks(rows, [&](long row) { lattice_row(st, row, w, u, rate, c_max); });
+    return parallel_blocks_max(rows, [&](long row) { return lattice_row(st, row, w, u, gamma, rate, c_max); });
   }
-  SPHCONV_VECTOR_CLONES void lattice_row(const LatticeStencil& st, long row, const double* w, const double* u,
-                                         double* rate, double* c_max) const {
+  SPHCONV_VECTOR_CLONES double lattice_row(const LatticeStencil& st, long row, const double* w, const double* u,
+                                           const double* gamma, double* rate, double* c_max) const {
     const long m = st.n.back();
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(m);
     double* __restrict rk = rate + base;
     double* __restrict ck = c_max + base;
     const double* __restrict uk = u + base;
     const double* __restrict wk = w + base;
+    std::fill(rk, rk + m, 0.0);
+    std::fill(ck, ck + m, 0.0);
     // (Inlined, so that the loop is compiled for the copy's vector units.)
     for_each_stencil_run(st, row, [&](std::size_t p, long j0, long j1, long shift) __attribute__((always_inline)) {
       const double* __restrict ul = u + shift;
@@ -419,6 +425,7 @@ class FluxKernelOf final : public FluxKernel {
         ck[j] = std::max(c_old, c.c_kl);
       }
     });
+    return max_product(gamma + base, ck, static_cast<std::size_t>(m));
   }
 
   G g_;
@@ -460,7 +467,10 @@ namespace {
   throw std::invalid_argument("this flux kernel has no lattice form (pairs = \"lattice\" takes one flux term)");
 }
 }  // namespace
-void FluxKernel::pairs(const LatticeStencil&, const double*, const double*, double*, double*) const { no_lattice(); }
+double FluxKernel::pairs(const LatticeStencil&, const double*, const double*, const double*, double*,
+                         double*) const {
+  no_lattice();
+}
 
 std::unique_ptr<FluxKernel> make_flux_kernel(const FluxChoice& c) {
   if (c.terms.size() >= 2) return make_terms_kernel(c.terms, c.numerical_flux);

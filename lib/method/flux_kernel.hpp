@@ -78,11 +78,15 @@ class FluxKernel {
                      double* gamma) const = 0;
 
   // The lattice's pairs (lattice_stencil.hpp): for every site k, over the
-  // stencil's offsets in their order, mass_rate[k] += w_k w_l coef g(s, u_k,
-  // u_l) and c_max[k] = max(c_max[k], C(s, u_k, u_l)), l = k + o.  Sites in
-  // row-major order.  The CFL sums are fixed (the solver adds them once).
-  virtual void pairs(const LatticeStencil& p, const double* w, const double* u, double* mass_rate,
-                     double* c_max) const;
+  // stencil's offsets in their order, mass_rate[k] = Σ_o w_k w_l coef g(s,
+  // u_k, u_l) and c_max[k] = max(0, C(s, u_k, u_l) over o), l = k + o:
+  // written, not added to (each row of sites is zeroed by the thread that
+  // sums it, so that the step has no serial pass to clear them).  Sites in
+  // row-major order.  The CFL sums gamma are fixed (the solver adds them
+  // once); returns max(0, gamma[k] c_max[k] over k), the bound of (54), each
+  // thread taking it over its rows as they are completed.
+  virtual double pairs(const LatticeStencil& p, const double* w, const double* u, const double* gamma,
+                       double* mass_rate, double* c_max) const;
 
   // mass_rate[k] += w_k coef g(s, u_k, b); c_max[k] = max(c_max[k], C(s, u_k, b)).
   // Returns Σ w_k coef g, the total rate of mass the boundary terms remove.

@@ -10,6 +10,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <ctime>
 #include <vector>
 
@@ -92,6 +93,46 @@ void parallel_blocks(long n, F&& f) {
 #pragma omp for schedule(static) nowait
     for (long i = 0; i < n; ++i) f(i);
   });
+}
+
+// The same, each f(i) returning a number ≥ 0 (never NaN): their maximum, and
+// 0 for n = 0.  The maximum is exact in any order, so it is the same for
+// any number of threads.
+template <class F>
+double parallel_blocks_max(long n, F&& f) {
+  double m = 0.0;
+  if (n == 1 || omp_get_max_threads() == 1) {
+    for (long i = 0; i < n; ++i) m = std::max(m, f(i));
+    return m;
+  }
+  on_the_run_threads([&] {
+    double mine = 0.0;
+#pragma omp for schedule(static) nowait
+    for (long i = 0; i < n; ++i) mine = std::max(mine, f(i));
+#pragma omp critical(sphconv_parallel_blocks_max)
+    m = std::max(m, mine);
+  });
+  return m;
+}
+
+// The same, each f(i) returning a bool: whether any of them is true.
+template <class F>
+bool parallel_blocks_any(long n, F&& f) {
+  bool any = false;
+  if (n == 1 || omp_get_max_threads() == 1) {
+    for (long i = 0; i < n; ++i) any |= f(i);
+    return any;
+  }
+  on_the_run_threads([&] {
+    bool mine = false;
+#pragma omp for schedule(static) nowait
+    for (long i = 0; i < n; ++i) mine |= f(i);
+    if (mine) {
+#pragma omp atomic write
+      any = true;
+    }
+  });
+  return any;
 }
 
 // f(j) for every slab, pass after pass, the slabs of a pass on the threads of

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "lib/method/fault_injection.hpp"
+#include "lib/method/max_product.hpp"
 #include "lib/method/slab_schedule.hpp"
 
 namespace sphconv {
@@ -28,41 +29,6 @@ std::string number(double v) {
   return s;
 }
 
-// The step's two loops over all particles that stay on the calling thread
-// (as parallel regions, each a barrier, they cost more than they saved on
-// two threads): written so that they vectorise, for the same results.
-
-// max(0, a[k] b[k] over k), what the loop m = std::max(m, a[k] * b[k])
-// gives: the maximum of numbers is exact in any order, a NaN product is
-// passed over by every partial maximum as by std::max, and -0 never
-// displaces the +0 they start from.  Eight partial maxima, so that the loop
-// is not one chain of dependent comparisons.
-double max_product(const double* a, const double* b, std::size_t n) {
-  constexpr std::size_t lanes = 8;
-  double part[lanes] = {};
-  std::size_t k = 0;
-  for (; k + lanes <= n; k += lanes)
-#pragma GCC unroll 8
-    for (std::size_t i = 0; i < lanes; ++i) {
-      const double x = a[k + i] * b[k + i];
-      part[i] = part[i] < x ? x : part[i];  // std::max(part[i], x)
-    }
-  double m = 0.0;
-  for (; k < n; ++k) m = std::max(m, a[k] * b[k]);
-  for (double p : part) m = std::max(m, p);
-  return m;
-}
-
-// Whether some u[k] is not finite or above limit in magnitude (the blow-up
-// check's condition), without a branch per particle: |u| ≤ min(limit,
-// DBL_MAX) fails for every such u (and for NaN); the caller then finds the
-// first one with the exact condition.
-bool any_beyond(const double* u, std::size_t n, double limit) {
-  const double bound = std::min(limit, std::numeric_limits<double>::max());
-  bool out = false;
-  for (std::size_t k = 0; k < n; ++k) out |= !(std::abs(u[k]) <= bound);
-  return out;
-}
 }  // namespace
 
 BlowUp::BlowUp(const std::string& what, long step_, std::uint32_t particle_, std::vector<double> x_, double u_,
@@ -425,21 +391,24 @@ StepReport Solver<dim>::step(double t_max) {
     else if (config_.boundary) update_boundary(t_);  // b(x̄, t)
   }
 
-  std::fill(mass_rate_.begin(), mass_rate_.end(), 0.0);
-  std::fill(c_max_.begin(), c_max_.end(), 0.0);
-  if (stored()) {
-    flux_->pairs(terms_, w.data(), u.data(), mass_rate_.data(), c_max_.data());
-  } else if (lattice()) {
-    flux_->pairs(stencil_, w.data(), u.data(), mass_rate_.data(), c_max_.data());
+  // The local CFL bound of (46)/(54), max_k Γ_k c_max[k]: the lattice's
+  // loop takes it on its threads with its rows (and zeroes its own sums).
+  double bound = 0.0;
+  if (lattice()) {
+    bound = flux_->pairs(stencil_, w.data(), u.data(), gamma_.data(), mass_rate_.data(), c_max_.data());
   } else {
-    std::fill(gamma_.begin(), gamma_.end(), 0.0);  // (54), summed by the same loop
-    flux_->pairs(on_the_fly_pairs(t_), w.data(), u.data(), mass_rate_.data(), c_max_.data(), gamma_.data());
+    std::fill(mass_rate_.begin(), mass_rate_.end(), 0.0);
+    std::fill(c_max_.begin(), c_max_.end(), 0.0);
+    if (stored()) {
+      flux_->pairs(terms_, w.data(), u.data(), mass_rate_.data(), c_max_.data());
+    } else {
+      std::fill(gamma_.begin(), gamma_.end(), 0.0);  // (54), summed by the same loop
+      flux_->pairs(on_the_fly_pairs(t_), w.data(), u.data(), mass_rate_.data(), c_max_.data(), gamma_.data());
+    }
   }
   const double boundary_rate =
       one_sided_.size() ? flux_->one_sided(one_sided_, w.data(), u.data(), mass_rate_.data(), c_max_.data()) : 0.0;
-
-  // The local CFL bound of (46)/(54).
-  const double bound = max_product(gamma_.data(), c_max_.data(), n);
+  if (!lattice() || one_sided_.size()) bound = max_product(gamma_.data(), c_max_.data(), n);
   StepReport report;
   report.tau = config_.tau > 0.0 ? config_.tau
                : bound > 0.0     ? config_.cfl / bound
@@ -491,7 +460,16 @@ StepReport Solver<dim>::step(double t_max) {
       growth += div * (std::abs(flux_->physical(1.0, 0.0)) + bound_ * flux_->max_abs_df(-bound_, bound_));
   }
   bound_ += tau * growth;
-  parallel_blocks(static_cast<long>(n), [&](long k) { u[k] -= tau * mass_rate_[k] / w[k]; });
+  // The update, and without advection (the bound is then final) the
+  // blow-up check's test in the same pass, block by block on the threads.
+  const double limit = config_.blowup_factor * bound_;
+  constexpr long block = 4096;
+  const bool check_now = !config_.advection;
+  bool beyond = parallel_blocks_any((static_cast<long>(n) + block - 1) / block, [&](long b) {
+    const std::size_t k0 = static_cast<std::size_t>(b * block), k1 = std::min(n, k0 + block);
+    for (std::size_t k = k0; k < k1; ++k) u[k] -= tau * mass_rate_[k] / w[k];
+    return check_now && any_beyond(u.data() + k0, k1 - k0, limit);
+  });
   if (config_.advection) {
     const auto [lo, hi] = std::minmax_element(u.begin(), u.end());
     if (lo != u.end()) report.convex_lo = *lo, report.convex_hi = *hi;
@@ -505,16 +483,18 @@ StepReport Solver<dim>::step(double t_max) {
       compression = std::max(compression, ratio);
     }
     bound_ *= compression;
+    beyond = any_beyond(u.data(), n, config_.blowup_factor * bound_);
   }
   t_ += tau;
   ++steps_;
-  const double limit = config_.blowup_factor * bound_;
-  if (any_beyond(u.data(), n, limit))
+  if (beyond) {
+    const double limit_now = config_.blowup_factor * bound_;
     for (std::size_t k = 0; k < n; ++k)
-      if (!std::isfinite(u[k]) || std::abs(u[k]) > limit) {
+      if (!std::isfinite(u[k]) || std::abs(u[k]) > limit_now) {
         const Vec<dim>& xk = particles_.x[k];
-        throw BlowUp(steps_, particles_.id[k], std::vector<double>(xk.data(), xk.data() + dim), u[k], t_, limit);
+        throw BlowUp(steps_, particles_.id[k], std::vector<double>(xk.data(), xk.data() + dim), u[k], t_, limit_now);
       }
+  }
   if (config_.advection) check_quadrature();
   if (config_.advection || config_.rebuild_every_step) rebuild_geometry();
   return report;

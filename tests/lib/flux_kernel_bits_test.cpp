@@ -86,11 +86,15 @@ void scalar_stored(const G& g, const PairTerms& t, State& st) {
   }
 }
 
-// The lattice's gather as a plain scalar loop over for_each_stencil_run.
+// The lattice's gather as a plain scalar loop over for_each_stencil_run,
+// from zero sums; returns max(0, gamma[k] c_max[k]) as the solver's serial
+// loop took it.
 template <class G>
-void scalar_lattice(const G& g, const LatticeStencil& st, State& s) {
+double scalar_lattice(const G& g, const LatticeStencil& st, const std::vector<double>& gamma, State& s) {
   const long m = st.n.back();
   const long rows = static_cast<long>(st.sites()) / m;
+  std::fill(s.rate.begin(), s.rate.end(), 0.0);
+  std::fill(s.c_max.begin(), s.c_max.end(), 0.0);
   for (long row = 0; row < rows; ++row) {
     const std::size_t base = static_cast<std::size_t>(row * m);
     for_each_stencil_run(st, row, [&](std::size_t p, long j0, long j1, long shift) {
@@ -102,6 +106,9 @@ void scalar_lattice(const G& g, const LatticeStencil& st, State& s) {
       }
     });
   }
+  double bound = 0.0;
+  for (std::size_t k = 0; k < gamma.size(); ++k) bound = std::max(bound, gamma[k] * s.c_max[k]);
+  return bound;
 }
 
 std::size_t differing(const State& a, const State& b) {
@@ -125,9 +132,17 @@ void expect_same_bits(const G& g, FluxKind flux, NumericalFluxKind nf, const cha
   const LatticeStencil st =
       build_lattice_stencil<2>(box, sites, Kernel<2>(KernelKind::wendland_c2, 0.1), Vec<2>(0.8, -0.6));
   State lib2 = random_state(40 * 37, 9), ref2 = lib2;
-  make_flux_kernel({flux, 1.0, nf})->pairs(st, lib2.w.data(), lib2.u.data(), lib2.rate.data(), lib2.c_max.data());
-  scalar_lattice(g, st, ref2);
+  // The lattice's loop writes its sums (the random c_max it is given must
+  // not survive) and returns the bound.
+  std::vector<double> gamma(lib2.u.size());
+  std::mt19937_64 rng(10);
+  for (double& x : gamma) x = std::uniform_real_distribution<double>(1.0, 3.0)(rng);
+  const double bound = make_flux_kernel({flux, 1.0, nf})
+                           ->pairs(st, lib2.w.data(), lib2.u.data(), gamma.data(), lib2.rate.data(), lib2.c_max.data());
+  const double ref_bound = scalar_lattice(g, st, gamma, ref2);
   EXPECT_EQ(differing(lib2, ref2), 0u) << name << ", lattice";
+  EXPECT_GT(ref_bound, 0.0) << name;
+  EXPECT_EQ(bound, ref_bound) << name << ", the lattice's bound";
 }
 
 TEST(FluxKernelBits, TheVectorCopiesGiveTheScalarLoopsBits) {
