@@ -143,6 +143,19 @@ void expect_same_bits(const G& g, FluxKind flux, NumericalFluxKind nf, const cha
   EXPECT_EQ(differing(lib2, ref2), 0u) << name << ", lattice";
   EXPECT_GT(ref_bound, 0.0) << name;
   EXPECT_EQ(bound, ref_bound) << name << ", the lattice's bound";
+  // Every site counts: a row's first and last sites, the last row's, one
+  // inside, each made the maximum by a large Γ.
+  for (std::size_t k : {std::size_t{0}, std::size_t{36}, std::size_t{37}, std::size_t{20 * 37 + 11},
+                        std::size_t{40 * 37 - 1}}) {
+    std::vector<double> spike(gamma.size(), 1.0);
+    spike[k] = 1e6;
+    State again = random_state(40 * 37, 9);
+    const double b = make_flux_kernel({flux, 1.0, nf})
+                         ->pairs(st, again.w.data(), again.u.data(), spike.data(), again.rate.data(),
+                                 again.c_max.data());
+    ASSERT_GT(ref2.c_max[k], 0.0) << name << ", site " << k;
+    EXPECT_EQ(b, 1e6 * ref2.c_max[k]) << name << ", the bound with site " << k << "'s Γ large";
+  }
 }
 
 TEST(FluxKernelBits, TheVectorCopiesGiveTheScalarLoopsBits) {
