@@ -25,6 +25,13 @@ add_dependencies(lib_tests sphconv)
 # otherwise see g++ fuse a·b + c differently at two sites in a build with
 # FMA (-DSPHCONV_NATIVE=ON).
 target_compile_options(lib_tests PRIVATE -ffp-contract=off)
+# GoogleTest's and Eigen's headers (through the solver's) parsed once, not
+# in each file (the Release build of lib_tests took ~20% less CPU).  Not in
+# cli_version_test.cpp: there g++ 12 then warns, falsely (-Warray-bounds in
+# char_traits.h), of its chains of std::string operator+.
+target_precompile_headers(lib_tests PRIVATE <gtest/gtest.h> <cmath> <vector> <random> <numbers> <string> <algorithm>
+                          <fstream> <filesystem> ${PROJECT_SOURCE_DIR}/lib/method/solver.hpp)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lib/cli_version_test.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 gtest_discover_tests(lib_tests DISCOVERY_TIMEOUT 60)
 
 # The two layers of lib/: the method alone links and runs (it links only
