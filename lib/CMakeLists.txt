@@ -101,7 +101,6 @@ foreach(suffix IN ITEMS "" "_faults")
   target_include_directories(sphconv_method${suffix} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sphconv>)
   target_link_libraries(sphconv_method${suffix} PUBLIC ${_method_deps})
-  target_compile_options(sphconv_method${suffix} PRIVATE ${SPHCONV_METHOD_FP_OPTIONS})
 
   add_library(sphconv_harness${suffix} STATIC ${_all} $<TARGET_OBJECTS:sphconv_harness_shared>)
   target_link_libraries(sphconv_harness${suffix} PUBLIC sphconv_method${suffix} sphconv_reference PkgConfig::TOMLPP

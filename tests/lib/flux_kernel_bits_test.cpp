@@ -9,7 +9,10 @@
 // signs: every branch of the E-fluxes).
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -131,31 +134,41 @@ void expect_same_bits(const G& g, FluxKind flux, NumericalFluxKind nf, const cha
   const std::vector<long> sites{40, 37};  // an odd last axis: runs of every length
   const LatticeStencil st =
       build_lattice_stencil<2>(box, sites, Kernel<2>(KernelKind::wendland_c2, 0.1), Vec<2>(0.8, -0.6));
-  State lib2 = random_state(40 * 37, 9), ref2 = lib2;
-  // The lattice's loop writes its sums (the random c_max it is given must
-  // not survive) and returns the bound.
-  std::vector<double> gamma(lib2.u.size());
+  State ref2 = random_state(40 * 37, 9);
+  std::vector<double> gamma(ref2.u.size());
   std::mt19937_64 rng(10);
   for (double& x : gamma) x = std::uniform_real_distribution<double>(1.0, 3.0)(rng);
-  const double bound = make_flux_kernel({flux, 1.0, nf})
-                           ->pairs(st, lib2.w.data(), lib2.u.data(), gamma.data(), lib2.rate.data(), lib2.c_max.data());
   const double ref_bound = scalar_lattice(g, st, gamma, ref2);
-  EXPECT_EQ(differing(lib2, ref2), 0u) << name << ", lattice";
   EXPECT_GT(ref_bound, 0.0) << name;
-  EXPECT_EQ(bound, ref_bound) << name << ", the lattice's bound";
-  // Every site counts: a row's first and last sites, the last row's, one
-  // inside, each made the maximum by a large Γ.
-  for (std::size_t k : {std::size_t{0}, std::size_t{36}, std::size_t{37}, std::size_t{20 * 37 + 11},
-                        std::size_t{40 * 37 - 1}}) {
-    std::vector<double> spike(gamma.size(), 1.0);
-    spike[k] = 1e6;
-    State again = random_state(40 * 37, 9);
-    const double b = make_flux_kernel({flux, 1.0, nf})
-                         ->pairs(st, again.w.data(), again.u.data(), spike.data(), again.rate.data(),
-                                 again.c_max.data());
-    ASSERT_GT(ref2.c_max[k], 0.0) << name << ", site " << k;
-    EXPECT_EQ(b, 1e6 * ref2.c_max[k]) << name << ", the bound with site " << k << "'s Γ large";
+  const int threads_before = omp_get_max_threads();
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);  // 2: the rows and the bound's parts on two threads
+    // The lattice's loop writes its sums (NaN given must not survive) and
+    // returns the bound.
+    State lib2 = random_state(40 * 37, 9);
+    std::fill(lib2.rate.begin(), lib2.rate.end(), std::numeric_limits<double>::quiet_NaN());
+    std::fill(lib2.c_max.begin(), lib2.c_max.end(), std::numeric_limits<double>::quiet_NaN());
+    const double bound = make_flux_kernel({flux, 1.0, nf})
+                             ->pairs(st, lib2.w.data(), lib2.u.data(), gamma.data(), lib2.rate.data(),
+                                     lib2.c_max.data());
+    EXPECT_EQ(differing(lib2, ref2), 0u) << name << ", lattice, " << threads << " threads";
+    EXPECT_EQ(bound, ref_bound) << name << ", the lattice's bound, " << threads << " threads";
+    // Every site counts: a row's first and last sites, the last row's, one
+    // inside, each made the maximum by a large Γ.
+    for (std::size_t k : {std::size_t{0}, std::size_t{36}, std::size_t{37}, std::size_t{20 * 37 + 11},
+                          std::size_t{40 * 37 - 1}}) {
+      std::vector<double> spike(gamma.size(), 1.0);
+      spike[k] = 1e6;
+      State again = random_state(40 * 37, 9);
+      const double b = make_flux_kernel({flux, 1.0, nf})
+                           ->pairs(st, again.w.data(), again.u.data(), spike.data(), again.rate.data(),
+                                   again.c_max.data());
+      ASSERT_GT(ref2.c_max[k], 0.0) << name << ", site " << k;
+      EXPECT_EQ(b, 1e6 * ref2.c_max[k]) << name << ", the bound with site " << k << "'s Γ large, " << threads
+                                        << " threads";
+    }
   }
+  omp_set_num_threads(threads_before);
 }
 
 TEST(FluxKernelBits, TheVectorCopiesGiveTheScalarLoopsBits) {

@@ -70,39 +70,46 @@ tau = 0.001
 
 // A NaN or an infinity in u stops the step that meets it, and the report
 // names the first particle (in storage order) that is out of bounds, on
-// stored pairs and on the fly, with 1 and 2 threads.
+// stored pairs, on the fly and on the lattice, with 1 and 2 threads.  With
+// 10,000 particles the update's blow-up test runs in blocks of 4,096 on
+// the threads: the bad values sit in blocks 1 and 2, or in 0 and 2.
 TEST(Instability, NonFiniteValuesStopTheFirstStep) {
   PeriodicBox<1> box;
   box.periodic[0] = true;
   const int threads_before = omp_get_max_threads();
   for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
                      -std::numeric_limits<double>::infinity()})
-    for (PairStorage storage : {PairStorage::stored, PairStorage::on_the_fly})
-      for (int threads : {1, 2}) {
-        omp_set_num_threads(threads);
-        SolverConfig<1> c;
-        c.box = box;
-        c.eps = 0.03;
-        c.tau = 1e-4;
-        c.velocity = std::make_shared<ConstantField<1>>(Vec<1>(1.0));
-        c.pair_storage = storage;
-        ParticleSet<1> p = make_lattice(box, 0.005);
-        for (std::size_t k = 0; k < p.size(); ++k) p.u[k] = std::sin(2.0 * M_PI * p.x[k][0]);
-        p.u[157] = bad, p.u[40] = bad;  // two: the report must name the first
-        Solver<1> s(c, p, make_flux_kernel({FluxKind::burgers, 1.0, NumericalFluxKind::godunov}));
-        try {
-          s.step(1.0);
-          ADD_FAILURE() << "u = " << bad << " was stepped over";
-        } catch (const BlowUp& e) {
-          EXPECT_EQ(e.step, 1);
-          const auto& u = s.particles().u;
-          std::size_t first = 0;
-          while (first < u.size() && std::isfinite(u[first]) && std::abs(u[first]) <= e.bound) ++first;
-          ASSERT_LT(first, u.size());
-          EXPECT_EQ(e.particle, s.particles().id[first]);
-          EXPECT_FALSE(std::isfinite(e.u));
+    for (PairStorage storage : {PairStorage::stored, PairStorage::on_the_fly, PairStorage::lattice})
+      for (std::size_t first_bad : {std::size_t{4100}, std::size_t{40}})
+        for (int threads : {1, 2}) {
+          omp_set_num_threads(threads);
+          SolverConfig<1> c;
+          c.box = box;
+          c.eps = 4e-4;
+          c.tau = 1e-5;
+          c.velocity = std::make_shared<ConstantField<1>>(Vec<1>(1.0));
+          c.pair_storage = storage;
+          ParticleSet<1> p = make_lattice(box, 1e-4);
+          ASSERT_EQ(p.size(), 10000u);
+          for (std::size_t k = 0; k < p.size(); ++k) p.u[k] = std::sin(2.0 * M_PI * p.x[k][0]);
+          p.u[9000] = bad, p.u[first_bad] = bad;  // two: the report must name the first
+          Solver<1> s(c, p, make_flux_kernel({FluxKind::burgers, 1.0, NumericalFluxKind::godunov}));
+          try {
+            s.step(1.0);
+            ADD_FAILURE() << "u = " << bad << " was stepped over";
+          } catch (const BlowUp& e) {
+            EXPECT_EQ(e.step, 1);
+            const auto& u = s.particles().u;
+            std::size_t first = 0;
+            while (first < u.size() && std::isfinite(u[first]) && std::abs(u[first]) <= e.bound) ++first;
+            ASSERT_LT(first, u.size());
+            EXPECT_EQ(e.particle, s.particles().id[first]);
+            EXPECT_FALSE(std::isfinite(e.u));
+            if (first_bad > 4096) {
+              EXPECT_GE(first, 4096u) << "the first bad particle is in block 1";
+            }
+          }
         }
-      }
   omp_set_num_threads(threads_before);
 }
 
