@@ -462,7 +462,7 @@ StepReport Solver<dim>::step(double t_max) {
   bound_ += tau * growth;
   // The update, and without advection (the bound is then final) the
   // blow-up check's test in the same pass, block by block on the threads.
-  const double limit = config_.blowup_factor * bound_;
+  double limit = config_.blowup_factor * bound_;
   constexpr long block = 4096;
   const bool check_now = !config_.advection;
   bool beyond = parallel_blocks_any((static_cast<long>(n) + block - 1) / block, [&](long b) {
@@ -483,18 +483,17 @@ StepReport Solver<dim>::step(double t_max) {
       compression = std::max(compression, ratio);
     }
     bound_ *= compression;
-    beyond = any_beyond(u.data(), n, config_.blowup_factor * bound_);
+    limit = config_.blowup_factor * bound_;
+    beyond = any_beyond(u.data(), n, limit);
   }
   t_ += tau;
   ++steps_;
-  if (beyond) {
-    const double limit_now = config_.blowup_factor * bound_;
+  if (beyond)
     for (std::size_t k = 0; k < n; ++k)
-      if (!std::isfinite(u[k]) || std::abs(u[k]) > limit_now) {
+      if (!std::isfinite(u[k]) || std::abs(u[k]) > limit) {
         const Vec<dim>& xk = particles_.x[k];
-        throw BlowUp(steps_, particles_.id[k], std::vector<double>(xk.data(), xk.data() + dim), u[k], t_, limit_now);
+        throw BlowUp(steps_, particles_.id[k], std::vector<double>(xk.data(), xk.data() + dim), u[k], t_, limit);
       }
-  }
   if (config_.advection) check_quadrature();
   if (config_.advection || config_.rebuild_every_step) rebuild_geometry();
   return report;
