@@ -80,59 +80,55 @@ void parallel_for_each(long n, F&& f, double& sink = worker_cpu_seconds()) {
       sink);
 }
 
-// The same in one contiguous block of i per thread (static schedule), for
-// loops whose iterations cost alike and whose neighbours share data (the
-// lattice's rows: the rows around row i are in cache for row i + 1).
+// f(i) for i = 0 .. n − 1 in one contiguous block of i per thread (static
+// schedule), for loops whose iterations cost alike and whose neighbours
+// share data (the lattice's rows: the rows around row i are in cache for row
+// i + 1), and the f(i) combined: combine(...combine(identity, f(i0)), ...)
+// over each thread's block, then the threads' parts in the order they
+// finish.  So `combine` must be exact in any order (associative and
+// commutative to the bit, as max and `or` are, not a floating-point sum).
+// identity for n = 0.  Every f(i) is called.
+template <class T, class F, class Combine>
+T parallel_blocks_reduce(long n, T identity, F&& f, Combine&& combine) {
+  T all = identity;
+  if (n == 1 || omp_get_max_threads() == 1) {
+    for (long i = 0; i < n; ++i) all = combine(all, f(i));
+    return all;
+  }
+  on_the_run_threads([&] {
+    T mine = identity;
+#pragma omp for schedule(static) nowait
+    for (long i = 0; i < n; ++i) mine = combine(mine, f(i));
+#pragma omp critical(sphconv_parallel_blocks_reduce)
+    all = combine(all, mine);
+  });
+  return all;
+}
+
+// The same without a result.
 template <class F>
 void parallel_blocks(long n, F&& f) {
-  if (n == 1 || omp_get_max_threads() == 1) {
-    for (long i = 0; i < n; ++i) f(i);
-    return;
-  }
-  on_the_run_threads([&] {
-#pragma omp for schedule(static) nowait
-    for (long i = 0; i < n; ++i) f(i);
-  });
+  parallel_blocks_reduce(
+      n, 0,
+      [&](long i) {
+        f(i);
+        return 0;
+      },
+      [](int, int) { return 0; });
 }
 
-// The same, each f(i) returning a number ≥ 0 (never NaN): their maximum, and
-// 0 for n = 0.  The maximum is exact in any order, so it is the same for
-// any number of threads.
+// Each f(i) returning a number ≥ 0 (never NaN): their maximum, 0 for n = 0.
+// The maximum is exact in any order, so it is the same for any number of
+// threads.
 template <class F>
 double parallel_blocks_max(long n, F&& f) {
-  double m = 0.0;
-  if (n == 1 || omp_get_max_threads() == 1) {
-    for (long i = 0; i < n; ++i) m = std::max(m, f(i));
-    return m;
-  }
-  on_the_run_threads([&] {
-    double mine = 0.0;
-#pragma omp for schedule(static) nowait
-    for (long i = 0; i < n; ++i) mine = std::max(mine, f(i));
-#pragma omp critical(sphconv_parallel_blocks_max)
-    m = std::max(m, mine);
-  });
-  return m;
+  return parallel_blocks_reduce(n, 0.0, f, [](double a, double b) { return std::max(a, b); });
 }
 
-// The same, each f(i) returning a bool: whether any of them is true.
+// Each f(i) returning a bool: whether any of them is true.
 template <class F>
 bool parallel_blocks_any(long n, F&& f) {
-  bool any = false;
-  if (n == 1 || omp_get_max_threads() == 1) {
-    for (long i = 0; i < n; ++i) any |= f(i);
-    return any;
-  }
-  on_the_run_threads([&] {
-    bool mine = false;
-#pragma omp for schedule(static) nowait
-    for (long i = 0; i < n; ++i) mine |= f(i);
-    if (mine) {
-#pragma omp atomic write
-      any = true;
-    }
-  });
-  return any;
+  return parallel_blocks_reduce(n, false, f, [](bool a, bool b) { return a || b; });
 }
 
 // f(j) for every slab, pass after pass, the slabs of a pass on the threads of
