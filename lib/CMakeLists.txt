@@ -29,6 +29,14 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/harness/provenance.cpp P
 # (stored pairs, Godunov 214 against 310 M pairs/s; docs/performance.md).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/method/flux_kernel.cpp PROPERTIES COMPILE_OPTIONS
   -fno-trapping-math)
+# Under the sanitizers the pair loops and the harness are compiled at -O0
+# (the rest of the build at -O1, CMakeLists.txt): flux_kernel.cpp's many
+# instantiations of the loops, three ISA copies each, took 332 s at -O1 with
+# UBSan (a third of the sanitizer build's CPU time) and take 96 s at -O0.
+# The sanitizers check the same code either way; the tests only run slower.
+if(SPHCONV_SANITIZE)
+  set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/method/flux_kernel.cpp APPEND PROPERTY COMPILE_OPTIONS -O0)
+endif()
 # No a·b + c fused into an FMA anywhere in the method layer: the vector
 # copies of the pair loops (which have FMA: AVX-512) and a build with
 # -march=native would otherwise each round differently, and the bitwise
@@ -80,6 +88,9 @@ target_link_libraries(sphconv_harness_shared PUBLIC ${_method_deps} sphconv_refe
 target_link_libraries(sphconv_harness_shared PRIVATE CLI11::CLI11)  # its version macro only (provenance.cpp)
 target_compile_definitions(sphconv_harness_shared PRIVATE SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}"
                            SPHCONV_GIT_COMMIT="${SPHCONV_GIT_COMMIT}")
+if(SPHCONV_SANITIZE)
+  target_compile_options(sphconv_harness_shared PRIVATE -O0)  # as flux_kernel.cpp above
+endif()
 
 foreach(suffix IN ITEMS "" "_faults")
   if(suffix STREQUAL "_faults")
