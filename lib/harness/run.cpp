@@ -333,7 +333,7 @@ RunResult run_in(const Scene& s, const RunOptions& options, const Progress& prog
     c.smoothing_rule = smoothing_rule_from_name(z.smoothing_rule);
     r.modelled.push_back("variable smoothing length (" + z.smoothing + ", rule " + z.smoothing_rule + ")");
   }
-  c.pair_storage = pair_storage_of(s, estimate_work(s));
+  c.pair_storage = pair_storage_of(s, estimate_size(s));
   c.rebuild_every_step = options.rebuild_every_step;
   r.pairs = pair_storage_name(c.pair_storage);
   r.modelled.push_back(c.pair_storage == PairStorage::stored    ? "pairs stored"

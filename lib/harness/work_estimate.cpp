@@ -106,6 +106,10 @@ void sample_data(const Scene& s, const Extent& e, const reference::Field<dim>& u
                  const VectorField<dim>& v, double& lo, double& hi, double& vmax) {
   const int n = dim == 1 ? 4096 : dim == 2 ? 64 : 16;
   lo = kInf, hi = -kInf, vmax = 0.0;
+  // Thousands of evaluations at t_end follow: a Lax–Oleinik solution then
+  // searches each foot in its grid's bracket, not the whole range (in 1D
+  // the whole-range searches were a third of a small run's CPU time).
+  if (exact) exact->prepare(s.t_end);
   for (int i = 0; i < std::pow(n, dim); ++i) {
     reference::Point<dim> x;
     Vec<dim> y;
@@ -122,23 +126,40 @@ void sample_data(const Scene& s, const Extent& e, const reference::Field<dim>& u
   if (!(lo <= hi)) lo = hi = 0.0;
 }
 
-template <int dim>
-WorkEstimate estimate_in(const Scene& s) {
+// The sizes: N, the neighbours and the pairs, with the ghosts and the
+// lattice cells they are counted from.
+struct Sizes {
   WorkEstimate w;
+  double ghosts = 0.0, box_cells = 1.0;
+};
+
+Sizes sizes_of(const Scene& s, const Extent& e) {
+  Sizes r;
+  WorkEstimate& w = r.w;
+  const int dim = s.dimension;
   const auto& z = s.discretization;
-  const Extent e = extent_of(s);
   const double h = z.h, cell = std::pow(h, dim);
   // Lattice cells: the box's exactly as make_lattice rounds them (in double:
   // no overflow), the others by volume.
-  double box_cells = 1.0;
-  for (int a = 0; a < dim; ++a) box_cells *= std::max(1.0, std::round((e.hi[a] - e.lo[a]) / h));
-  w.particles = s.domain.shape == "interval" || s.domain.shape == "box" ? box_cells : std::max(1.0, e.volume / cell);
+  for (int a = 0; a < dim; ++a) r.box_cells *= std::max(1.0, std::round((e.hi[a] - e.lo[a]) / h));
+  w.particles = s.domain.shape == "interval" || s.domain.shape == "box" ? r.box_cells : std::max(1.0, e.volume / cell);
   const bool fv = s.scheme_method == "fv";
   // The finite-volume scheme: 2d faces a cell (each shared by two), one flux each.
   w.neighbours = fv ? 2.0 * dim : unit_ball_volume(dim) * std::pow(z.eps / h, dim);
   // Ghosts add the layer of width ε along the boundary.
-  const double ghosts = s.boundary.method == "ghost" ? e.boundary * z.eps / cell : 0.0;
-  w.pairs = fv ? 0.0 : 0.5 * (w.particles + ghosts) * w.neighbours;  // fv stores no pairs
+  r.ghosts = s.boundary.method == "ghost" ? e.boundary * z.eps / cell : 0.0;
+  w.pairs = fv ? 0.0 : 0.5 * (w.particles + r.ghosts) * w.neighbours;  // fv stores no pairs
+  return r;
+}
+
+template <int dim>
+WorkEstimate estimate_in(const Scene& s) {
+  const auto& z = s.discretization;
+  const Extent e = extent_of(s);
+  const double h = z.h;
+  const auto [sizes, ghosts, box_cells] = sizes_of(s, e);
+  WorkEstimate w = sizes;
+  const bool fv = s.scheme_method == "fv";
 
   const std::unique_ptr<reference::Field<dim>> exact =
       s.exact ? reference::make_exact<dim>(*s.exact, problem_of(s)) : nullptr;
@@ -187,6 +208,8 @@ std::string number(double v) {
 }
 
 }  // namespace
+
+WorkEstimate estimate_size(const Scene& s) { return sizes_of(s, extent_of(s)).w; }
 
 WorkEstimate estimate_work(const Scene& s) {
   switch (s.dimension) {
@@ -245,7 +268,7 @@ void check_work(const Scene& s) {
 
 int default_threads(const Scene& scene, int available) {
   if (available <= 1) return 1;
-  return estimate_work(scene).pairs < kPairsForThreads ? 1 : available;
+  return estimate_size(scene).pairs < kPairsForThreads ? 1 : available;
 }
 
 }  // namespace sphconv

@@ -38,6 +38,9 @@ struct WorkEstimate {
 };
 
 WorkEstimate estimate_work(const Scene& scene);
+// Only its sizes (particles, neighbours, pairs), which need no field: what
+// the choice of pair storage and of threads look at.
+WorkEstimate estimate_size(const Scene& scene);
 
 // How the scene's run will hold its pairs ([discretization] pairs, [limits]
 // max_pair_memory, lib/method/pair_storage.hpp), from the estimate.
