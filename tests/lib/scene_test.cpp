@@ -10,6 +10,7 @@
 
 #include "lib/harness/run.hpp"
 #include "lib/harness/scene.hpp"
+#include "lib/harness/work_estimate.hpp"
 #include "lib/method/solver.hpp"
 
 namespace sphconv {
@@ -193,6 +194,30 @@ TEST(Scene, WorkBeyondTheLimitsIsRefusedBeforeRunning) {
   // t_end = 1e4 is about 2e6 steps of τ ≈ 0.005: refused under the default, accepted once raised.
   EXPECT_NE(message_of(kGood, {"t_end=1e4"}).find("estimated 2e+06"), std::string::npos);
   EXPECT_EQ(message_of(kGood, {"t_end=1e4", "limits.max_steps=3e6"}), "");
+}
+
+// The pair storage and the default threads read estimate_size, which builds
+// no field: its sizes must be the full estimate's, on every committed
+// study's scene (every domain, boundary model and scheme they use).
+TEST(Scene, EstimatedSizesAreTheFullEstimatesOnEveryStudy) {
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(SPHCONV_SOURCE_DIR) + "/studies")) {
+    if (entry.path().extension() != ".toml") continue;
+    std::ifstream in(entry.path());
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text = text.substr(0, text.find("\n[sweep]"));
+    const auto path = own_file(entry.path().stem().string());
+    std::ofstream(path) << text;
+    const Scene s = load_scene(path.string());
+    std::filesystem::remove(path);
+    const WorkEstimate full = estimate_work(s), size = estimate_size(s);
+    EXPECT_EQ(size.particles, full.particles) << entry.path();
+    EXPECT_EQ(size.neighbours, full.neighbours) << entry.path();
+    EXPECT_EQ(size.pairs, full.pairs) << entry.path();
+    EXPECT_EQ(pair_storage_of(s, size), pair_storage_of(s, full)) << entry.path();
+    ++scenes;
+  }
+  EXPECT_GT(scenes, 50);
 }
 
 TEST(Scene, ABlownUpRunThrowsWithStepAndParticleAndWritesNothing) {
