@@ -91,6 +91,10 @@ if(SPHCONV_SANITIZER_FLAGS)
   list(JOIN SPHCONV_SANITIZER_FLAGS " " _flags)
   string(APPEND SPHCONV_BUILD_INFO " ${_flags}")
 endif()
+if(SPHCONV_SANITIZE)
+  # lib/CMakeLists.txt, cli/CMakeLists.txt
+  string(APPEND SPHCONV_BUILD_INFO " (-O0: the pair loops, the harness, the command line)")
+endif()
 
 # What lib/harness/provenance.cpp records at run time besides the commit (which it
 # reads then from git in this source tree): the build type, the flags of the

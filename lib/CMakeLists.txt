@@ -32,7 +32,8 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/method/flux_kernel.cpp P
 # Under the sanitizers the pair loops and the harness are compiled at -O0
 # (the rest of the build at -O1, CMakeLists.txt): flux_kernel.cpp's many
 # instantiations of the loops, three ISA copies each, took 332 s at -O1 with
-# UBSan (a third of the sanitizer build's CPU time) and take 96 s at -O0.
+# UBSan in a cold sanitizer build (a third of its CPU time) and 82 s at -O0
+# (96 s compiled alone; 167 s at -O1 with ASan alone).
 # The sanitizers check the same code either way; the tests only run slower.
 if(SPHCONV_SANITIZE)
   set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/method/flux_kernel.cpp APPEND PROPERTY COMPILE_OPTIONS -O0)

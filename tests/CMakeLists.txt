@@ -44,9 +44,10 @@ add_test(NAME layers.method_includes_no_harness
          COMMAND sh -c "! grep -rnE '#include [<\"](lib/harness/|toml|nlohmann|CLI)' ${PROJECT_SOURCE_DIR}/lib/method")
 
 # Under the sanitizers (scripts/sanitize-check) the test sources are compiled
-# at -O0: the instrumented library they call keeps -O1, so the tests run about
-# as fast, and their compilation (gtest's macros, at -O1 most of the
-# sanitizer build) takes about half the time.
+# at -O0: most of the instrumented library they call keeps -O1 (its pair
+# loops and the harness are at -O0 there too, lib/CMakeLists.txt, which made
+# the tests 193 -> 214 s), and their compilation (gtest's macros, at -O1 most
+# of the sanitizer build) takes about half the time.
 if(SPHCONV_SANITIZE)
   foreach(target reference_tests lib_tests method_only_test)
     target_compile_options(${target} PRIVATE -O0)

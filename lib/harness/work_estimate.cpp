@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 #include "lib/method/flux_kernel.hpp"
 #include "lib/method/kernel.hpp"
@@ -108,8 +109,18 @@ void sample_data(const Scene& s, const Extent& e, const reference::Field<dim>& u
   lo = kInf, hi = -kInf, vmax = 0.0;
   // Thousands of evaluations at t_end follow: a Lax–Oleinik solution then
   // searches each foot in its grid's bracket, not the whole range (in 1D
-  // the whole-range searches were a third of a small run's CPU time).
-  if (exact) exact->prepare(s.t_end);
+  // the whole-range searches were a third of a small run's CPU time).  Only
+  // a saving: a field that cannot build its tables (data with more periods
+  // than its budget) is sampled without them, its errors caught below.
+  // The narrower searches can move a value by round-off, so the estimate's
+  // τ and steps by as much (they set only the limits and the order of a
+  // sweep's points; a run's τ is the solver's).
+  if (exact) {
+    try {
+      exact->prepare(s.t_end);
+    } catch (const std::exception&) {
+    }
+  }
   for (int i = 0; i < std::pow(n, dim); ++i) {
     reference::Point<dim> x;
     Vec<dim> y;

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <ctime>
+#include <type_traits>
 #include <vector>
 
 namespace sphconv {
@@ -87,7 +88,8 @@ void parallel_for_each(long n, F&& f, double& sink = worker_cpu_seconds()) {
 // over each thread's block, then the threads' parts in the order they
 // finish.  So `combine` must be exact in any order (associative and
 // commutative to the bit, as max and `or` are, not a floating-point sum).
-// identity for n = 0.  Every f(i) is called.
+// identity for n = 0.  Every f(i) is called.  An empty T (no result) takes
+// no lock.
 template <class T, class F, class Combine>
 T parallel_blocks_reduce(long n, T identity, F&& f, Combine&& combine) {
   T all = identity;
@@ -99,8 +101,10 @@ T parallel_blocks_reduce(long n, T identity, F&& f, Combine&& combine) {
     T mine = identity;
 #pragma omp for schedule(static) nowait
     for (long i = 0; i < n; ++i) mine = combine(mine, f(i));
+    if constexpr (!std::is_empty_v<T>) {
 #pragma omp critical(sphconv_parallel_blocks_reduce)
-    all = combine(all, mine);
+      all = combine(all, mine);
+    }
   });
   return all;
 }
@@ -108,13 +112,14 @@ T parallel_blocks_reduce(long n, T identity, F&& f, Combine&& combine) {
 // The same without a result.
 template <class F>
 void parallel_blocks(long n, F&& f) {
+  struct None {};
   parallel_blocks_reduce(
-      n, 0,
+      n, None{},
       [&](long i) {
         f(i);
-        return 0;
+        return None{};
       },
-      [](int, int) { return 0; });
+      [](None, None) { return None{}; });
 }
 
 // Each f(i) returning a number ≥ 0 (never NaN): their maximum, 0 for n = 0.

@@ -80,7 +80,7 @@ TEST(AnyBeyond, IsTheExactConditionForEveryValueAndLimit) {
     for (std::size_t at = 0; at < n; ++at)
       for (double v : values)
         for (double limit : limits) {
-          std::vector<double> u(n, 0.5);
+          std::vector<double> u(n, 0.0);  // never beyond a limit ≥ 0
           u[at] = v;
           ASSERT_EQ(any_beyond(u.data(), n, limit), serial_beyond(u, limit))
               << "n " << n << " at " << at << " v " << v << " limit " << limit;
@@ -102,9 +102,17 @@ class ParallelBlocks : public ::testing::TestWithParam<int> {
 
 TEST_P(ParallelBlocks, CallEveryIndexOnceAndCombineAsTheSerialLoop) {
   for (long n : {0L, 1L, 2L, 3L, 7L, 64L, 1001L}) {
-    std::vector<int> calls(static_cast<std::size_t>(n), 0);
-    parallel_blocks(n, [&](long i) { ++calls[static_cast<std::size_t>(i)]; });
+    std::vector<int> calls(static_cast<std::size_t>(n), 0), team(static_cast<std::size_t>(n), 0);
+    parallel_blocks(n, [&](long i) {
+      ++calls[static_cast<std::size_t>(i)];
+      team[static_cast<std::size_t>(i)] = omp_get_num_threads();
+    });
     for (long i = 0; i < n; ++i) ASSERT_EQ(calls[static_cast<std::size_t>(i)], 1) << "n " << n << " i " << i;
+    // The case of 2 threads ran on 2 (not on one thread because OpenMP gave
+    // no more).
+    if (n > 1) {
+      for (long i = 0; i < n; ++i) ASSERT_EQ(team[static_cast<std::size_t>(i)], GetParam()) << "n " << n;
+    }
 
     // The maximum of i-dependent values, the largest at each position in turn.
     for (long top = 0; top < std::min(n, 70L); ++top) {

@@ -190,6 +190,15 @@ TEST(Scene, WorkBeyondTheLimitsIsRefusedBeforeRunning) {
   EXPECT_NE(message_of(replaced(kGood, "kind = \"sine\"", "kind = \"square\"\nperiod = 1e-9\nend = 0.2500000005"))
                 .find("[initial] kind: expected at most [limits] max_work"),
             std::string::npos);
+  // The same data under Burgers with a Lax–Oleinik solution, which the
+  // estimate prepares before sampling it: the tables it cannot build do not
+  // hide the limit's message.
+  const std::string burgers = replaced(replaced(kGood, "flux = \"linear\"", "flux = \"burgers\""),
+                                       "kind = \"linear-advection\"", "kind = \"lax-oleinik\"");
+  EXPECT_EQ(message_of(burgers), "");
+  EXPECT_NE(message_of(replaced(burgers, "kind = \"sine\"", "kind = \"square\"\nperiod = 1e-9\nend = 0.2500000005"))
+                .find("[initial] kind: expected at most [limits] max_work"),
+            std::string::npos);
   // The estimate is the limit's only input: the same scene passes when the limit is raised.
   // t_end = 1e4 is about 2e6 steps of τ ≈ 0.005: refused under the default, accepted once raised.
   EXPECT_NE(message_of(kGood, {"t_end=1e4"}).find("estimated 2e+06"), std::string::npos);
