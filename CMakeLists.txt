@@ -91,9 +91,13 @@ if(SPHCONV_SANITIZER_FLAGS)
   list(JOIN SPHCONV_SANITIZER_FLAGS " " _flags)
   string(APPEND SPHCONV_BUILD_INFO " ${_flags}")
 endif()
+# The parts the sanitized build compiles at -O0 (why: lib/CMakeLists.txt,
+# cli/CMakeLists.txt), read there and named in the build's record: the pair
+# loops' source, the harness and the command line.
 if(SPHCONV_SANITIZE)
-  # lib/CMakeLists.txt, cli/CMakeLists.txt
-  string(APPEND SPHCONV_BUILD_INFO " (-O0: the pair loops, the harness, the command line)")
+  set(SPHCONV_SANITIZE_O0 method/flux_kernel.cpp sphconv_harness_shared sphconv)
+  list(JOIN SPHCONV_SANITIZE_O0 ", " _o0)
+  string(APPEND SPHCONV_BUILD_INFO " (-O0: ${_o0})")
 endif()
 
 # What lib/harness/provenance.cpp records at run time besides the commit (which it

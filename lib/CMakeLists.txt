@@ -35,7 +35,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/method/flux_kernel.cpp P
 # UBSan in a cold sanitizer build (a third of its CPU time) and 82 s at -O0
 # (96 s compiled alone; 167 s at -O1 with ASan alone).
 # The sanitizers check the same code either way; the tests only run slower.
-if(SPHCONV_SANITIZE)
+if("method/flux_kernel.cpp" IN_LIST SPHCONV_SANITIZE_O0)
   set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/method/flux_kernel.cpp APPEND PROPERTY COMPILE_OPTIONS -O0)
 endif()
 # No a·b + c fused into an FMA anywhere in the method layer: the vector
@@ -89,7 +89,7 @@ target_link_libraries(sphconv_harness_shared PUBLIC ${_method_deps} sphconv_refe
 target_link_libraries(sphconv_harness_shared PRIVATE CLI11::CLI11)  # its version macro only (provenance.cpp)
 target_compile_definitions(sphconv_harness_shared PRIVATE SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}"
                            SPHCONV_GIT_COMMIT="${SPHCONV_GIT_COMMIT}")
-if(SPHCONV_SANITIZE)
+if("sphconv_harness_shared" IN_LIST SPHCONV_SANITIZE_O0)
   target_compile_options(sphconv_harness_shared PRIVATE -O0)  # as flux_kernel.cpp above
 endif()
 

@@ -18,6 +18,7 @@
 #include "lib/method/particles.hpp"
 #include "lib/harness/run.hpp"
 #include "lib/method/solver.hpp"
+#include "lib/method/thread_count.hpp"
 
 namespace sphconv {
 
@@ -139,12 +140,7 @@ std::string bench_in(const BenchConfig& c) {
     p.permute(order);
   }
   const auto input = p;  // the plain loop's particles, in the given order
-  // The caller's thread count back on every way out.
-  struct RestoreThreads {
-    int threads = omp_get_max_threads();
-    ~RestoreThreads() { omp_set_num_threads(threads); }
-  } restore_threads;
-  omp_set_num_threads(c.threads);
+  const ScopedThreadCount thread_count(c.threads);  // the caller's count back on every way out
 
   SolverConfig<dim> config;
   config.box = box;

@@ -26,6 +26,7 @@
 #include "lib/harness/work_estimate.hpp"
 #include "reference/quadrature.hpp"
 #include "lib/method/slab_schedule.hpp"
+#include "lib/method/thread_count.hpp"
 
 #include <omp.h>
 
@@ -65,12 +66,8 @@ double quadrature_cpu_seconds() { return this_thread_cpu_seconds() + quadrature_
 // microseconds to seconds each).  Set by the run, taken by QuadratureThreads
 // around each quadrature.
 thread_local int quadrature_threads = 1;
-struct QuadratureThreads {
-  const int before = omp_get_max_threads();
-  QuadratureThreads() { omp_set_num_threads(quadrature_threads); }
-  ~QuadratureThreads() { omp_set_num_threads(before); }
-  QuadratureThreads(const QuadratureThreads&) = delete;
-  QuadratureThreads& operator=(const QuadratureThreads&) = delete;
+struct QuadratureThreads : ScopedThreadCount {
+  QuadratureThreads() : ScopedThreadCount(quadrature_threads) {}
 };
 
 // The cell of a moving particle at time t.  Without advection it is the

@@ -15,6 +15,7 @@
 
 #include "lib/method/max_product.hpp"
 #include "lib/method/slab_schedule.hpp"
+#include "lib/method/thread_count.hpp"
 
 namespace sphconv {
 namespace {
@@ -89,15 +90,8 @@ TEST(AnyBeyond, IsTheExactConditionForEveryValueAndLimit) {
 }
 
 class ParallelBlocks : public ::testing::TestWithParam<int> {
- protected:
-  void SetUp() override {
-    saved_ = omp_get_max_threads();
-    omp_set_num_threads(GetParam());
-  }
-  void TearDown() override { omp_set_num_threads(saved_); }
-
  private:
-  int saved_ = 1;
+  const ScopedThreadCount thread_count_{GetParam()};
 };
 
 TEST_P(ParallelBlocks, CallEveryIndexOnceAndCombineAsTheSerialLoop) {

@@ -15,6 +15,7 @@
 
 #include "lib/harness/cell_quadrature.hpp"
 #include "lib/method/particles.hpp"
+#include "lib/method/thread_count.hpp"
 #include "reference/field.hpp"
 
 namespace sphconv {
@@ -73,12 +74,10 @@ ParticleSet<2> cloud() {
 }
 
 ErrorNorms norms_with(int threads, const ParticleSet<2>& p, const reference::Field<2>& exact) {
-  omp_set_num_threads(threads);
+  const ScopedThreadCount thread_count(threads);
   PeriodicBox<2> box;
   box.periodic = {false, true};
-  const auto e = error_norms(p, exact, 0.1, box, 0.1, {1.0, 3.0});
-  omp_set_num_threads(omp_get_num_procs());
-  return e;
+  return error_norms(p, exact, 0.1, box, 0.1, {1.0, 3.0});
 }
 
 TEST(CellQuadratureThreads, NormsAndAveragesBitwiseTheSameFor1And2Threads) {
@@ -101,11 +100,14 @@ TEST(CellQuadratureThreads, NormsAndAveragesBitwiseTheSameFor1And2Threads) {
   }
 
   ParticleSet<2> a = p, b = p;
-  omp_set_num_threads(1);
-  set_cell_averages(a, u, 0.0);
-  omp_set_num_threads(2);
-  set_cell_averages(b, u, 0.0);
-  omp_set_num_threads(omp_get_num_procs());
+  {
+    const ScopedThreadCount one_thread(1);
+    set_cell_averages(a, u, 0.0);
+  }
+  {
+    const ScopedThreadCount two_threads(2);
+    set_cell_averages(b, u, 0.0);
+  }
   std::size_t differ = 0;
   for (std::size_t k = 0; k < a.size(); ++k) differ += a.u[k] != b.u[k];
   EXPECT_EQ(differ, 0u);
@@ -117,7 +119,7 @@ TEST(CellQuadratureThreads, AFailingCellIsReportedAsTheSerialLoopReportsIt) {
   std::string serial, parallel;
   for (int threads : {1, 2}) {
     ParticleSet<2> q = p;
-    omp_set_num_threads(threads);
+    const ScopedThreadCount thread_count(threads);
     try {
       set_cell_averages(q, u, 0.0);
       ADD_FAILURE() << "no exception with " << threads << " threads";
@@ -125,7 +127,6 @@ TEST(CellQuadratureThreads, AFailingCellIsReportedAsTheSerialLoopReportsIt) {
       (threads == 1 ? serial : parallel) = e.what();
     }
   }
-  omp_set_num_threads(omp_get_num_procs());
   EXPECT_NE(serial.find("x1 = 0.0"), std::string::npos) << serial;
   EXPECT_EQ(serial, parallel);
 }

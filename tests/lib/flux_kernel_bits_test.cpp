@@ -21,6 +21,7 @@
 #include "lib/method/lattice_stencil.hpp"
 #include "lib/method/numerical_flux.hpp"
 #include "lib/method/scalar_flux.hpp"
+#include "lib/method/thread_count.hpp"
 
 namespace sphconv {
 namespace {
@@ -140,9 +141,8 @@ void expect_same_bits(const G& g, FluxKind flux, NumericalFluxKind nf, const cha
   for (double& x : gamma) x = std::uniform_real_distribution<double>(1.0, 3.0)(rng);
   const double ref_bound = scalar_lattice(g, st, gamma, ref2);
   EXPECT_GT(ref_bound, 0.0) << name;
-  const int threads_before = omp_get_max_threads();
   for (int threads : {1, 2}) {
-    omp_set_num_threads(threads);  // 2: the rows and the bound's parts on two threads
+    const ScopedThreadCount thread_count(threads);  // 2: the rows and the bound's parts on two threads
     // The lattice's loop writes its sums (NaN given must not survive) and
     // returns the bound.
     State lib2 = random_state(40 * 37, 9);
@@ -168,7 +168,6 @@ void expect_same_bits(const G& g, FluxKind flux, NumericalFluxKind nf, const cha
                                         << " threads";
     }
   }
-  omp_set_num_threads(threads_before);
 }
 
 TEST(FluxKernelBits, TheVectorCopiesGiveTheScalarLoopsBits) {

@@ -15,6 +15,7 @@
 #include "lib/method/flux_kernel.hpp"
 #include "lib/method/particles.hpp"
 #include "lib/method/solver.hpp"
+#include "lib/method/thread_count.hpp"
 #include "lib/method/vector_field.hpp"
 #include "lib/harness/sweep.hpp"
 #include "tests/lib/scene_runs.hpp"
@@ -76,13 +77,12 @@ tau = 0.001
 TEST(Instability, NonFiniteValuesStopTheFirstStep) {
   PeriodicBox<1> box;
   box.periodic[0] = true;
-  const int threads_before = omp_get_max_threads();
   for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
                      -std::numeric_limits<double>::infinity()})
     for (PairStorage storage : {PairStorage::stored, PairStorage::on_the_fly, PairStorage::lattice})
       for (std::size_t first_bad : {std::size_t{4100}, std::size_t{40}})
         for (int threads : {1, 2}) {
-          omp_set_num_threads(threads);
+          const ScopedThreadCount thread_count(threads);
           SolverConfig<1> c;
           c.box = box;
           c.eps = 4e-4;
@@ -110,7 +110,6 @@ TEST(Instability, NonFiniteValuesStopTheFirstStep) {
             }
           }
         }
-  omp_set_num_threads(threads_before);
 }
 
 TEST(Instability, TheBoundGrowsWithTheWeightRatioAndTheSource) {

@@ -15,6 +15,7 @@
 #include "lib/method/boundary_model.hpp"
 #include "lib/method/domain.hpp"
 #include "lib/method/solver.hpp"
+#include "lib/method/thread_count.hpp"
 #include "tests/lib/periodic_cloud.hpp"
 
 namespace sphconv {
@@ -92,7 +93,7 @@ struct Run {
 
 template <int dim>
 Run<dim> run(PairStorage storage, NumericalFluxKind nf, int threads, FluxKind flux = FluxKind::burgers) {
-  omp_set_num_threads(threads);
+  const ScopedThreadCount thread_count(threads);
   const double h = h_of<dim>();
   auto p = shuffled(random_state(make_lattice(unit_periodic_box<dim>(), h), -1.0, 1.0, 11), 2);
   Solver<dim> s(config<dim>(storage, 3.2 * h), p, make_flux_kernel({flux, 1.0, nf}));
@@ -103,7 +104,6 @@ Run<dim> run(PairStorage storage, NumericalFluxKind nf, int threads, FluxKind fl
   r.mass_drift = std::abs(s.particles().mass() - m0);
   r.u.resize(s.particles().size());
   for (std::size_t k = 0; k < r.u.size(); ++k) r.u[s.particles().id[k]] = s.particles().u[k];
-  omp_set_num_threads(omp_get_num_procs());
   return r;
 }
 

@@ -18,6 +18,7 @@
 #include "lib/method/slab_schedule.hpp"
 #include "lib/method/vector_field.hpp"
 #include "lib/method/solver.hpp"
+#include "lib/method/thread_count.hpp"
 
 namespace sphconv {
 namespace {
@@ -30,7 +31,7 @@ struct Spacing {
 template <int dim>
 std::vector<double> run(PairStorage storage, int threads, bool moving, NumericalFluxKind nf, bool space_dependent,
                         double* mass_drift = nullptr, Spacing spacing = {}) {
-  omp_set_num_threads(threads);
+  const ScopedThreadCount thread_count(threads);
   PeriodicBox<dim> box;
   box.periodic.fill(true);
   auto p = make_jittered_lattice(box, spacing.h > 0.0 ? spacing.h : dim == 1 ? 0.002 : dim == 2 ? 0.02 : 0.08, 0.5, 7);
@@ -53,7 +54,6 @@ std::vector<double> run(PairStorage storage, int threads, bool moving, Numerical
   if (mass_drift) *mass_drift = std::abs(s.particles().mass() - m0);
   std::vector<double> u(s.particles().size());
   for (std::size_t k = 0; k < u.size(); ++k) u[s.particles().id[k]] = s.particles().u[k];
-  omp_set_num_threads(omp_get_num_procs());
   return u;
 }
 
