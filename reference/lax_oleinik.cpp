@@ -22,6 +22,40 @@ double delta(double y) { return 1e-12 * (1 + std::abs(y)); }
 double below(double y) { return y - delta(y); }
 double above(double y) { return y + delta(y); }
 
+// The root of phi, increasing and smooth on [a, b], given phi(a) <= 0 <=
+// phi(b): the secant method from the two ends, each step kept inside the
+// bracket of the values seen (regula falsi where a secant step leaves it),
+// until a step is within 2 ulps; TOMS 748 (bracketed_root) on the bracket
+// left where it has not converged after 8 values.  Written out because the library's bracketing
+// solvers finish by narrowing the bracket to adjacent doubles from both
+// sides, two or three values of phi after the secant has converged: on the
+// foot table's brackets (a small fraction of a grid cell, where phi is
+// nearly linear) this takes 2–3 values of u0 a root against about 5.
+template <class Phi>
+double secant_root(const Phi& phi, double a, double b, double fa, double fb) {
+  if (fa == 0.0) return a;
+  if (fb == 0.0) return b;
+  // The iterates: p (the older) and q, the end of smaller |phi| last.
+  double p = a, fp = fa, q = b, fq = fb;
+  if (std::abs(fa) < std::abs(fb)) std::swap(p, q), std::swap(fp, fq);
+  for (int k = 0; k < 8; ++k) {
+    double y = q - fq * (q - p) / (fq - fp);
+    // Converged: the step is within 2 ulps, so the last iterate (the last
+    // point phi was asked at) is the root to within about that.
+    if (k > 0 && std::abs(y - q) <= 2 * std::numeric_limits<double>::epsilon() * std::abs(q)) return q;
+    if (!(y > a && y < b)) y = a - fa * (b - a) / (fb - fa);
+    if (!(y > a && y < b)) break;
+    const double fy = phi(y);
+    if (fy == 0.0) return y;
+    if (fy < 0.0)
+      a = y, fa = fy;
+    else
+      b = y, fb = fy;
+    p = q, fp = fq, q = y, fq = fy;
+  }
+  return bracketed_root(phi, a, b, fa, fb);
+}
+
 }  // namespace
 
 LaxOleinikProfile::LaxOleinikProfile(std::shared_ptr<const Profile> u0,
@@ -142,10 +176,14 @@ double LaxOleinikProfile::value(double x, double t) const {
 double LaxOleinikProfile::foot(double x, double t) const { return best_anywhere(x, t).y; }
 
 LaxOleinikProfile::Candidate LaxOleinikProfile::best_anywhere(double x, double t) const {
+  Candidate c;
+  if (solve_on_table(x, t, &c)) return c;
   double ylo = 0.0, yhi = 0.0;
   if (grid_bracket(x, t, &ylo, &yhi)) return best_between(x, t, ylo, yhi, nullptr);
   return best(x, t);
 }
+
+double LaxOleinikProfile::landing(double y, double t) const { return y + t * f_.df(u0_->value(y, 0.0)); }
 
 void LaxOleinikProfile::prepare(double t) const {
   if (!(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return;
@@ -153,20 +191,46 @@ void LaxOleinikProfile::prepare(double t) const {
     std::lock_guard<std::mutex> lock(mutex_);
     if (grids_.count(t)) return;
   }
-  std::shared_ptr<const std::vector<double>> grid;
+  std::shared_ptr<const FootGrid> grid;
   try {
     // Eight points by the whole-range search, then each level's midpoints
     // in the bracket of their two neighbours' feet (y* nondecreasing):
     // 8 whole-range searches and 248 short ones, not 256 whole-range ones.
     constexpr int coarse = kFootGrid / 8;
-    auto y = std::make_shared<std::vector<double>>(kFootGrid + 1);
-    std::vector<double>& Y = *y;
+    auto g = std::make_shared<FootGrid>();
+    std::vector<double>& Y = g->Y;
+    Y.resize(kFootGrid + 1);
     for (int i = 0; i < kFootGrid; i += coarse) Y[i] = best(p0_ + L_ * i / kFootGrid, t).y;
     Y[kFootGrid] = Y[0] + L_;
     for (int step = coarse; step > 1; step /= 2)
       for (int i = step / 2; i < kFootGrid; i += step)
         Y[i] = best_between(p0_ + L_ * i / kFootGrid, t, Y[i - step / 2], Y[i + step / 2], nullptr).y;
-    grid = std::move(y);
+    // The table (foot_grid in lax_oleinik.hpp): grid cells −1 .. kFootGrid,
+    // their ends the grid's feet (extended by the period).
+    constexpr int cells = kFootGrid + 2, S = kTableSamples;
+    const auto end_of = [&](int j) {  // the foot of grid point j, −1 <= j <= kFootGrid + 1
+      return j < 0 ? Y[kFootGrid - 1] - L_ : j > kFootGrid ? Y[1] + L_ : Y[j];
+    };
+    g->y.resize(cells * S + 1);
+    for (int c = 0; c < cells; ++c) {
+      const double a = end_of(c - 1), b = end_of(c);
+      for (int q = 0; q < S; ++q) g->y[c * S + q] = q == 0 ? a : a + (b - a) * q / S;
+    }
+    g->y[cells * S] = end_of(kFootGrid + 1);
+    g->X.resize(g->y.size());
+    for (std::size_t q = 0; q < g->y.size(); ++q) g->X[q] = landing(g->y[q], t);
+    g->increasing.assign(cells, 1);
+    for (int c = 0; c < cells; ++c) {
+      bool up = g->y[(c + 1) * S] > g->y[c * S];  // equal ends: a fan's jump is the foot of them all
+      for (int q = c * S; q < (c + 1) * S && up; ++q) up = g->X[q + 1] > g->X[q];
+      g->increasing[c] = up;
+    }
+    // A break of u0 (and its one-sided points, δ off it) marks the cells it
+    // is in or next to.
+    for (double b : u0_->breaks(below(g->y.front()), above(g->y.back()), 0.0))
+      for (int c = 0; c < cells; ++c)
+        if (below(b) <= g->y[(c + 1) * S] && above(b) >= g->y[c * S]) g->increasing[c] = 0;
+    grid = std::move(g);
   } catch (const std::runtime_error&) {
     grid = nullptr;  // a grid point without a foot: each search takes the whole range, and reports it
   }
@@ -175,14 +239,14 @@ void LaxOleinikProfile::prepare(double t) const {
   grids_[t] = grid;
 }
 
-const std::vector<double>* LaxOleinikProfile::foot_grid(double t) const {
+const LaxOleinikProfile::FootGrid* LaxOleinikProfile::foot_grid(double t) const {
   thread_local struct {
     std::uint64_t id = 0;
     double t = 0.0;
-    std::shared_ptr<const std::vector<double>> grid;
+    std::shared_ptr<const FootGrid> grid;
   } last;
   if (last.id == id_ && last.t == t) return last.grid.get();
-  std::shared_ptr<const std::vector<double>> grid;
+  std::shared_ptr<const FootGrid> grid;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto it = grids_.find(t);
@@ -197,18 +261,55 @@ bool LaxOleinikProfile::grid_bracket(double x, double t, double* ylo, double* yh
   if (!(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
   const double s = (x - p0_) / L_, k = std::floor(s);
   if (!std::isfinite(s) || std::abs(k) > 1e12) return false;  // far periods: kL would round the grid away
-  const std::vector<double>* grid = foot_grid(t);
+  const FootGrid* grid = foot_grid(t);
   if (!grid) return false;
   const long M = kFootGrid;
   const long i = std::clamp(static_cast<long>(std::floor((s - k) * M)), 0L, M - 1);
   // The grid's periodic extension: y*(X_j) for any j.
   const auto Y = [&](long j) {
     const long q = j < 0 ? -1 : j > M ? 1 : 0;
-    return (*grid)[j - q * M] + static_cast<double>(q) * L_;
+    return grid->Y[j - q * M] + static_cast<double>(q) * L_;
   };
   *ylo = Y(i - 1) + k * L_;
   *yhi = Y(i + 2) + k * L_;
   return true;
+}
+
+bool LaxOleinikProfile::solve_on_table(double x, double t, Candidate* c) const {
+  if (!(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
+  const double s = (x - p0_) / L_, k = std::floor(s);
+  if (!std::isfinite(s) || std::abs(k) > 1e12) return false;
+  const FootGrid* grid = foot_grid(t);
+  if (!grid) return false;
+  const long M = kFootGrid, S = kTableSamples;
+  const long i = std::clamp(static_cast<long>(std::floor((s - k) * M)), 0L, M - 1);
+  // x's bracket, grid cells i − 1 .. i + 1: table cells i .. i + 2.
+  for (long cell = i; cell <= i + 2; ++cell)
+    if (!grid->increasing[static_cast<std::size_t>(cell)]) return false;
+  // In the period's own frame (u0 has period L): the table's.
+  const double xr = k == 0.0 ? x : x - k * L_;
+  const double* X = grid->X.data();
+  const long lo = i * S, hi = (i + 3) * S;
+  if (!(X[lo] <= xr && xr <= X[hi])) return false;  // the rounding of s put x past its bracket
+  const long j = std::min(hi - 1, static_cast<long>(std::upper_bound(X + lo, X + hi + 1, xr) - X) - 1);
+  const double* y = grid->y.data();
+  // φ − x as landing() computes φ (so that its signs agree with the
+  // table's), keeping the last u0 it read: the secant returns that point.
+  double last_y = NAN, last_u0 = NAN;
+  const auto phi = [&](double v) {
+    last_y = v, last_u0 = u0_->value(v, 0.0);
+    return v + t * f_.df(last_u0) - xr;
+  };
+  const double foot = secant_root(phi, y[j], y[j + 1], X[j] - xr, X[j + 1] - xr);
+  c->y = k == 0.0 ? foot : foot + k * L_;
+  c->w = foot == last_y ? last_u0 : u0_->value(foot, 0.0);
+  c->G = 0.0;
+  return true;
+}
+
+bool LaxOleinikProfile::on_table(double x, double t) const {
+  Candidate c;
+  return solve_on_table(x, t, &c);
 }
 
 LaxOleinikProfile::Candidate LaxOleinikProfile::best_between(double x, double t, double ylo, double yhi,

@@ -59,6 +59,11 @@ class LaxOleinikProfile final : public Profile {
   // The live images in (a, b) of u0's breaks along the characteristics from
   // their two sides (kinks, fan edges): breaks() without the shock search.
   std::vector<double> images(double a, double b, double t) const;
+  // Whether value(x, t) and foot(x, t) take the foot grid's table of the
+  // characteristic map (foot_grid below): prepare(t) was called, and x's
+  // bracket lies where the map is sampled increasing and u0 has no break.
+  // For tests and diagnostics.
+  bool on_table(double x, double t) const;
   // Whether (xa, xb), whose ends have the feet ya and yb, holds no shock:
   // the feet in [ya, yb] (`samples` − 1 of them, evenly spaced, and u0's
   // breaks there) land in order inside [xa, xb], and no decreasing jump of
@@ -87,7 +92,7 @@ class LaxOleinikProfile final : public Profile {
   // value() and foot(): the search in the grid's bracket (grid_bracket)
   // where there is one, else the whole range.
   Candidate best_anywhere(double x, double t) const;
-  // Periodic data, after prepare(t): the feet of kFootGrid + 1 evenly
+  // Periodic data, after prepare(t): the feet Y of kFootGrid + 1 evenly
   // spaced points of one period at time t (eight by the whole-range search,
   // the others between their neighbours' feet); null before prepare(t), or
   // where a grid point had no foot.  y* is nondecreasing in x and
@@ -96,13 +101,36 @@ class LaxOleinikProfile final : public Profile {
   // absorbs the rounding of s = (x − p0)/L), and each later evaluation
   // searches that bracket only: a few hundredths of the whole range away
   // from shocks, at least the whole range's sampling density everywhere.
+  //
+  // And the table: the characteristic map φ(y) = y + t f'(u0(y))
+  // (`landing`) at kTableSamples evenly spaced feet per grid cell, over the
+  // period's grid cells and one beyond either end (table cell c is grid
+  // cell c − 1), and per cell whether u0 has no break on it and φ increases
+  // at its samples.  Where the three cells of x's bracket do, φ is taken to
+  // be increasing on the bracket (a fold between two samples would pass: the
+  // caveat of smooth_between, with samples 8 times as dense as shocks()
+  // tests), so the bracket holds one stationary point of G_x, the foot: the
+  // root of φ = x between the two samples whose landings enclose x, which
+  // TOMS 748 finds in a few values of u0 (the search of the bracket samples
+  // it at 8 points at least and compares candidates).
+  //
   // Built only on request: an exact trace at the boundary asks a few
   // points at each of many times, where a grid per time would cost more
   // than it saves.  The pointer is this thread's and stays valid until its
   // next call.
-  const std::vector<double>* foot_grid(double t) const;
+  struct FootGrid {
+    std::vector<double> Y;          // kFootGrid + 1 feet
+    std::vector<double> y, X;       // the table: feet and their landings φ(y)
+    std::vector<unsigned char> increasing;  // per table cell
+  };
+  const FootGrid* foot_grid(double t) const;
   bool grid_bracket(double x, double t, double* ylo, double* yhi) const;
+  // x's foot from the table (true), or false where the table does not
+  // answer (then c is untouched).
+  bool solve_on_table(double x, double t, Candidate* c) const;
+  double landing(double y, double t) const;
   static constexpr int kFootGrid = 256;
+  static constexpr int kTableSamples = 8;
   double integral(double a, double b) const;  // ∫_a^b u0
   double inverse_speed(double v, double lo, double hi) const;
   std::vector<double> shocks(double a, double b, double t) const;
@@ -116,7 +144,7 @@ class LaxOleinikProfile final : public Profile {
   mutable std::map<double, std::vector<double>> cache_;
   // foot_grid()'s tables per time, under the same mutex, and the number
   // that tells this profile's tables from another's in a thread's memo.
-  mutable std::map<double, std::shared_ptr<const std::vector<double>>> grids_;
+  mutable std::map<double, std::shared_ptr<const FootGrid>> grids_;
   std::uint64_t id_;
 };
 
