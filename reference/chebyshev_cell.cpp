@@ -2,7 +2,9 @@
 #include "reference/chebyshev_cell.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <mutex>
 #include <numbers>
 
 #include "reference/chebyshev_series_3d.hpp"
@@ -14,48 +16,45 @@ namespace sphconv::reference {
 
 namespace chebyshev {
 
-const std::vector<double>& cos_table(int n) {
-  // Every degree the rules use (8, 16, 32, and one more along r for the
-  // radial weight), built once.
-  static constexpr int kMax = 64;
-  static const auto tables = [] {
-    std::vector<std::vector<double>> t(kMax + 1);
-    for (int m = 1; m <= kMax; ++m) {
-      t[m].resize(2 * m);
-      for (int i = 0; i < 2 * m; ++i) t[m][i] = std::cos(std::numbers::pi * i / m);
-    }
-    return t;
-  }();
-  if (n >= 1 && n <= kMax) return tables[n];
-  thread_local std::vector<double> other;
-  other.resize(2 * std::max(n, 0));
-  for (int i = 0; i < 2 * n; ++i) other[i] = std::cos(std::numbers::pi * i / n);
-  return other;
+namespace {
+// Per degree 1 .. 64, each built on its first use (once, under call_once):
+// building all 64 cosine matrices up front took 0.7 ms, the whole norms of
+// a small 1D run, where the rules use three degrees.
+// One set of tables per build function.
+constexpr int kMaxTabulated = 64;
+template <std::vector<double> (*build)(int)>
+const std::vector<double>& tabulated(int n) {
+  static std::array<std::once_flag, kMaxTabulated + 1> once;
+  static std::array<std::vector<double>, kMaxTabulated + 1> tables;
+  if (!(n >= 1 && n <= kMaxTabulated)) {
+    thread_local std::vector<double> other;
+    other = build(n);
+    return other;
+  }
+  std::call_once(once[n], [n] { tables[n] = build(n); });
+  return tables[n];
 }
+std::vector<double> make_cos_table(int n) {
+  std::vector<double> t(2 * std::max(n, 0));
+  for (int i = 0; i < 2 * n; ++i) t[i] = std::cos(std::numbers::pi * i / n);
+  return t;
+}
+}  // namespace
+
+// The degrees the rules use (8, 16, 32, and one more along r for the radial
+// weight) are tabulated.
+const std::vector<double>& cos_table(int n) { return tabulated<make_cos_table>(n); }
 
 namespace {
-// cos(π j k / n) for j, k = 0..n, row k: the matrix of the transform below,
-// built once per degree the rules use.
-const std::vector<double>& cos_matrix(int n) {
-  static constexpr int kMax = 64;
-  static const auto tables = [] {
-    std::vector<std::vector<double>> t(kMax + 1);
-    for (int m = 1; m <= kMax; ++m) {
-      const std::vector<double>& cs = cos_table(m);
-      t[m].resize((m + 1) * (m + 1));
-      for (int k = 0; k <= m; ++k)
-        for (int j = 0; j <= m; ++j) t[m][k * (m + 1) + j] = cs[(j * k) % (2 * m)];
-    }
-    return t;
-  }();
-  if (n >= 1 && n <= kMax) return tables[n];
-  thread_local std::vector<double> other;
+// cos(π j k / n) for j, k = 0..n, row k: the matrix of the transform below.
+std::vector<double> make_cos_matrix(int n) {
   const std::vector<double>& cs = cos_table(n);
-  other.resize((n + 1) * (n + 1));
+  std::vector<double> t((n + 1) * (n + 1));
   for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j) other[k * (n + 1) + j] = cs[(j * k) % (2 * n)];
-  return other;
+    for (int j = 0; j <= n; ++j) t[k * (n + 1) + j] = cs[(j * k) % (2 * n)];
+  return t;
 }
+const std::vector<double>& cos_matrix(int n) { return tabulated<make_cos_matrix>(n); }
 }  // namespace
 
 std::vector<double> coefficients(const std::vector<double>& f) {

@@ -176,11 +176,25 @@ double LaxOleinikProfile::value(double x, double t) const {
 double LaxOleinikProfile::foot(double x, double t) const { return best_anywhere(x, t).y; }
 
 LaxOleinikProfile::Candidate LaxOleinikProfile::best_anywhere(double x, double t) const {
+  const bool gridded = L_ > 0.0 && t > 0.0 && umin_ != umax_;
+  return best_anywhere(x, t, gridded ? foot_grid(t) : nullptr);
+}
+
+LaxOleinikProfile::Candidate LaxOleinikProfile::best_anywhere(double x, double t, const FootGrid* grid) const {
   Candidate c;
-  if (solve_on_table(x, t, &c)) return c;
+  if (solve_on_table(x, t, grid, &c) || solve_on_branch(x, t, grid, &c)) return c;
   double ylo = 0.0, yhi = 0.0;
-  if (grid_bracket(x, t, &ylo, &yhi)) return best_between(x, t, ylo, yhi, nullptr);
+  if (grid_bracket(x, t, grid, &ylo, &yhi)) return best_between(x, t, ylo, yhi, nullptr);
   return best(x, t);
+}
+
+LaxOleinikProfile::FootPath LaxOleinikProfile::foot_path(double x, double t) const {
+  const bool gridded = L_ > 0.0 && t > 0.0 && umin_ != umax_;
+  const FootGrid* grid = gridded ? foot_grid(t) : nullptr;
+  Candidate c;
+  if (solve_on_table(x, t, grid, &c)) return FootPath::table;
+  if (solve_on_branch(x, t, grid, &c)) return FootPath::branch;
+  return FootPath::search;
 }
 
 double LaxOleinikProfile::landing(double y, double t) const { return y + t * f_.df(u0_->value(y, 0.0)); }
@@ -219,20 +233,34 @@ void LaxOleinikProfile::prepare(double t) const {
     g->y[cells * S] = end_of(kFootGrid + 1);
     g->X.resize(g->y.size());
     for (std::size_t q = 0; q < g->y.size(); ++q) g->X[q] = landing(g->y[q], t);
-    g->increasing.assign(cells, 1);
-    for (int c = 0; c < cells; ++c) {
-      bool up = g->y[(c + 1) * S] > g->y[c * S];  // equal ends: a fan's jump is the foot of them all
-      for (int q = c * S; q < (c + 1) * S && up; ++q) up = g->X[q + 1] > g->X[q];
-      g->increasing[c] = up;
-    }
-    // A break of u0 (and its one-sided points, δ off it) marks the cells it
-    // is in or next to.
+    // Equal ends: a fan's jump is the foot of them all.  A break of u0 (and
+    // its one-sided points, δ off it) marks the cells it is in or next to.
+    g->smooth.assign(cells, 1);
+    for (int c = 0; c < cells; ++c) g->smooth[c] = g->y[(c + 1) * S] > g->y[c * S];
     for (double b : u0_->breaks(below(g->y.front()), above(g->y.back()), 0.0))
       for (int c = 0; c < cells; ++c)
-        if (below(b) <= g->y[(c + 1) * S] && above(b) >= g->y[c * S]) g->increasing[c] = 0;
+        if (below(b) <= g->y[(c + 1) * S] && above(b) >= g->y[c * S]) g->smooth[c] = 0;
+    g->increasing = g->smooth;
+    for (int c = 0; c < cells; ++c)
+      for (int q = c * S; q < (c + 1) * S && g->increasing[c]; ++q) g->increasing[c] = g->X[q + 1] > g->X[q];
     grid = std::move(g);
   } catch (const std::runtime_error&) {
     grid = nullptr;  // a grid point without a foot: each search takes the whole range, and reports it
+  }
+  if (grid) {
+    // The shocks, as breaks() finds them (through the grid and its table,
+    // which do not need them), with their feet.
+    auto g = std::make_shared<FootGrid>(*grid);
+    try {
+      const auto x = shocks(p0_, p0_ + L_, t, g.get(), &g->shocks);
+      g->shocks_known = true;
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (cache_.size() > 64) cache_.clear();
+      cache_.try_emplace(t, x);
+    } catch (const std::runtime_error&) {
+      g->shocks.clear();  // breaks() will report it; feet next to shocks are searched for
+    }
+    grid = std::move(g);
   }
   std::lock_guard<std::mutex> lock(mutex_);
   if (grids_.size() > 64) grids_.clear();
@@ -257,12 +285,10 @@ const LaxOleinikProfile::FootGrid* LaxOleinikProfile::foot_grid(double t) const 
   return last.grid.get();
 }
 
-bool LaxOleinikProfile::grid_bracket(double x, double t, double* ylo, double* yhi) const {
-  if (!(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
+bool LaxOleinikProfile::grid_bracket(double x, double t, const FootGrid* grid, double* ylo, double* yhi) const {
+  if (!grid || !(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
   const double s = (x - p0_) / L_, k = std::floor(s);
   if (!std::isfinite(s) || std::abs(k) > 1e12) return false;  // far periods: kL would round the grid away
-  const FootGrid* grid = foot_grid(t);
-  if (!grid) return false;
   const long M = kFootGrid;
   const long i = std::clamp(static_cast<long>(std::floor((s - k) * M)), 0L, M - 1);
   // The grid's periodic extension: y*(X_j) for any j.
@@ -275,12 +301,10 @@ bool LaxOleinikProfile::grid_bracket(double x, double t, double* ylo, double* yh
   return true;
 }
 
-bool LaxOleinikProfile::solve_on_table(double x, double t, Candidate* c) const {
-  if (!(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
+bool LaxOleinikProfile::solve_on_table(double x, double t, const FootGrid* grid, Candidate* c) const {
+  if (!grid || !(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
   const double s = (x - p0_) / L_, k = std::floor(s);
   if (!std::isfinite(s) || std::abs(k) > 1e12) return false;
-  const FootGrid* grid = foot_grid(t);
-  if (!grid) return false;
   const long M = kFootGrid, S = kTableSamples;
   const long i = std::clamp(static_cast<long>(std::floor((s - k) * M)), 0L, M - 1);
   // x's bracket, grid cells i − 1 .. i + 1: table cells i .. i + 2.
@@ -307,9 +331,59 @@ bool LaxOleinikProfile::solve_on_table(double x, double t, Candidate* c) const {
   return true;
 }
 
-bool LaxOleinikProfile::on_table(double x, double t) const {
-  Candidate c;
-  return solve_on_table(x, t, &c);
+bool LaxOleinikProfile::solve_on_branch(double x, double t, const FootGrid* grid, Candidate* c) const {
+  if (!grid || !grid->shocks_known || !(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
+  const double s = (x - p0_) / L_, k = std::floor(s);
+  if (!std::isfinite(s) || std::abs(k) > 1e12) return false;
+  const long M = kFootGrid, S = kTableSamples;
+  const long i = std::clamp(static_cast<long>(std::floor((s - k) * M)), 0L, M - 1);
+  for (long cell = i; cell <= i + 2; ++cell)
+    if (!grid->smooth[static_cast<std::size_t>(cell)]) return false;  // a fan or a break of u0
+  const double xr = k == 0.0 ? x : x - k * L_;
+  // x's foot is at least the right foot of every shock left of x and at
+  // most the left foot of every shock right of it (y* nondecreasing): the
+  // nearest ones, the period's shocks a period either way included.
+  const double* y = grid->y.data();
+  const double* X = grid->X.data();
+  long lo = i * S, hi = (i + 3) * S;  // the bracket's samples
+  double ya = y[lo], yb = y[hi];
+  bool shock_a = false, shock_b = false;  // an end that is a shock's foot, not a sample
+  for (double q : {-L_, 0.0, L_})
+    for (const Shock& sh : grid->shocks) {
+      const double xs = sh.x + q;
+      if (xs == xr) return false;  // at the shock: either foot, the search decides
+      if (xs < xr && sh.y_right + q > ya) ya = sh.y_right + q, shock_a = true;
+      if (xs > xr && sh.y_left + q < yb) yb = sh.y_left + q, shock_b = true;
+    }
+  if (!(yb > ya)) return false;
+  // The samples strictly inside (ya, yb), on x's branch: their landings
+  // increase (else a shock the list has not is there).  The bracket is
+  // narrowed to the last at or left of x and the first right of it.
+  if (shock_a)
+    while (lo <= hi && !(y[lo] > ya)) ++lo;
+  if (shock_b)
+    while (hi >= lo && !(y[hi] < yb)) --hi;
+  for (long m = lo + 1; m <= hi; ++m)
+    if (!(X[m] > X[m - 1])) return false;
+  long m = lo;
+  while (m <= hi && X[m] <= xr) ++m;
+  long ia = -1, ib = -1;  // the ends' samples, or −1 (a shock's foot)
+  if (m > lo) ya = y[m - 1], ia = m - 1;
+  if (m <= hi) yb = y[m], ib = m;
+  if (ia < 0 && !shock_a) return false;  // x left of its bracket's first landing (rounding of s)
+  if (ib < 0 && !shock_b) return false;
+  double last_y = NAN, last_u0 = NAN;
+  const auto phi = [&](double v) {
+    last_y = v, last_u0 = u0_->value(v, 0.0);
+    return v + t * f_.df(last_u0) - xr;
+  };
+  const double fa = ia >= 0 ? X[ia] - xr : phi(ya), fb = ib >= 0 ? X[ib] - xr : phi(yb);
+  if (!(fa <= 0.0 && fb >= 0.0)) return false;  // x not on this branch (within rounding of a shock)
+  const double foot = secant_root(phi, ya, yb, fa, fb);
+  c->y = k == 0.0 ? foot : foot + k * L_;
+  c->w = foot == last_y ? last_u0 : u0_->value(foot, 0.0);
+  c->G = 0.0;
+  return true;
 }
 
 LaxOleinikProfile::Candidate LaxOleinikProfile::best_between(double x, double t, double ylo, double yhi,
@@ -371,10 +445,11 @@ bool LaxOleinikProfile::smooth_between(double xa, double ya, double xb,
   return true;
 }
 
-std::vector<double> LaxOleinikProfile::shocks(double a, double b,
-                                              double t) const {
+std::vector<double> LaxOleinikProfile::shocks(double a, double b, double t, const FootGrid* grid,
+                                              std::vector<Shock>* with_feet) const {
   const int M = L_ > 0 ? 128 : 32;
   std::vector<double> x(M + 1), y(M + 1), out;
+  const auto foot = [&](double v, double) { return best_anywhere(v, t, grid).y; };
   for (int i = 0; i <= M; ++i) {
     x[i] = i == M ? b : a + (b - a) * i / M;
     y[i] = foot(x[i], t);
@@ -392,6 +467,7 @@ std::vector<double> LaxOleinikProfile::shocks(double a, double b,
         xl = xm, yl = ym;
     }
     out.push_back(0.5 * (xl + xh));
+    if (with_feet) with_feet->push_back({out.back(), yl, foot(xh, t)});
   }
   return out;
 }
@@ -411,7 +487,7 @@ std::vector<double> LaxOleinikProfile::breaks(double a, double b,
     if (!found) {
       // Computed outside the lock (two threads may both compute it; the
       // results are identical).
-      per = shocks(p0_, p0_ + L_, t);
+      per = shocks(p0_, p0_ + L_, t, foot_grid(t));
       std::lock_guard<std::mutex> lock(mutex_);
       if (cache_.size() > 64) cache_.clear();
       cache_[t] = per;
@@ -421,7 +497,7 @@ std::vector<double> LaxOleinikProfile::breaks(double a, double b,
     for (double k = k0; k <= k1; k += 1.0)
       for (double s : per) out.push_back(s + k * L_);
   } else {
-    out = shocks(a, b, t);
+    out = shocks(a, b, t, nullptr);
   }
   const auto im = images(a, b, t);
   out.insert(out.end(), im.begin(), im.end());

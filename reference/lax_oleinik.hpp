@@ -59,11 +59,17 @@ class LaxOleinikProfile final : public Profile {
   // The live images in (a, b) of u0's breaks along the characteristics from
   // their two sides (kinks, fan edges): breaks() without the shock search.
   std::vector<double> images(double a, double b, double t) const;
-  // Whether value(x, t) and foot(x, t) take the foot grid's table of the
-  // characteristic map (foot_grid below): prepare(t) was called, and x's
-  // bracket lies where the map is sampled increasing and u0 has no break.
+  // How value(x, t) and foot(x, t) find x's foot (foot_grid below):
+  //   table:  the root of φ = x between two samples of the table, where x's
+  //           bracket lies where φ is sampled increasing and u0 has no break;
+  //   branch: the root of φ = x on x's branch of the foot map, bounded by
+  //           the feet of the shocks on either side of x, where x's bracket
+  //           holds no break of u0 (next to a shock, on its fold);
+  //   search: the search of the grid's bracket or of the whole range (no
+  //           prepare(t), fans, breaks of u0, x at a shock).
   // For tests and diagnostics.
-  bool on_table(double x, double t) const;
+  enum class FootPath { table, branch, search };
+  FootPath foot_path(double x, double t) const;
   // Whether (xa, xb), whose ends have the feet ya and yb, holds no shock:
   // the feet in [ya, yb] (`samples` − 1 of them, evenly spaced, and u0's
   // breaks there) land in order inside [xa, xb], and no decreasing jump of
@@ -114,26 +120,45 @@ class LaxOleinikProfile final : public Profile {
   // TOMS 748 finds in a few values of u0 (the search of the bracket samples
   // it at 8 points at least and compares candidates).
   //
+  // And the shocks of the period at t (shocks(), as breaks() lists them),
+  // each with the feet just left and right of it: between two shocks y* is
+  // continuous and increasing, so φ increases on the feet between the right
+  // foot of the one and the left foot of the other, and a foot next to a
+  // shock is the one root of φ = x there (on a bracket narrowed by the
+  // table's samples) instead of the least G_x of the fold's three
+  // stationary points, each compared through ∫u0.
+  //
   // Built only on request: an exact trace at the boundary asks a few
   // points at each of many times, where a grid per time would cost more
   // than it saves.  The pointer is this thread's and stays valid until its
   // next call.
+  struct Shock {
+    double x, y_left, y_right;
+  };
   struct FootGrid {
     std::vector<double> Y;          // kFootGrid + 1 feet
     std::vector<double> y, X;       // the table: feet and their landings φ(y)
-    std::vector<unsigned char> increasing;  // per table cell
+    std::vector<unsigned char> smooth;      // per table cell: no break of u0, ends apart
+    std::vector<unsigned char> increasing;  // per table cell: smooth and φ increasing at its samples
+    bool shocks_known = false;
+    std::vector<Shock> shocks;      // sorted by x, in [p0, p0 + L)
   };
   const FootGrid* foot_grid(double t) const;
-  bool grid_bracket(double x, double t, double* ylo, double* yhi) const;
-  // x's foot from the table (true), or false where the table does not
-  // answer (then c is untouched).
-  bool solve_on_table(double x, double t, Candidate* c) const;
+  Candidate best_anywhere(double x, double t, const FootGrid* grid) const;
+  bool grid_bracket(double x, double t, const FootGrid* grid, double* ylo, double* yhi) const;
+  // x's foot from the table, or from its branch (true), or false where
+  // these do not answer (then c is untouched).
+  bool solve_on_table(double x, double t, const FootGrid* grid, Candidate* c) const;
+  bool solve_on_branch(double x, double t, const FootGrid* grid, Candidate* c) const;
   double landing(double y, double t) const;
   static constexpr int kFootGrid = 256;
   static constexpr int kTableSamples = 8;
   double integral(double a, double b) const;  // ∫_a^b u0
   double inverse_speed(double v, double lo, double hi) const;
-  std::vector<double> shocks(double a, double b, double t) const;
+  // The shocks in (a, b) at t, by bisection on the foot map (feet through
+  // grid, which may be null); with their feet on either side if asked.
+  std::vector<double> shocks(double a, double b, double t, const FootGrid* grid,
+                             std::vector<Shock>* with_feet = nullptr) const;
 
   std::shared_ptr<const Profile> u0_;
   ScalarFlux f_;

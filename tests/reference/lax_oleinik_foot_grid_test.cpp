@@ -23,8 +23,9 @@ struct Data {
   double umin, umax;
 };
 
-// Returns how many of the points the table of the characteristic map answered.
-int expect_whole_range_feet(const Data& d, double t) {
+// Returns how many of the points the table of the characteristic map
+// answered, and how many the branch between the shocks.
+std::pair<int, int> expect_whole_range_feet(const Data& d, double t) {
   const LaxOleinikProfile u(d.u0, make_flux({"burgers", {}}), d.umin, d.umax, 1.0, 0.0);
   u.prepare(t);  // the grid of t, as the cell quadrature asks for it
   const double inf = std::numeric_limits<double>::infinity();
@@ -35,7 +36,7 @@ int expect_whole_range_feet(const Data& d, double t) {
   for (double s : shocks)
     for (double dx : {-1e-9, -1e-12, 1e-12, 1e-9}) xs.push_back(s + dx);
   xs.push_back(37.25);  // periods away
-  int compared = 0, on_table = 0;
+  int compared = 0, on_table = 0, on_branch = 0;
   for (double x : xs) {
     const double r = x - std::floor(x);
     bool at_shock = false;
@@ -43,10 +44,14 @@ int expect_whole_range_feet(const Data& d, double t) {
     if (at_shock) continue;
     const double y_grid = u.foot(x, t), y_all = u.foot(x, t, -inf, inf);
     EXPECT_NEAR(y_grid, y_all, 1e-13 * (1 + std::abs(y_all))) << d.name << " x = " << x << ", t = " << t;
-    if (u.on_table(x, t)) {
-      // The table's root is the same root, to rounding (a few ulps of y).
-      EXPECT_NEAR(y_grid, y_all, 8e-16 * (1 + std::abs(y_all))) << d.name << " x = " << x << ", t = " << t;
-      ++on_table;
+    const auto path = u.foot_path(x, t);
+    if (path != LaxOleinikProfile::FootPath::search) {
+      // The table's or the branch's root is the same root, to rounding (a
+      // few ulps of y).
+      EXPECT_NEAR(y_grid, y_all, 8e-16 * (1 + std::abs(y_all)))
+          << d.name << " x = " << x << ", t = " << t << (path == LaxOleinikProfile::FootPath::table ? ", table" : ", branch");
+      on_table += path == LaxOleinikProfile::FootPath::table;
+      on_branch += path == LaxOleinikProfile::FootPath::branch;
     }
     // A foot at a jump of u0 stands δ = 1e-12 (1 + |y|) off it
     // (lax_oleinik.cpp), where (x − y)/t is off by δ/t: not compared.
@@ -56,7 +61,7 @@ int expect_whole_range_feet(const Data& d, double t) {
     ++compared;
   }
   EXPECT_GE(compared, 3990);  // all but the few points at a shock
-  return on_table;
+  return {on_table, on_branch};
 }
 
 TEST(LaxOleinikFootGrid, FindsTheWholeRangesFootEverywhere) {
@@ -70,28 +75,36 @@ TEST(LaxOleinikFootGrid, FindsTheWholeRangesFootEverywhere) {
   // Sine: smooth (the shock forms at t = 1/(2π)), one shock, and later;
   // square: fan and shock apart (t = 0.4), the fan caught by the shock (1.3).
   for (double t : {0.05, 0.4, 1.3}) {
-    const int sine_on_table = expect_whole_range_feet(sine, t);
+    const auto [table, branch] = expect_whole_range_feet(sine, t);
     expect_whole_range_feet(square, t);
     // Before the shock every point is on the table; after it, all but those
-    // whose bracket meets the shock's fold (a few grid cells of 256).
-    EXPECT_GE(sine_on_table, t < 0.1 ? 4000 : 3600) << "t = " << t;
+    // whose bracket meets the shock's fold (a few grid cells of 256), which
+    // are on their branch but for the points at the shock.
+    EXPECT_GE(table, t < 0.1 ? 4000 : 3600) << "t = " << t;
+    if (t > 0.1) {
+      EXPECT_GT(branch, 20) << "t = " << t;
+      EXPECT_GE(table + branch, 4000) << "t = " << t;
+    }
   }
 }
 
 // Where the table must not answer: x whose bracket holds a shock (its
 // absorbed feet, where the characteristic map folds), a fan (an increasing
-// jump of u0: one foot for many x) or a break of u0.
-TEST(LaxOleinikFootGrid, TheTableStaysAwayFromShocksFansAndBreaks) {
+// jump of u0: one foot for many x) or a break of u0.  Next to a shock (not
+// at it) the branch does; at fans and breaks neither.
+TEST(LaxOleinikFootGrid, TheTableStaysAwayFromShocksAndTheBranchFromFansAndBreaks) {
   const auto burgers = make_flux({"burgers", {}});
   const LaxOleinikProfile sine(std::make_shared<SineProfile>(1.0, 0.5), burgers, -0.5, 1.5, 1.0, 0.0);
   for (double t : {0.4, 1.3}) {
     sine.prepare(t);
     const auto shocks = sine.breaks(0.0, 1.0, t);
     ASSERT_EQ(shocks.size(), 1u) << "t = " << t;
-    for (double dx : {-1e-3, -1e-9, 0.0, 1e-9, 1e-3})
+    using Path = LaxOleinikProfile::FootPath;
+    for (double dx : {-1e-3, -1e-9, 1e-9, 1e-3})
       for (double period : {0.0, -2.0, 3.0})
-        EXPECT_FALSE(sine.on_table(shocks[0] + dx + period, t)) << "t = " << t << " dx = " << dx;
-    EXPECT_TRUE(sine.on_table(shocks[0] + 0.5, t)) << "t = " << t;  // half a period away
+        EXPECT_EQ(sine.foot_path(shocks[0] + dx + period, t), Path::branch) << "t = " << t << " dx = " << dx;
+    EXPECT_EQ(sine.foot_path(shocks[0], t), Path::search) << "t = " << t;  // at the shock
+    EXPECT_EQ(sine.foot_path(shocks[0] + 0.5, t), Path::table) << "t = " << t;  // half a period away
   }
   // Square wave 0 | 1 | 0 (jumps up at 0.25, down at 0.75): at t = 0.4 the
   // fan from 0.25 covers (0.25, 0.65) and the shock from 0.75 is at 0.95.
@@ -101,9 +114,10 @@ TEST(LaxOleinikFootGrid, TheTableStaysAwayFromShocksFansAndBreaks) {
           0.0, 1.0),
       burgers, 0.0, 1.0, 1.0, 0.0);
   square.prepare(0.4);
-  for (double x : {0.3, 0.45, 0.6, 0.95, 0.25}) EXPECT_FALSE(square.on_table(x, 0.4)) << "x = " << x;
+  for (double x : {0.3, 0.45, 0.6, 0.95, 0.25})
+    EXPECT_EQ(square.foot_path(x, 0.4), LaxOleinikProfile::FootPath::search) << "x = " << x;
   // Not prepared: no table at that time.
-  EXPECT_FALSE(sine.on_table(0.0, 0.7));
+  EXPECT_EQ(sine.foot_path(0.0, 0.7), LaxOleinikProfile::FootPath::search);
 }
 
 }  // namespace
