@@ -17,6 +17,7 @@
 #include "lib/method/domain.hpp"
 #include "lib/harness/atomic_file.hpp"
 #include "lib/method/finite_volume.hpp"
+#include "lib/method/max_product.hpp"
 #include "lib/harness/json.hpp"
 #include "lib/harness/model_fields.hpp"
 #include "lib/harness/provenance.hpp"
@@ -124,11 +125,13 @@ struct StepTracking {
     if (std::isfinite(rep.convex_lo))  // moving particles: (75 i) on ũ^{n+1}, before the weight ratio
       r.convex_step_violation = std::max({std::isfinite(r.convex_step_violation) ? r.convex_step_violation : 0.0,
                                           rep.convex_hi - step_hi, step_lo - rep.convex_lo});
-    const auto [mn, mx] = std::minmax_element(u.begin(), u.end());
-    if (mn != u.end()) {
-      r.max_principle_step_violation = std::max({r.max_principle_step_violation, *mx - step_hi, step_lo - *mn});
-      r.max_principle_violation = std::max({r.max_principle_violation, *mx - r.data_hi, r.data_lo - *mn});
-      step_lo = *mn, step_hi = *mx;
+    if (!u.empty()) {
+      // std::minmax_element's values (u is finite: the step checked it), 11%
+      // of a 1D step's time before it vectorised.
+      const auto [mn, mx] = value_range(u.data(), u.size());
+      r.max_principle_step_violation = std::max({r.max_principle_step_violation, mx - step_hi, step_lo - mn});
+      r.max_principle_violation = std::max({r.max_principle_violation, mx - r.data_hi, r.data_lo - mn});
+      step_lo = mn, step_hi = mx;
     }
     // The last step, cut to land on t_end, says nothing of the CFL bound.
     if (!rep.clipped || steps == 1) {

@@ -5,6 +5,7 @@
 // cutting the range and for 1 and 2 threads.
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -63,6 +64,40 @@ TEST(MaxProduct, OnlyNaNAndNegativeProductsGivePositiveZero) {
   const double m = max_product(a.data(), b.data(), a.size());
   EXPECT_EQ(m, 0.0);
   EXPECT_FALSE(std::signbit(m));
+}
+
+// The data's range after a step: std::minmax_element's two values, to the
+// sign of a zero extreme (the first least, the last greatest element), on
+// arrays of zeros of both signs, ties and random values at every length of
+// 1..40 (the eight lanes, the tail).
+TEST(ValueRange, IsMinmaxElementToTheSignOfZero) {
+  std::mt19937 gen(11);
+  std::uniform_int_distribution<int> pick(0, 5);
+  std::uniform_real_distribution<double> U(-2.0, 2.0);
+  const auto draw = [&](int kind) {
+    switch (kind) {
+      case 0: return 0.0;
+      case 1: return -0.0;
+      case 2: return 1.0;
+      case 3: return -1.0;
+      default: return U(gen);
+    }
+  };
+  int zero_extremes = 0;
+  for (std::size_t n = 1; n <= 40; ++n)
+    for (int trial = 0; trial < 400; ++trial) {
+      std::vector<double> u(n);
+      const int mode = trial % 4;  // all zeros; zeros and ones (ties); signs mixed; random
+      for (double& v : u)
+        v = mode == 0 ? draw(pick(gen) % 2) : mode == 1 ? draw(pick(gen) % 3) : mode == 2 ? draw(pick(gen) % 4)
+                                                                                               : draw(pick(gen));
+      const auto [lo, hi] = std::minmax_element(u.begin(), u.end());
+      const auto [mn, mx] = value_range(u.data(), n);
+      ASSERT_TRUE(same_bits(mn, *lo)) << "n " << n << " trial " << trial;
+      ASSERT_TRUE(same_bits(mx, *hi)) << "n " << n << " trial " << trial;
+      zero_extremes += (*lo == 0.0) + (*hi == 0.0);
+    }
+  EXPECT_GT(zero_extremes, 1000);  // the sign of zero was asked often
 }
 
 // The blow-up test's condition, stated directly: not finite, or |u| above
