@@ -221,28 +221,49 @@ void LaxOleinikProfile::prepare(double t) const {
         Y[i] = best_between(p0_ + L_ * i / kFootGrid, t, Y[i - step / 2], Y[i + step / 2], nullptr).y;
     // The table (foot_grid in lax_oleinik.hpp): grid cells −1 .. kFootGrid,
     // their ends the grid's feet (extended by the period).
-    constexpr int cells = kFootGrid + 2, S = kTableSamples;
+    constexpr int cells = kFootGrid + 2;
     const auto end_of = [&](int j) {  // the foot of grid point j, −1 <= j <= kFootGrid + 1
       return j < 0 ? Y[kFootGrid - 1] - L_ : j > kFootGrid ? Y[1] + L_ : Y[j];
     };
-    g->y.resize(cells * S + 1);
+    // Samples per cell: kTableSamples, and at least the whole-range search's
+    // density (96 per width of the range, candidates()).  Next to a shock
+    // just formed the feet of one grid cell span a wide range of y (the
+    // foot map is steep there) around a fold only a few samples of that
+    // density wide, which eight samples of the cell missed.
+    // A cell that would need more than 4096 (t so small that the range is
+    // a tiny part of a grid cell) is left to the search.
+    const double span = t * (f_.df(umax_) - f_.df(umin_));
+    g->start.resize(cells + 1);
+    g->start[0] = 0;
+    std::vector<unsigned char> too_dense(cells, 0);
+    for (int c = 0; c < cells; ++c) {
+      const double dense = std::ceil(96.0 * (end_of(c) - end_of(c - 1)) / span);
+      too_dense[c] = !(dense <= 4096.0);
+      const double n = too_dense[c] ? kTableSamples : std::max(dense, double{kTableSamples});
+      g->start[c + 1] = g->start[c] + static_cast<std::uint32_t>(n);
+    }
+    g->y.resize(g->start[cells] + 1);
     for (int c = 0; c < cells; ++c) {
       const double a = end_of(c - 1), b = end_of(c);
-      for (int q = 0; q < S; ++q) g->y[c * S + q] = q == 0 ? a : a + (b - a) * q / S;
+      const std::uint32_t q0 = g->start[c], n = g->start[c + 1] - q0;
+      for (std::uint32_t q = 0; q < n; ++q) g->y[q0 + q] = q == 0 ? a : a + (b - a) * q / n;
     }
-    g->y[cells * S] = end_of(kFootGrid + 1);
+    g->y.back() = end_of(kFootGrid + 1);
     g->X.resize(g->y.size());
     for (std::size_t q = 0; q < g->y.size(); ++q) g->X[q] = landing(g->y[q], t);
     // Equal ends: a fan's jump is the foot of them all.  A break of u0 (and
     // its one-sided points, δ off it) marks the cells it is in or next to.
+    const auto first = [&](int c) { return g->y[g->start[c]]; };
+    const auto last = [&](int c) { return g->y[g->start[c + 1]]; };
     g->smooth.assign(cells, 1);
-    for (int c = 0; c < cells; ++c) g->smooth[c] = g->y[(c + 1) * S] > g->y[c * S];
+    for (int c = 0; c < cells; ++c) g->smooth[c] = last(c) > first(c) && !too_dense[c];
     for (double b : u0_->breaks(below(g->y.front()), above(g->y.back()), 0.0))
       for (int c = 0; c < cells; ++c)
-        if (below(b) <= g->y[(c + 1) * S] && above(b) >= g->y[c * S]) g->smooth[c] = 0;
+        if (below(b) <= last(c) && above(b) >= first(c)) g->smooth[c] = 0;
     g->increasing = g->smooth;
     for (int c = 0; c < cells; ++c)
-      for (int q = c * S; q < (c + 1) * S && g->increasing[c]; ++q) g->increasing[c] = g->X[q + 1] > g->X[q];
+      for (std::uint32_t q = g->start[c]; q < g->start[c + 1] && g->increasing[c]; ++q)
+        g->increasing[c] = g->X[q + 1] > g->X[q];
     grid = std::move(g);
   } catch (const std::runtime_error&) {
     grid = nullptr;  // a grid point without a foot: each search takes the whole range, and reports it
@@ -305,7 +326,7 @@ bool LaxOleinikProfile::solve_on_table(double x, double t, const FootGrid* grid,
   if (!grid || !(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
   const double s = (x - p0_) / L_, k = std::floor(s);
   if (!std::isfinite(s) || std::abs(k) > 1e12) return false;
-  const long M = kFootGrid, S = kTableSamples;
+  const long M = kFootGrid;
   const long i = std::clamp(static_cast<long>(std::floor((s - k) * M)), 0L, M - 1);
   // x's bracket, grid cells i − 1 .. i + 1: table cells i .. i + 2.
   for (long cell = i; cell <= i + 2; ++cell)
@@ -313,7 +334,7 @@ bool LaxOleinikProfile::solve_on_table(double x, double t, const FootGrid* grid,
   // In the period's own frame (u0 has period L): the table's.
   const double xr = k == 0.0 ? x : x - k * L_;
   const double* X = grid->X.data();
-  const long lo = i * S, hi = (i + 3) * S;
+  const long lo = grid->start[i], hi = grid->start[i + 3];
   if (!(X[lo] <= xr && xr <= X[hi])) return false;  // the rounding of s put x past its bracket
   const long j = std::min(hi - 1, static_cast<long>(std::upper_bound(X + lo, X + hi + 1, xr) - X) - 1);
   const double* y = grid->y.data();
@@ -335,7 +356,7 @@ bool LaxOleinikProfile::solve_on_branch(double x, double t, const FootGrid* grid
   if (!grid || !grid->shocks_known || !(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
   const double s = (x - p0_) / L_, k = std::floor(s);
   if (!std::isfinite(s) || std::abs(k) > 1e12) return false;
-  const long M = kFootGrid, S = kTableSamples;
+  const long M = kFootGrid;
   const long i = std::clamp(static_cast<long>(std::floor((s - k) * M)), 0L, M - 1);
   for (long cell = i; cell <= i + 2; ++cell)
     if (!grid->smooth[static_cast<std::size_t>(cell)]) return false;  // a fan or a break of u0
@@ -345,7 +366,7 @@ bool LaxOleinikProfile::solve_on_branch(double x, double t, const FootGrid* grid
   // nearest ones, the period's shocks a period either way included.
   const double* y = grid->y.data();
   const double* X = grid->X.data();
-  long lo = i * S, hi = (i + 3) * S;  // the bracket's samples
+  long lo = grid->start[i], hi = grid->start[i + 3];  // the bracket's samples
   double ya = y[lo], yb = y[hi];
   bool shock_a = false, shock_b = false;  // an end that is a shock's foot, not a sample
   for (double q : {-L_, 0.0, L_})

@@ -109,13 +109,14 @@ class LaxOleinikProfile final : public Profile {
   // from shocks, at least the whole range's sampling density everywhere.
   //
   // And the table: the characteristic map φ(y) = y + t f'(u0(y))
-  // (`landing`) at kTableSamples evenly spaced feet per grid cell, over the
-  // period's grid cells and one beyond either end (table cell c is grid
-  // cell c − 1), and per cell whether u0 has no break on it and φ increases
-  // at its samples.  Where the three cells of x's bracket do, φ is taken to
-  // be increasing on the bracket (a fold between two samples would pass: the
-  // caveat of smooth_between, with samples 8 times as dense as shocks()
-  // tests), so the bracket holds one stationary point of G_x, the foot: the
+  // (`landing`) at evenly spaced feet of each grid cell, kTableSamples of
+  // them and at least the whole-range search's density (96 per range
+  // width), over the period's grid cells and one beyond either end (table
+  // cell c is grid cell c − 1), and per cell whether u0 has no break on it
+  // and φ increases at its samples.  Where the three cells of x's bracket
+  // do, φ is taken to be increasing on the bracket (a fold between two
+  // samples would pass, as it would the search's sampling), so the bracket
+  // holds one stationary point of G_x, the foot: the
   // root of φ = x between the two samples whose landings enclose x, which
   // TOMS 748 finds in a few values of u0 (the search of the bracket samples
   // it at 8 points at least and compares candidates).
@@ -138,6 +139,7 @@ class LaxOleinikProfile final : public Profile {
   struct FootGrid {
     std::vector<double> Y;          // kFootGrid + 1 feet
     std::vector<double> y, X;       // the table: feet and their landings φ(y)
+    std::vector<std::uint32_t> start;  // table cell c's samples: start[c] .. start[c + 1] (shared ends)
     std::vector<unsigned char> smooth;      // per table cell: no break of u0, ends apart
     std::vector<unsigned char> increasing;  // per table cell: smooth and φ increasing at its samples
     bool shocks_known = false;

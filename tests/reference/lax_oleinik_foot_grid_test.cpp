@@ -88,6 +88,45 @@ TEST(LaxOleinikFootGrid, FindsTheWholeRangesFootEverywhere) {
   }
 }
 
+// Just after a shock forms, the fold of the characteristic map is narrow
+// and the foot map next to it steep, so one grid cell spans a wide range of
+// feet: eight samples of the cell stepped over the fold, and x within
+// 1.5e-7 of the shock took the wrong root (u off by up to 0.05, the jump).
+// The table samples at the whole-range search's density at least.  (Found
+// by an adversarial check; the shock itself is too young for breaks() to
+// list.)
+TEST(LaxOleinikFootGrid, JustAfterAShockFormsItsFoldIsSampled) {
+  const auto burgers = make_flux({"burgers", {}});
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Case {
+    double offset, t, x_shock;
+  };
+  // sin 2πx: the shock forms at t = 1/(2π) and stays at x = 1/2; with
+  // offset 1/2 it forms at the same time and moves at speed 1/2.
+  for (const Case& c : {Case{0.0, 0.15917085858620453, 0.5}, Case{0.5, 0.15915510224683843, 0.57957755107725561},
+                        Case{0.5, 0.15917085858620453, 0.5795853831}}) {
+    const LaxOleinikProfile u(std::make_shared<SineProfile>(1.0, c.offset), burgers, c.offset - 1.0, c.offset + 1.0,
+                              1.0, 0.0);
+    u.prepare(c.t);
+    int compared = 0;
+    for (int i = -400; i <= 400; ++i) {
+      const double x = c.x_shock + 5e-10 * i;
+      const double y = u.foot(x, c.t), y_all = u.foot(x, c.t, -inf, inf);
+      // Next to the fold φ' is small and the root ill-conditioned (the two
+      // searches differ there by ~1e-13); the other branch is ~1e-3 away.
+      // Either foot is right only at the shock itself, where G_x ties.
+      if (std::abs(y - y_all) > 1e-9) {
+        double gap = 0.0;
+        u.foot(x, c.t, -inf, inf, &gap);
+        EXPECT_LT(std::abs(gap), 1e-13) << "offset " << c.offset << " t " << c.t << " x = " << x << ": foot " << y
+                                        << ", the whole range's " << y_all;
+      }
+      ++compared;
+    }
+    EXPECT_EQ(compared, 801);
+  }
+}
+
 // Where the table must not answer: x whose bracket holds a shock (its
 // absorbed feet, where the characteristic map folds), a fan (an increasing
 // jump of u0: one foot for many x) or a break of u0.  Next to a shock (not
