@@ -22,6 +22,16 @@ double delta(double y) { return 1e-12 * (1 + std::abs(y)); }
 double below(double y) { return y - delta(y); }
 double above(double y) { return y + delta(y); }
 
+// Whether the characteristic map rises from (ya, Xa) to (yb, Xb), ya < yb,
+// with a secant slope of at least 1e-2 (φ' averages 1 over a period).  Next
+// to a shock just formed φ' dips below zero on a fold narrower than the
+// samples, and the secants over it are small (about φ'' h²/12 for samples h
+// apart: 1e-5 for sin 2πx at t = 1/(2π)), not negative: found by an
+// adversarial check where the table took the wrong root within 1e-8 of
+// shocks 1e-7 to 3e-5 of their age old.  Such samples leave the foot to the
+// search.
+bool steep_enough(double ya, double Xa, double yb, double Xb) { return Xb - Xa > 1e-2 * (yb - ya); }
+
 // The root of phi, increasing and smooth on [a, b], given phi(a) <= 0 <=
 // phi(b): the secant method from the two ends, each step kept inside the
 // bracket of the values seen (regula falsi where a secant step leaves it),
@@ -263,7 +273,7 @@ void LaxOleinikProfile::prepare(double t) const {
     g->increasing = g->smooth;
     for (int c = 0; c < cells; ++c)
       for (std::uint32_t q = g->start[c]; q < g->start[c + 1] && g->increasing[c]; ++q)
-        g->increasing[c] = g->X[q + 1] > g->X[q];
+        g->increasing[c] = steep_enough(g->y[q], g->X[q], g->y[q + 1], g->X[q + 1]);
     grid = std::move(g);
   } catch (const std::runtime_error&) {
     grid = nullptr;  // a grid point without a foot: each search takes the whole range, and reports it
@@ -385,7 +395,7 @@ bool LaxOleinikProfile::solve_on_branch(double x, double t, const FootGrid* grid
   if (shock_b)
     while (hi >= lo && !(y[hi] < yb)) --hi;
   for (long m = lo + 1; m <= hi; ++m)
-    if (!(X[m] > X[m - 1])) return false;
+    if (!steep_enough(y[m - 1], X[m - 1], y[m], X[m])) return false;
   long m = lo;
   while (m <= hi && X[m] <= xr) ++m;
   long ia = -1, ib = -1;  // the ends' samples, or −1 (a shock's foot)

@@ -113,12 +113,13 @@ class LaxOleinikProfile final : public Profile {
   // them and at least the whole-range search's density (96 per range
   // width), over the period's grid cells and one beyond either end (table
   // cell c is grid cell c − 1), and per cell whether u0 has no break on it
-  // and φ increases at its samples.  Where the three cells of x's bracket
-  // do, φ is taken to be increasing on the bracket (a fold between two
-  // samples would pass, as it would the search's sampling), so the bracket
+  // and φ rises at its samples with secant slopes of 1e-2 at least (φ'
+  // averages 1; the secants over a fold narrower than the samples, next to
+  // a shock just formed, are small).  Where the three cells of x's bracket
+  // do, φ is taken to be increasing on the bracket, so the bracket
   // holds one stationary point of G_x, the foot: the
   // root of φ = x between the two samples whose landings enclose x, which
-  // TOMS 748 finds in a few values of u0 (the search of the bracket samples
+  // the secant method finds in a few values of u0 (the search of the bracket samples
   // it at 8 points at least and compares candidates).
   //
   // And the shocks of the period at t (shocks(), as breaks() lists them),
