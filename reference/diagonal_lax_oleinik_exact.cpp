@@ -1,8 +1,11 @@
 // Exact kind "diagonal-lax-oleinik": F = (f(u), f(u)) for any [initial] data
 // and f convex on the data's range, by Lax–Oleinik on each line x − y = c
 // (diagonal_lines.hpp).
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <optional>
 
 #include "reference/diagonal_lines.hpp"
 #include "reference/domain.hpp"
@@ -91,6 +94,57 @@ bool periodic_on_box(const Spec& initial, double L) {
   return false;
 }
 
+// −(A/2) cos(α (2s − s0)): the common profile of sine-product lines.
+class HalfCosineProfile final : public Profile {
+ public:
+  HalfCosineProfile(double amplitude, double alpha, double s0) : A_(amplitude), alpha_(alpha), s0_(s0) {}
+  double value(double s, double) const override { return -0.5 * A_ * std::cos(alpha_ * (2.0 * s - s0_)); }
+
+ private:
+  double A_, alpha_, s0_;
+};
+
+// Sine-product data with one wavenumber k/P on both axes, on the periodic
+// box, with Burgers' flux: the lines are a(c) + g(s) (GalileanLines).
+std::optional<GalileanLines> galilean_lines(const Spec& initial, const ScalarFlux& f, bool periodic_data) {
+  if (initial.kind != "sine-product" || f.name != "burgers" || !periodic_data) return std::nullopt;
+  ParamReader r(initial.params);
+  const double A = r.number("amplitude", 1.0), offset = r.number("offset", 0.0);
+  const auto k = r.vector("wavenumber", 2, {1.0, 1.0});
+  const auto P = r.vector("period", 2, {1.0, 1.0});
+  const auto lo = r.vector("lo", 2, {0.0, 0.0});
+  if (A == 0.0 || k[0] * P[1] != k[1] * P[0]) return std::nullopt;
+  const double alpha = 2.0 * std::numbers::pi * k[0] / P[0], dlo = lo[0] - lo[1];
+  const double s0 = lo[0] + lo[1];
+  // g(y) = v: cos θ = −2v/A with θ = α (2y − s0), θ = ±acos(−2v/A) + 2πn.
+  const auto level_feet = [=](double v, double a, double b) {
+    std::vector<double> out;
+    const double q = -2.0 * v / A;
+    if (!(std::abs(q) < 1.0)) return out;  // no crossing (a tangency is no kink)
+    const double r = std::acos(q), two_pi = 2.0 * std::numbers::pi;
+    const double ta = alpha * (2.0 * a - s0), tb = alpha * (2.0 * b - s0);
+    for (double base : {r, -r})
+      for (double n = std::ceil((ta - base) / two_pi); base + n * two_pi <= tb; n += 1.0) {
+        const double y = 0.5 * ((base + n * two_pi) / alpha + s0);
+        if (y > a && y < b) out.push_back(y);
+      }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  // G = ∫ g = −(A/2) sin θ / (2α); Q = ∫ g² = (A²/4) (y/2 + sin 2θ / (8α)).
+  const auto integral = [=](double y) { return -0.25 * A * std::sin(alpha * (2.0 * y - s0)) / alpha; };
+  const auto square_integral = [=](double y) {
+    return 0.25 * A * A * (0.5 * y + std::sin(2.0 * alpha * (2.0 * y - s0)) / (8.0 * alpha));
+  };
+  return GalileanLines{[=](double c) { return offset + 0.5 * A * std::cos(alpha * (c - dlo)); },
+                       std::make_shared<HalfCosineProfile>(A, alpha, s0),
+                       -0.5 * std::abs(A),
+                       0.5 * std::abs(A),
+                       integral,
+                       square_integral,
+                       level_feet};
+}
+
 }  // namespace
 
 template <int dim>
@@ -128,9 +182,10 @@ std::unique_ptr<Field<dim>> make_diagonal_lax_oleinik_exact(const ParamReader&, 
         range = data_range(problem.initial, *u0, region);
       }
     try {
+      const bool periodic_data = problem.periodic && periodic_on_box(problem.initial, L);
       return std::make_unique<DiagonalLines>(u0, f, range.first, range.second, box.lo,
-                                             problem.periodic ? L : 0.0,
-                                             problem.periodic && periodic_on_box(problem.initial, L));
+                                             problem.periodic ? L : 0.0, periodic_data,
+                                             galilean_lines(problem.initial, f, periodic_data));
     } catch (const std::invalid_argument&) {
       throw ParameterError("flux", "a flux strictly convex on the data's range [" + std::to_string(range.first) +
                                        ", " + std::to_string(range.second) + "] for " + kName +

@@ -97,10 +97,24 @@ class DiagonalLines::LineData final : public Profile {
 };
 
 DiagonalLines::DiagonalLines(std::shared_ptr<const Field<2>> u0, ScalarFlux f, double umin,
-                             double umax, const Point<2>& lo, double period, bool periodic_data)
+                             double umax, const Point<2>& lo, double period, bool periodic_data,
+                             std::optional<GalileanLines> galilean)
     : u0_(std::move(u0)), f_(std::move(f)), umin_(umin), umax_(umax), lo_(lo), L_(period),
-      periodic_data_(periodic_data) {
+      periodic_data_(periodic_data), galilean_(std::move(galilean)) {
   line(0.0);  // checks f'' > 0 on [umin, umax] (throws std::invalid_argument)
+  if (galilean_) {
+    const auto& g = *galilean_;
+    if (f_.name != "burgers" || !(L_ > 0) || !periodic_data_ || !g.lift || !g.common || !g.integral ||
+        !g.square_integral || !g.level_feet || !(g.gmax > g.gmin))
+      throw std::invalid_argument(
+          "DiagonalLines: Galilean lines need Burgers' flux, a periodic box, periodic data, g not constant and "
+          "its integrals and level feet");
+    common_ = std::make_shared<LaxOleinikProfile>(g.common, f_, g.gmin, g.gmax, L_, 0.0);
+  }
+}
+
+void DiagonalLines::prepare(double t) const {
+  if (common_ && t > 0.0) common_->prepare(t);
 }
 
 double DiagonalLines::data(double x, double y) const {
@@ -158,7 +172,12 @@ std::unique_ptr<LaxOleinikProfile> DiagonalLines::line(double c) const {
 
 double DiagonalLines::operator()(const Point<2>& x, double t) const {
   if (t <= 0.0) return data(x[0], x[1]);
-  return line(x[0] - x[1])->value(0.5 * (x[0] + x[1]), t);
+  const double c = x[0] - x[1], s = 0.5 * (x[0] + x[1]);
+  if (common_) {
+    const double a = galilean_->lift(c);
+    return a + common_->value(s - a * t, t);
+  }
+  return line(c)->value(s, t);
 }
 
 std::vector<double> DiagonalLines::line_breaks(const Point<2>& p, const Point<2>& d, double a,
@@ -465,15 +484,170 @@ std::vector<DiagonalLines::Piece> DiagonalLines::pieces(const LaxOleinikProfile&
   return out;
 }
 
+namespace {
+// Galilean lines that cannot serve a cell: the common profile's shocks are
+// not known or fail their check.
+struct NoGalileanLines {};
+}  // namespace
+
+std::shared_ptr<const std::vector<LaxOleinikProfile::Shock>> DiagonalLines::checked_shocks(double t) const {
+  {
+    std::lock_guard<std::mutex> lock(checked_mutex_);
+    const auto it = checked_.find(t);
+    if (it != checked_.end()) return it->second;
+  }
+  // Computed outside the lock (two threads may both do it; the results are
+  // identical).
+  std::shared_ptr<const std::vector<LaxOleinikProfile::Shock>> out;
+  std::vector<LaxOleinikProfile::Shock> shocks;
+  if (common_ && t > 0.0 && common_->period_shocks(t, &shocks)) {
+    // Between two consecutive shocks the feet from the right foot of the
+    // one to the left foot of the next land in order between them: the
+    // landings φ(y) = y + t f'(g(y)) of 4,096 feet a period rise there (a
+    // fold the shock search stepped over shows as a fall, unless it is
+    // narrower than the samples: a shock so young that its jump and the
+    // width it has absorbed are below what the cells resolve).
+    const auto landing = [&](double y) { return y + t * f_.df(galilean_->common->value(y, 0.0)); };
+    const auto rises = [&](double ya, double yb, double xa, double xb) {
+      if (!(yb > ya)) return false;
+      const int m = std::max(8, static_cast<int>(std::ceil(4096.0 * (yb - ya) / L_)));
+      const double tol = 1e-12 * (1 + std::abs(xa) + std::abs(xb));
+      double last = xa - tol;
+      for (int i = 0; i <= m; ++i) {
+        const double X = landing(i == m ? yb : ya + (yb - ya) * i / m);
+        if (!(i == 0 ? X >= last : X > last) || X > xb + tol) return false;
+        last = X;
+      }
+      return true;
+    };
+    const double inf = std::numeric_limits<double>::infinity();
+    bool ok = shocks.empty() ? rises(0.0, L_, -inf, inf) : true;
+    for (std::size_t j = 0; ok && j < shocks.size(); ++j) {
+      const bool last = j + 1 == shocks.size();
+      const auto& next = last ? shocks.front() : shocks[j + 1];
+      const double wrap = last ? L_ : 0.0;
+      ok = shocks[j].y_right > shocks[j].y_left &&
+           rises(shocks[j].y_right, next.y_left + wrap, shocks[j].x, next.x + wrap);
+    }
+    if (ok) out = std::make_shared<const std::vector<LaxOleinikProfile::Shock>>(std::move(shocks));
+  }
+  std::lock_guard<std::mutex> lock(checked_mutex_);
+  if (checked_.size() > 64) checked_.clear();
+  checked_[t] = out;
+  return out;
+}
+
+std::vector<DiagonalLines::Piece> DiagonalLines::galilean_pieces(const std::vector<LaxOleinikProfile::Shock>& period,
+                                                                 double c, double a, double b, double t,
+                                                                 const double* level) const {
+  // The line's solution is a + U(s − a t, t): its shocks are U's moved by
+  // a t, with the same feet (y + t (a + g(y)) = s is y + t g(y) = s − a t).
+  const double lift = galilean_->lift(c), shift = lift * t;
+  const Profile& g = *galilean_->common;
+  std::vector<LaxOleinikProfile::Shock> shocks;  // the line's, sorted, from before a to past b
+  if (!period.empty()) {
+    const double k0 = std::floor((a - shift) / L_) - 1, k1 = std::floor((b - shift) / L_) + 1;
+    check_period_budget(k0, k1, [&] { return "a diagonal line's shocks (period " + std::to_string(L_) + ")"; });
+    for (double k = k0; k <= k1; k += 1.0)
+      for (const auto& q : period) shocks.push_back({q.x + k * L_ + shift, q.y_left + k * L_, q.y_right + k * L_});
+  }
+  // As pieces(): shocks within the inset of an end are dropped as breaks
+  // (they still end their branch: the sliver between one and the end takes
+  // the other side's state, an error of the jump on a width below the
+  // inset, as the lines of their own take it).
+  const double end = inset(a, b);
+  std::vector<double> s{a};
+  for (const auto& q : shocks)
+    if (q.x > a + end && q.x < b - end && q.x > s.back()) s.push_back(q.x);
+  s.push_back(b);
+  const auto landing = [&](double y) { return y + t * f_.df(lift + g.value(y, 0.0)); };
+  // Without shocks every foot of (a, b) lies in the whole range of a's and
+  // b's, where φ increases.
+  const double pad = 1e-12 * (1 + std::abs(a) + std::abs(b));
+  const double ymin = a - t * f_.df(umax_) - pad, ymax = b - t * f_.df(umin_) + pad;
+  struct Branch {
+    double ylo, yhi;
+  };
+  // The foot of x on the branch: the common profile's (its table), where
+  // it lies on the branch, else the root of φ = x there.
+  const auto foot_on = [&](double x, const Branch& br) {
+    const double y = common_->foot(x - shift, t);
+    if (y >= br.ylo && y <= br.yhi) return y;
+    const auto phi = [&](double v) { return landing(v) - x; };
+    const double pa = phi(br.ylo), pb = phi(br.yhi);
+    if (!(pa < 0.0)) return br.ylo;
+    if (!(pb > 0.0)) return br.yhi;
+    return bracketed_root(phi, br.ylo, br.yhi, pa, pb);
+  };
+  std::vector<Piece> out;
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    const double lo = s[i], hi = s[i + 1];
+    if (!(hi > lo)) continue;
+    // The branch of the piece's midpoint: from the right foot of the last
+    // shock left of it to the left foot of the first right of it.
+    const double m = 0.5 * (lo + hi);
+    Branch br{ymin, ymax};
+    for (const auto& q : shocks) {
+      if (q.x < m) br.ylo = q.y_right;
+      if (q.x > m) {
+        br.yhi = q.y_left;
+        break;
+      }
+    }
+    const double ylo = i == 0 ? foot_on(lo, br) : br.ylo;
+    const double yhi = i + 2 == s.size() ? foot_on(hi, br) : br.yhi;
+    // The feet of u = k (g = k − a), their landings the roots, dropped
+    // within the inset of the piece's ends and on pieces shorter than four
+    // insets (as pieces()).
+    std::vector<std::pair<double, double>> r{{lo, ylo}};
+    if (level && hi - lo > 4 * end)
+      for (double y : galilean_->level_feet(*level - lift, ylo, yhi)) {
+        const double x = landing(y);
+        if (x > lo + end && x < hi - end && x > r.back().first) r.emplace_back(x, y);
+      }
+    r.emplace_back(hi, yhi);
+    for (std::size_t j = 0; j + 1 < r.size(); ++j)
+      if (r[j + 1].first > r[j].first) out.push_back({r[j].first, r[j + 1].first, nullptr, r[j].second, r[j + 1].second});
+  }
+  return out;
+}
+
+double DiagonalLines::galilean_piece_integral(const Piece& q, double lift, double t, const double* level,
+                                              double p) const {
+  const auto& G = *galilean_;
+  const double y0 = q.ylo, y1 = q.yhi, dy = y1 - y0;
+  const double g0 = G.common->value(y0, 0.0), g1 = G.common->value(y1, 0.0);
+  const double dG = G.integral(y1) - G.integral(y0);
+  // ds = (1 + t g'(y)) dy: ∫ h(a + g) dy + t ∫ h(a + g) dg.
+  if (!level) return lift * dy + dG + t * (lift * (g1 - g0) + 0.5 * (g1 * g1 - g0 * g0));
+  const double K = *level - lift;  // k − u = K − g
+  if (p == 2.0) {
+    const double dQ = G.square_integral(y1) - G.square_integral(y0);
+    const double c0 = K - g0, c1 = K - g1;
+    return K * K * dy - 2.0 * K * dG + dQ + t * (c0 * c0 * c0 - c1 * c1 * c1) / 3.0;
+  }
+  // p = 1: K − g is of one sign between the level's feet.
+  const double sign = K - G.common->value(0.5 * (y0 + y1), 0.0) < 0.0 ? -1.0 : 1.0;
+  return sign * (K * dy - dG + t * (K * (g1 - g0) - 0.5 * (g1 * g1 - g0 * g0)));
+}
+
 class DiagonalLines::CellLines {
  public:
   struct Line {
     LineData data;
-    std::unique_ptr<LaxOleinikProfile> L;
+    std::unique_ptr<LaxOleinikProfile> L;  // null on Galilean lines
     std::vector<Piece> pieces;  // they refer to data and *L
+    double lift = 0.0;          // a(c) of a Galilean line
   };
-  CellLines(const DiagonalLines& owner, const Box<2>& cell, double t, const double* level)
-      : o_(owner), cell(cell), t(t), has_level(level != nullptr), k(level ? *level : 0.0) {}
+  // galilean: the lines of the common profile (NoGalileanLines where its
+  // shocks are not known or fail their check).
+  CellLines(const DiagonalLines& owner, const Box<2>& cell, double t, const double* level, bool galilean)
+      : o_(owner), cell(cell), t(t), has_level(level != nullptr), k(level ? *level : 0.0) {
+    if (galilean) {
+      shocks_ = o_.checked_shocks(t);
+      if (!shocks_) throw NoGalileanLines{};
+    }
+  }
   // Line c over the diamond's s-range x ∈ [max(x0, y0 + c), min(x1, y1 + c)],
   // s = x − c/2; nullptr where it misses the cell.
   const Line* at(double c) {
@@ -482,8 +656,13 @@ class DiagonalLines::CellLines {
       const double a = std::max(cell.lo[0], cell.lo[1] + c) - 0.5 * c;
       const double b = std::min(cell.hi[0], cell.hi[1] + c) - 0.5 * c;
       if (!(b > a)) return nullptr;
-      slot = std::make_unique<Line>(Line{LineData(o_, c), o_.line(c), {}});
-      slot->pieces = o_.pieces(*slot->L, slot->data, a, b, t, level());
+      if (shocks_) {
+        slot = std::make_unique<Line>(Line{LineData(o_, c), nullptr, {}, o_.galilean_->lift(c)});
+        slot->pieces = o_.galilean_pieces(*shocks_, c, a, b, t, level());
+      } else {
+        slot = std::make_unique<Line>(Line{LineData(o_, c), o_.line(c), {}});
+        slot->pieces = o_.pieces(*slot->L, slot->data, a, b, t, level());
+      }
     }
     return slot.get();
   }
@@ -504,12 +683,18 @@ class DiagonalLines::CellLines {
   const double k;
 
  private:
+  std::shared_ptr<const std::vector<LaxOleinikProfile::Shock>> shocks_;  // Galilean: the common profile's
   std::unordered_map<double, std::unique_ptr<Line>> lines_;
 };
 
 std::vector<double> DiagonalLines::outer_splits(const Box<2>& cell, double t,
                                                 const double* level) const {
-  CellLines lines(*this, cell, t, level);
+  if (common_ && t > 0.0) try {
+      CellLines lines(*this, cell, t, level, true);
+      return outer_splits(lines);
+    } catch (const NoGalileanLines&) {
+    }
+  CellLines lines(*this, cell, t, level, false);
   return outer_splits(lines);
 }
 
@@ -580,6 +765,10 @@ double DiagonalLines::integrate(CellLines& lines, double p, std::vector<double> 
     double sum = 0.0, line_error = 0.0;
     const auto& ps = line->pieces;
     for (const auto& q : ps) {
+      if (!q.u) {  // Galilean: in closed form
+        sum += galilean_piece_integral(q, line->lift, t, level, p);
+        continue;
+      }
       double err = 0.0;
       sum += piece_integral([&](double v) { return g((*q.u)(v)); }, q.lo, q.hi, b - a, kRule, &err,
                             kRelTol * (q.hi - q.lo) * gscale);
@@ -683,7 +872,12 @@ bool DiagonalLines::data_cell(const Box<2>& cell, double t) const {
 
 double DiagonalLines::own_cell_integral(const Box<2>& cell, double t) const {
   if (data_cell(cell, t)) return cell_integral(*u0_, cell, 0.0);
-  CellLines lines(*this, cell, t, nullptr);
+  if (common_ && t > 0.0) try {
+      CellLines lines(*this, cell, t, nullptr, true);
+      return integrate(lines, 0.0, outer_splits(lines));
+    } catch (const NoGalileanLines&) {
+    }
+  CellLines lines(*this, cell, t, nullptr, false);
   return integrate(lines, 0.0, outer_splits(lines));
 }
 
@@ -695,11 +889,20 @@ std::vector<double> DiagonalLines::own_cell_deviations(const Box<2>& cell, doubl
   // One set of outer splits (breaks and level crossings) and of lines for
   // every p: the p after the first find their lines solved (and, where
   // their inner rules agree, their nodes' values too).
-  CellLines lines(*this, cell, t, &k);
-  const auto splits = outer_splits(lines);
-  std::vector<double> out;
-  for (double p : ps) out.push_back(integrate(lines, p, splits));
-  return out;
+  const auto by_lines = [&](bool galilean) {
+    CellLines lines(*this, cell, t, &k, galilean);
+    const auto splits = outer_splits(lines);
+    std::vector<double> out;
+    for (double p : ps) out.push_back(integrate(lines, p, splits));
+    return out;
+  };
+  // Galilean pieces have closed forms for p = 1 and 2 only.
+  const bool closed = std::all_of(ps.begin(), ps.end(), [](double p) { return p == 1.0 || p == 2.0; });
+  if (common_ && t > 0.0 && closed) try {
+      return by_lines(true);
+    } catch (const NoGalileanLines&) {
+    }
+  return by_lines(false);
 }
 
 }  // namespace sphconv::reference

@@ -39,7 +39,11 @@
 // tests/reference/diagonal_lines_test.cpp, reference/README.md.
 #pragma once
 
+#include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <vector>
 
 #include "reference/field.hpp"
@@ -49,6 +53,30 @@
 
 namespace sphconv::reference {
 
+// Data whose lines are one profile raised by a constant, for Burgers'
+// flux: u0 on the line x − y = c is a(c) + g(s).  Burgers is Galilean
+// invariant (f'(a + v) = a + f'(v)), so the line's solution is
+// a(c) + U(s − a(c) t, t), U the solution of the data g: one periodic
+// Lax–Oleinik profile serves every line, its shocks found once per t, not
+// on each line (u0 = offset + A sin 2πk(x − x0)/P sin 2πk(y − y0)/P, the
+// sine-product data with one wavenumber, is offset + (A/2) cos 2πk(c − x0
+// + y0)/P − (A/2) cos 2πk(2s − x0 − y0)/P).
+//
+// Between two shocks the line's foot map s ↦ y is smooth and increasing,
+// so with the substitution s = y + t (a + g(y)), ds = (1 + t g'(y)) dy,
+// ∫ h(u) ds over a piece is ∫ h(a + g(y)) (1 + t g'(y)) dy over its feet:
+// in closed form for h(u) = u, (k − u)² and, between the feet of a level,
+// |k − u|, given G = ∫ g, Q = ∫ g² and the feet of the level g = v.
+struct GalileanLines {
+  std::function<double(double)> lift;     // a(c)
+  std::shared_ptr<const Profile> common;  // g(y), of the box's period
+  double gmin, gmax;                      // bounds of g
+  std::function<double(double)> integral, square_integral;  // G(y), Q(y): antiderivatives of g, g²
+  // The y in (a, b) where g(y) = v, sorted (a tangency need not be listed:
+  // it is no kink).
+  std::function<std::vector<double>(double v, double a, double b)> level_feet;
+};
+
 class DiagonalLines final : public Field<2>, public OwnCells<2> {
  public:
   // u0: the data (read at t = 0).  [umin, umax] bounds u0, f'' > 0 on it
@@ -57,10 +85,26 @@ class DiagonalLines final : public Field<2>, public OwnCells<2> {
   // periodic_data: u0 itself has that period in x and y, so the seams of
   // the box are no breaks (listing them would make every line carry the
   // images of its seams as kinks: splits that cost and hold nothing).
+  //
+  // galilean: the lines of u0 as a(c) + g(s), on a periodic box with
+  // periodic data and f Burgers' (std::invalid_argument otherwise).  Each
+  // line's shocks are then those of g's solution, moved by a(c) t, with
+  // their feet, and each piece's integral is in closed form over its feet
+  // (GalileanLines), instead of bisecting every line's foot map and
+  // solving a foot at every node of an inner rule.  The shocks are
+  // checked once per t: where the landings of g's feet, sampled 4,096
+  // times a period, do not rise between them (a shock the search did not
+  // list), and for ∫|k − u|^p with p other than 1 and 2, the cells are
+  // integrated as without it.
   DiagonalLines(std::shared_ptr<const Field<2>> u0, ScalarFlux f, double umin, double umax,
-                const Point<2>& lo = {}, double period = 0.0, bool periodic_data = false);
+                const Point<2>& lo = {}, double period = 0.0, bool periodic_data = false,
+                std::optional<GalileanLines> galilean = std::nullopt);
 
   double operator()(const Point<2>& x, double t) const override;
+  // Prepares the common profile of Galilean lines for t.
+  void prepare(double t) const override;
+  // Whether the lines are Galilean (the constructor's `galilean`).
+  bool galilean() const { return common_ != nullptr; }
   std::vector<double> breaks(const Point<2>& x0, int axis, double a, double b,
                              double t) const override;
   // Along the diagonal (d ∥ (1, 1)): the line's own breaks (its shocks by
@@ -107,10 +151,23 @@ class DiagonalLines final : public Field<2>, public OwnCells<2> {
   // of u = *level; each with the solver of u on its break-free piece.
   struct Piece {
     double lo, hi;
-    std::shared_ptr<const PieceValues> u;
+    std::shared_ptr<const PieceValues> u;  // null: a Galilean piece
+    double ylo = 0.0, yhi = 0.0;           // a Galilean piece's feet at lo and hi
   };
   std::vector<Piece> pieces(const LaxOleinikProfile& line, const Profile& data, double a, double b,
                             double t, const double* level) const;
+  // The same for a Galilean line c: its shocks those of the common profile
+  // (`period`: one period's, with feet) moved by a(c) t, each piece with
+  // its feet (u null: integrated in closed form).
+  std::vector<Piece> galilean_pieces(const std::vector<LaxOleinikProfile::Shock>& period, double c, double a,
+                                     double b, double t, const double* level) const;
+  // ∫ h(u) ds over a Galilean piece in closed form: h = u (level null),
+  // |k − u| (p = 1: the piece lies between the feet of the level) or
+  // (k − u)² (p = 2).
+  double galilean_piece_integral(const Piece& q, double lift, double t, const double* level, double p) const;
+  // The common profile's shocks at t, checked (GalileanLines); null where
+  // they are not known or fail the check.  Cached per t.
+  std::shared_ptr<const std::vector<LaxOleinikProfile::Shock>> checked_shocks(double t) const;
   // The lines of one cell (at one t and level), each solved once: the
   // outer splits, the outer integral's nodes and its count bisections, and
   // the integrals of every p ask for the same c many times over.
@@ -126,6 +183,10 @@ class DiagonalLines final : public Field<2>, public OwnCells<2> {
   Point<2> lo_;
   double L_;
   bool periodic_data_;
+  std::optional<GalileanLines> galilean_;
+  std::shared_ptr<const LaxOleinikProfile> common_;  // U: the solution of g
+  mutable std::mutex checked_mutex_;
+  mutable std::map<double, std::shared_ptr<const std::vector<LaxOleinikProfile::Shock>>> checked_;
 };
 
 }  // namespace sphconv::reference

@@ -298,6 +298,21 @@ void LaxOleinikProfile::prepare(double t) const {
   grids_[t] = grid;
 }
 
+bool LaxOleinikProfile::period_shocks(double t, std::vector<Shock>* out) const {
+  if (!(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
+  prepare(t);
+  std::shared_ptr<const FootGrid> grid;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = grids_.find(t);
+    if (it == grids_.end()) return false;
+    grid = it->second;
+  }
+  if (!grid || !grid->shocks_known) return false;
+  *out = grid->shocks;
+  return true;
+}
+
 const LaxOleinikProfile::FootGrid* LaxOleinikProfile::foot_grid(double t) const {
   thread_local struct {
     std::uint64_t id = 0;

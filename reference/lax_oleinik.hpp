@@ -77,6 +77,19 @@ class LaxOleinikProfile final : public Profile {
   // between two samples passes for smooth; more samples narrow that gap.
   bool smooth_between(double xa, double ya, double xb, double yb, double t,
                       int samples = 8) const;
+  // A shock at x with the feet just left and right of it (y_left < y_right:
+  // the feet it has absorbed lie between).
+  struct Shock {
+    double x, y_left, y_right;
+  };
+  // Periodic data: the shocks of one period [p0, p0 + L) at t > 0, sorted,
+  // with their feet, as breaks() lists them (prepare(t) first, if it was
+  // not); false where they are not known (no period, constant data, a grid
+  // point or a shock without a foot).  Between two consecutive shocks the
+  // foot map is continuous and increasing, so x's foot is the one root of
+  // y + t f'(u0(y)) = x between the right foot of the shock before x and
+  // the left foot of the one after it.
+  bool period_shocks(double t, std::vector<Shock>* out) const;
 
  private:
   struct Candidate {
@@ -134,9 +147,6 @@ class LaxOleinikProfile final : public Profile {
   // points at each of many times, where a grid per time would cost more
   // than it saves.  The pointer is this thread's and stays valid until its
   // next call.
-  struct Shock {
-    double x, y_left, y_right;
-  };
   struct FootGrid {
     std::vector<double> Y;          // kFootGrid + 1 feet
     std::vector<double> y, X;       // the table: feet and their landings φ(y)

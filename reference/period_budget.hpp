@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace sphconv::reference {
 
@@ -16,6 +17,15 @@ inline constexpr double kMaxPeriods = 1e6;
 inline void check_period_budget(double k0, double k1, const std::string& what) {
   if (!(std::abs(k0) < 0x1p52 && std::abs(k1) < 0x1p52 && k1 - k0 <= kMaxPeriods))
     throw std::length_error("more than 1e6 periods of " + what + " in one interval of quadrature");
+}
+
+// The same, with `what()` made only when the budget is exceeded (for loops
+// run per line or per cell, where making the message every time costs).
+template <class What>
+  requires std::is_invocable_r_v<std::string, What>
+inline void check_period_budget(double k0, double k1, const What& what) {
+  if (!(std::abs(k0) < 0x1p52 && std::abs(k1) < 0x1p52 && k1 - k0 <= kMaxPeriods))
+    check_period_budget(k0, k1, what());
 }
 
 }  // namespace sphconv::reference
