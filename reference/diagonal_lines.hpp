@@ -36,7 +36,8 @@
 // misses is not certified against, see reference/README.md); 0.65–11 ms a
 // cell for ∫u and 4–57 ms for ∫|k − u|^p, p = 1 and 2 together (medians of
 // smooth and shocked cells, Burgers sine-product data, t = 0.25, h = 0.04):
-// tests/reference/diagonal_lines_test.cpp, reference/README.md.
+// tests/reference/diagonal_lines_test.cpp, reference/README.md.  Galilean
+// lines (below): 0.15 ms a cell for the norms of the diagonal studies.
 #pragma once
 
 #include <functional>
