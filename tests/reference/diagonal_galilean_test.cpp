@@ -52,9 +52,12 @@ std::vector<Box<2>> cells() {
 }
 
 TEST(GalileanLines, AgreeWithLinesOfTheirOwn) {
-  // t* = 1/(2π) for the first data, 1/(0.8 · 4π) ≈ 0.0995 for the second.
+  // t* = 1/(2π) ≈ 0.1592 for the first data (t = 0.16: shocks 0.5 % of
+  // t* old), 1/(0.8 · 4π) ≈ 0.0995 for the second.  (Closer to t* the
+  // oracle is the obstacle: at t = 0.1593 one cell's ∫u by lines of their
+  // own took more than five minutes, the Galilean lines 3 ms.)
   const std::vector<Case> cases = {
-      {{"sine-product", {{"amplitude", 1.0}, {"offset", 0.5}}}, -0.5, 1.5, {0.1, 0.17, 0.25, 0.4}},
+      {{"sine-product", {{"amplitude", 1.0}, {"offset", 0.5}}}, -0.5, 1.5, {0.1, 0.16, 0.17, 0.25, 0.4}},
       {{"sine-product",
         {{"amplitude", -0.8},
          {"offset", 0.2},
@@ -102,6 +105,40 @@ TEST(GalileanLines, AgreeWithLinesOfTheirOwn) {
         }
       }
     }
+  }
+}
+
+// At t = 0.1593, 0.09 % of t* after the shocks form (where lines of their
+// own are too slow to serve as the oracle, above): each cell against the
+// sum over its 2 × 2 sub-cells, whose diamonds put the young shocks in
+// other places relative to their corners and sampled lines.
+TEST(GalileanLines, JustAfterTheShocksFormSubCellsAgree) {
+  const double t = 0.1593;
+  const auto u = make_exact<2>({"diagonal-lax-oleinik", {}},
+                               periodic_problem({"sine-product", {{"amplitude", 1.0}, {"offset", 0.5}}}));
+  const auto& lines = dynamic_cast<const DiagonalLines&>(*u);
+  ASSERT_TRUE(lines.galilean());
+  u->prepare(t);
+  for (const Box<2>& cell : cells()) {
+    const double x0 = cell.lo[0], y0 = cell.lo[1], xm = x0 + 0.02, ym = y0 + 0.02;
+    double sub = 0.0;
+    std::vector<double> sub_dev(4, 0.0);
+    for (const Box<2>& b : {Box<2>{{x0, y0}, {xm, ym}}, Box<2>{{xm, y0}, {x0 + 0.04, ym}},
+                            Box<2>{{x0, ym}, {xm, y0 + 0.04}}, Box<2>{{xm, ym}, {x0 + 0.04, y0 + 0.04}}}) {
+      sub += lines.own_cell_integral(b, t);
+      const auto d = lines.own_cell_deviations(b, t, 0.3, {1.0, 2.0});
+      const auto e = lines.own_cell_deviations(b, t, 0.97, {1.0, 2.0});
+      sub_dev[0] += d[0], sub_dev[1] += d[1], sub_dev[2] += e[0], sub_dev[3] += e[1];
+    }
+    const double tol = 1e-13 * 0.04 * 0.04 * 1.5;
+    const std::string where = "cell at " + std::to_string(x0) + ", " + std::to_string(y0);
+    EXPECT_NEAR(lines.own_cell_integral(cell, t), sub, tol) << where;
+    const auto d = lines.own_cell_deviations(cell, t, 0.3, {1.0, 2.0});
+    const auto e = lines.own_cell_deviations(cell, t, 0.97, {1.0, 2.0});
+    EXPECT_NEAR(d[0], sub_dev[0], tol) << where;
+    EXPECT_NEAR(d[1], sub_dev[1], tol * 1.5) << where;
+    EXPECT_NEAR(e[0], sub_dev[2], tol) << where;
+    EXPECT_NEAR(e[1], sub_dev[3], tol * 1.5) << where;
   }
 }
 
