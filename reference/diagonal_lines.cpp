@@ -44,6 +44,15 @@ constexpr int kFootSamples = 32;
 // per cell before the cell is reported.
 constexpr unsigned kOuterDepth = 30;
 constexpr long kLineBudget = 20'000;
+// Values of u the inner rules of one cell may ask for (each p counted on its
+// own), before the cell is reported: the line budget bounds the lines, not
+// one line's inner integral, which meets a shock its line test missed (one
+// just born, its absorbed feet between the 16 samples) as a jump inside a
+// piece and bisects and then tanh–sinhs it, thousands of values a line.
+// The cells of the tests ask for at most 70,000; one cell of sine-product
+// data 0.09 % of t* after the shocks form asked for more than five minutes'
+// worth before this budget.
+constexpr long kValueBudget = 2'000'000;
 // Below this fraction of the c-range the split counts of an outer piece's
 // nodes are not compared (rounding flickers them).
 constexpr double kFlicker = 1e-12;
@@ -754,6 +763,17 @@ double DiagonalLines::integrate(CellLines& lines, double p, std::vector<double> 
       throw std::runtime_error(msg);
     }
   };
+  long values = 0;
+  const auto value_charge = [&] {
+    if (++values > kValueBudget) {
+      char msg[400];
+      std::snprintf(msg, sizeof msg,
+                    "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g%s: more than %ld values of u "
+                    "in its lines' inner integrals (a shock just formed that the lines' shock test misses?)",
+                    x0, x1, y0, y1, t, what.c_str(), kValueBudget);
+      throw std::runtime_error(msg);
+    }
+  };
   double inner_error = 0.0;  // the largest error estimate of one line's integral
   // The nodes the last outer rule visited, with their lines' split counts.
   std::vector<std::pair<double, std::size_t>> visited;
@@ -770,8 +790,12 @@ double DiagonalLines::integrate(CellLines& lines, double p, std::vector<double> 
         continue;
       }
       double err = 0.0;
-      sum += piece_integral([&](double v) { return g((*q.u)(v)); }, q.lo, q.hi, b - a, kRule, &err,
-                            kRelTol * (q.hi - q.lo) * gscale);
+      sum += piece_integral(
+          [&](double v) {
+            value_charge();
+            return g((*q.u)(v));
+          },
+          q.lo, q.hi, b - a, kRule, &err, kRelTol * (q.hi - q.lo) * gscale);
       line_error += err;
     }
     inner_error = std::max(inner_error, line_error);

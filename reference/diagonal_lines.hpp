@@ -30,8 +30,9 @@
 // entering or leaving through an edge, a shock born, two merging: the kinks
 // of I(c)), so a change between the first samples (a shock clipping a
 // corner) is split at too; a cell needing more than a budget of lines
-// throws, and so does one whose error estimate exceeds 1e3 × 1e-12 of
-// |cell| max|g| (as quadrature.cpp).  Measured: within 2e-14 of |cell|
+// (or of values of u in its inner integrals) throws, and so does one
+// whose error estimate exceeds 1e3 × 1e-12 of |cell| max|g| (as
+// quadrature.cpp).  Measured: within 2e-14 of |cell|
 // max|u| on every cell tested (the target is 1e-12; a shock the line test
 // misses is not certified against, see reference/README.md); 0.65–11 ms a
 // cell for ∫u and 4–57 ms for ∫|k − u|^p, p = 1 and 2 together (medians of

@@ -225,6 +225,25 @@ TEST(DiagonalLines, LevelCurveThroughALineEndIsIntegrated) {
   EXPECT_NEAR(dev[1], sub[1], tol * 1.6);
 }
 
+// Lines of their own just after the shocks form (Burgers sine-product data,
+// t = 0.1593, 0.09 % of t* = 1/(2π) later; the data taken as not Galilean):
+// the young shocks' absorbed feet fall between the lines' 16 samples, and
+// one cell's inner integrals asked for more than five minutes' worth of
+// values of u.  The value budget reports the cell instead, naming it.
+TEST(DiagonalLines, AShockJustBornThatTheLinesMissIsReported) {
+  const DiagonalLines own(std::shared_ptr<const Field<2>>(make_initial<2>(kSineProduct)), make_flux({"burgers", {}}),
+                          -0.5, 1.5, {0.0, 0.0}, 1.0, true);
+  const Box<2> cell{{0.825527, 0.039622}, {0.865527, 0.079622}};
+  try {
+    own.own_cell_integral(cell, 0.1593);
+    FAIL() << "expected the cell to be reported";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("more than 2000000 values of u"), std::string::npos) << m;
+    EXPECT_NE(m.find("0.82552700000000001"), std::string::npos) << m;
+  }
+}
+
 // What the kind refuses: a flux not convex on the range, a non-square
 // periodic box, a box without the exact trace, a velocity other than (1, 1).
 TEST(DiagonalLines, RefusesWhatItDoesNotSolve) {
