@@ -186,21 +186,19 @@ double LaxOleinikProfile::value(double x, double t) const {
 double LaxOleinikProfile::foot(double x, double t) const { return best_anywhere(x, t).y; }
 
 LaxOleinikProfile::Candidate LaxOleinikProfile::best_anywhere(double x, double t) const {
-  const bool gridded = L_ > 0.0 && t > 0.0 && umin_ != umax_;
-  return best_anywhere(x, t, gridded ? foot_grid(t) : nullptr);
+  return best_anywhere(x, t, foot_grid(t));
 }
 
 LaxOleinikProfile::Candidate LaxOleinikProfile::best_anywhere(double x, double t, const FootGrid* grid) const {
   Candidate c;
   if (solve_on_table(x, t, grid, &c) || solve_on_branch(x, t, grid, &c)) return c;
   double ylo = 0.0, yhi = 0.0;
-  if (grid_bracket(x, t, grid, &ylo, &yhi)) return best_between(x, t, ylo, yhi, nullptr);
+  if (grid_bracket(x, grid, &ylo, &yhi)) return best_between(x, t, ylo, yhi, nullptr);
   return best(x, t);
 }
 
 LaxOleinikProfile::FootPath LaxOleinikProfile::foot_path(double x, double t) const {
-  const bool gridded = L_ > 0.0 && t > 0.0 && umin_ != umax_;
-  const FootGrid* grid = gridded ? foot_grid(t) : nullptr;
+  const FootGrid* grid = foot_grid(t);
   Candidate c;
   if (solve_on_table(x, t, grid, &c)) return FootPath::table;
   if (solve_on_branch(x, t, grid, &c)) return FootPath::branch;
@@ -314,6 +312,7 @@ bool LaxOleinikProfile::period_shocks(double t, std::vector<Shock>* out) const {
 }
 
 const LaxOleinikProfile::FootGrid* LaxOleinikProfile::foot_grid(double t) const {
+  if (!(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return nullptr;  // prepare() builds none
   thread_local struct {
     std::uint64_t id = 0;
     double t = 0.0;
@@ -331,12 +330,21 @@ const LaxOleinikProfile::FootGrid* LaxOleinikProfile::foot_grid(double t) const 
   return last.grid.get();
 }
 
-bool LaxOleinikProfile::grid_bracket(double x, double t, const FootGrid* grid, double* ylo, double* yhi) const {
-  if (!grid || !(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
+bool LaxOleinikProfile::grid_place(double x, const FootGrid* grid, GridPlace* place) const {
+  if (!grid) return false;
   const double s = (x - p0_) / L_, k = std::floor(s);
-  if (!std::isfinite(s) || std::abs(k) > 1e12) return false;  // far periods: kL would round the grid away
-  const long M = kFootGrid;
-  const long i = std::clamp(static_cast<long>(std::floor((s - k) * M)), 0L, M - 1);
+  if (!std::isfinite(s) || std::abs(k) > 1e12) return false;
+  place->k = k;
+  place->xr = k == 0.0 ? x : x - k * L_;
+  place->i = std::clamp(static_cast<long>(std::floor((s - k) * kFootGrid)), 0L, long{kFootGrid} - 1);
+  return true;
+}
+
+bool LaxOleinikProfile::grid_bracket(double x, const FootGrid* grid, double* ylo, double* yhi) const {
+  GridPlace at;
+  if (!grid_place(x, grid, &at)) return false;
+  const long M = kFootGrid, i = at.i;
+  const double k = at.k;
   // The grid's periodic extension: y*(X_j) for any j.
   const auto Y = [&](long j) {
     const long q = j < 0 ? -1 : j > M ? 1 : 0;
@@ -348,16 +356,13 @@ bool LaxOleinikProfile::grid_bracket(double x, double t, const FootGrid* grid, d
 }
 
 bool LaxOleinikProfile::solve_on_table(double x, double t, const FootGrid* grid, Candidate* c) const {
-  if (!grid || !(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
-  const double s = (x - p0_) / L_, k = std::floor(s);
-  if (!std::isfinite(s) || std::abs(k) > 1e12) return false;
-  const long M = kFootGrid;
-  const long i = std::clamp(static_cast<long>(std::floor((s - k) * M)), 0L, M - 1);
+  GridPlace at;
+  if (!grid_place(x, grid, &at)) return false;
+  const long i = at.i;
+  const double k = at.k, xr = at.xr;  // xr in the period's own frame (u0 has period L): the table's
   // x's bracket, grid cells i − 1 .. i + 1: table cells i .. i + 2.
   for (long cell = i; cell <= i + 2; ++cell)
     if (!grid->increasing[static_cast<std::size_t>(cell)]) return false;
-  // In the period's own frame (u0 has period L): the table's.
-  const double xr = k == 0.0 ? x : x - k * L_;
   const double* X = grid->X.data();
   const long lo = grid->start[i], hi = grid->start[i + 3];
   if (!(X[lo] <= xr && xr <= X[hi])) return false;  // the rounding of s put x past its bracket
@@ -378,14 +383,12 @@ bool LaxOleinikProfile::solve_on_table(double x, double t, const FootGrid* grid,
 }
 
 bool LaxOleinikProfile::solve_on_branch(double x, double t, const FootGrid* grid, Candidate* c) const {
-  if (!grid || !grid->shocks_known || !(L_ > 0.0) || t <= 0.0 || umin_ == umax_) return false;
-  const double s = (x - p0_) / L_, k = std::floor(s);
-  if (!std::isfinite(s) || std::abs(k) > 1e12) return false;
-  const long M = kFootGrid;
-  const long i = std::clamp(static_cast<long>(std::floor((s - k) * M)), 0L, M - 1);
+  GridPlace at;
+  if (!grid || !grid->shocks_known || !grid_place(x, grid, &at)) return false;
+  const long i = at.i;
+  const double k = at.k, xr = at.xr;
   for (long cell = i; cell <= i + 2; ++cell)
     if (!grid->smooth[static_cast<std::size_t>(cell)]) return false;  // a fan or a break of u0
-  const double xr = k == 0.0 ? x : x - k * L_;
   // x's foot is at least the right foot of every shock left of x and at
   // most the left foot of every shock right of it (y* nondecreasing): the
   // nearest ones, the period's shocks a period either way included.

@@ -156,9 +156,19 @@ class LaxOleinikProfile final : public Profile {
     bool shocks_known = false;
     std::vector<Shock> shocks;      // sorted by x, in [p0, p0 + L)
   };
+  // t's grid: null for data that are not periodic or constant, at t <= 0,
+  // and before prepare(t); so a grid implies all of these.
   const FootGrid* foot_grid(double t) const;
   Candidate best_anywhere(double x, double t, const FootGrid* grid) const;
-  bool grid_bracket(double x, double t, const FootGrid* grid, double* ylo, double* yhi) const;
+  // x's place on a grid: x = xr + k L with xr in the period the table
+  // covers, and x's grid cell i; false without a grid, or for far periods
+  // (k L would round the grid away).
+  struct GridPlace {
+    double k, xr;
+    long i;
+  };
+  bool grid_place(double x, const FootGrid* grid, GridPlace* place) const;
+  bool grid_bracket(double x, const FootGrid* grid, double* ylo, double* yhi) const;
   // x's foot from the table, or from its branch (true), or false where
   // these do not answer (then c is untouched).
   bool solve_on_table(double x, double t, const FootGrid* grid, Candidate* c) const;
