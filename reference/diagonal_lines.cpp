@@ -696,15 +696,20 @@ class DiagonalLines::CellLines {
   std::unordered_map<double, std::unique_ptr<Line>> lines_;
 };
 
-std::vector<double> DiagonalLines::outer_splits(const Box<2>& cell, double t,
-                                                const double* level) const {
-  if (common_ && t > 0.0) try {
+template <class F>
+auto DiagonalLines::by_lines(const Box<2>& cell, double t, const double* level, bool galilean, const F& f) const {
+  if (galilean && common_ && t > 0.0) try {
       CellLines lines(*this, cell, t, level, true);
-      return outer_splits(lines);
+      return f(lines);
     } catch (const NoGalileanLines&) {
     }
   CellLines lines(*this, cell, t, level, false);
-  return outer_splits(lines);
+  return f(lines);
+}
+
+std::vector<double> DiagonalLines::outer_splits(const Box<2>& cell, double t,
+                                                const double* level) const {
+  return by_lines(cell, t, level, true, [&](CellLines& lines) { return outer_splits(lines); });
 }
 
 std::vector<double> DiagonalLines::outer_splits(CellLines& lines) const {
@@ -750,29 +755,22 @@ double DiagonalLines::integrate(CellLines& lines, double p, std::vector<double> 
     std::snprintf(w, sizeof w, " (|k - u|^p, k = %.17g, p = %g)", k, p);
     what = w;
   }
+  // The cell reported when a budget is spent: more than `budget` of `spent`.
+  const auto report = [&](long budget, const char* spent) {
+    char msg[400];
+    std::snprintf(msg, sizeof msg, "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g%s: more than %ld %s",
+                  x0, x1, y0, y1, t, what.c_str(), budget, spent);
+    throw std::runtime_error(msg);
+  };
   // Lines asked for by this p (solved now or before): the budget bounds the
   // outer integral's work for each p as it did when each solved its own.
-  long asked = 0;
+  long asked = 0, values = 0;
   const auto charge = [&] {
-    if (++asked > kLineBudget) {
-      char msg[400];
-      std::snprintf(msg, sizeof msg,
-                    "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g%s: more than %ld lines "
-                    "(the outer integral in c does not converge)",
-                    x0, x1, y0, y1, t, what.c_str(), kLineBudget);
-      throw std::runtime_error(msg);
-    }
+    if (++asked > kLineBudget) report(kLineBudget, "lines (the outer integral in c does not converge)");
   };
-  long values = 0;
   const auto value_charge = [&] {
-    if (++values > kValueBudget) {
-      char msg[400];
-      std::snprintf(msg, sizeof msg,
-                    "diagonal-lax-oleinik: cell [%.17g, %.17g] x [%.17g, %.17g] at t = %g%s: more than %ld values of u "
-                    "in its lines' inner integrals (a shock just formed that the lines' shock test misses?)",
-                    x0, x1, y0, y1, t, what.c_str(), kValueBudget);
-      throw std::runtime_error(msg);
-    }
+    if (++values > kValueBudget)
+      report(kValueBudget, "values of u in its lines' inner integrals (a shock just formed that the lines' shock test misses?)");
   };
   double inner_error = 0.0;  // the largest error estimate of one line's integral
   // The nodes the last outer rule visited, with their lines' split counts.
@@ -896,13 +894,7 @@ bool DiagonalLines::data_cell(const Box<2>& cell, double t) const {
 
 double DiagonalLines::own_cell_integral(const Box<2>& cell, double t) const {
   if (data_cell(cell, t)) return cell_integral(*u0_, cell, 0.0);
-  if (common_ && t > 0.0) try {
-      CellLines lines(*this, cell, t, nullptr, true);
-      return integrate(lines, 0.0, outer_splits(lines));
-    } catch (const NoGalileanLines&) {
-    }
-  CellLines lines(*this, cell, t, nullptr, false);
-  return integrate(lines, 0.0, outer_splits(lines));
+  return by_lines(cell, t, nullptr, true, [&](CellLines& lines) { return integrate(lines, 0.0, outer_splits(lines)); });
 }
 
 std::vector<double> DiagonalLines::own_cell_deviations(const Box<2>& cell, double t, double k,
@@ -913,20 +905,14 @@ std::vector<double> DiagonalLines::own_cell_deviations(const Box<2>& cell, doubl
   // One set of outer splits (breaks and level crossings) and of lines for
   // every p: the p after the first find their lines solved (and, where
   // their inner rules agree, their nodes' values too).
-  const auto by_lines = [&](bool galilean) {
-    CellLines lines(*this, cell, t, &k, galilean);
+  // Galilean pieces have closed forms for p = 1 and 2 only.
+  const bool closed = std::all_of(ps.begin(), ps.end(), [](double p) { return p == 1.0 || p == 2.0; });
+  return by_lines(cell, t, &k, closed, [&](CellLines& lines) {
     const auto splits = outer_splits(lines);
     std::vector<double> out;
     for (double p : ps) out.push_back(integrate(lines, p, splits));
     return out;
-  };
-  // Galilean pieces have closed forms for p = 1 and 2 only.
-  const bool closed = std::all_of(ps.begin(), ps.end(), [](double p) { return p == 1.0 || p == 2.0; });
-  if (common_ && t > 0.0 && closed) try {
-      return by_lines(true);
-    } catch (const NoGalileanLines&) {
-    }
-  return by_lines(false);
+  });
 }
 
 }  // namespace sphconv::reference

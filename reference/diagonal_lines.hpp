@@ -174,6 +174,10 @@ class DiagonalLines final : public Field<2>, public OwnCells<2> {
   // outer splits, the outer integral's nodes and its count bisections, and
   // the integrals of every p ask for the same c many times over.
   class CellLines;
+  // f(lines) with the cell's Galilean lines where galilean and they serve
+  // it, else with lines of their own.
+  template <class F>
+  auto by_lines(const Box<2>& cell, double t, const double* level, bool galilean, const F& f) const;
   std::vector<double> outer_splits(CellLines& lines) const;
   // ∫ g(u) over the cell in (s, c), the outer integral split at c.
   double integrate(CellLines& lines, double p, std::vector<double> c) const;
