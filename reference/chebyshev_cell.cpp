@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <mutex>
 #include <numbers>
 
@@ -210,26 +211,57 @@ double monotone_abs_integral(const std::vector<double>& a) {
   return std::abs(q_r - q_lo) + std::abs(q_hi - q_r);
 }
 
-// Whether the interpolant converged: `tail` is the largest coefficient with
-// an index ≥ n − 1 along some axis, `before` the largest with an index
-// n − 3 or n − 2; tail × tail/before estimates the first coefficient left
-// out (geometric decay, as for a field analytic on the cell).  A kink the
-// field did not list decays like k⁻², tail/before ≈ 1, and is refused.
-bool converged(const std::vector<double>& a, int n, int dim, double scale) {
+namespace {
+
+// The largest |coefficient| with an index ≥ n − 1 along some axis (tail),
+// and with an index n − 3 or n − 2 (before).
+struct LastBands {
   double tail = 0.0, before = 0.0;
+};
+
+LastBands last_bands(const std::vector<double>& a, int n, int dim) {
+  LastBands b;
   const int m = n + 1;
   const int rows = dim == 3 ? m * m : dim == 2 ? m : 1;
   for (int r = 0; r < rows; ++r)
     for (int l = 0; l < m; ++l) {
       const int top = std::max({dim >= 2 ? r % m : 0, dim == 3 ? r / m : 0, l});
       const double v = std::abs(a[r * m + l]);
-      if (top >= n - 1) tail = std::max(tail, v);
-      else if (top >= n - 3) before = std::max(before, v);
+      if (top >= n - 1) b.tail = std::max(b.tail, v);
+      else if (top >= n - 3) b.before = std::max(b.before, v);
     }
-  if (tail == 0.0) return true;
+  return b;
+}
+
+// The test of converged on bands `tail` decaying by `ratio` every two degrees.
+bool bands_converged(double tail, double ratio, double scale) {
+  return tail <= 1e-10 * scale && tail * std::min(1.0, ratio) <= kChebyshevTail * scale;
+}
+
+}  // namespace
+
+// Whether the interpolant converged: tail × tail/before estimates the first
+// coefficient left out (geometric decay, as for a field analytic on the
+// cell).  A kink the field did not list decays like k⁻², tail/before ≈ 1,
+// and is refused.
+bool converged(const std::vector<double>& a, int n, int dim, double scale) {
+  const LastBands b = last_bands(a, n, dim);
+  if (b.tail == 0.0) return true;
   // The decay over the last two bands is the factor to the first
   // coefficient left out: the interpolation error's estimate.
-  return tail <= 1e-10 * scale && tail * std::min(1.0, tail / before) <= kChebyshevTail * scale;
+  return bands_converged(b.tail, b.tail / b.before, scale);
+}
+
+int predicted_degree(const std::vector<double>& a, int n, int dim, double scale, int below) {
+  const LastBands b = last_bands(a, n, dim);
+  const double ratio = b.tail / b.before;
+  if (!(ratio < 0.5)) return 0;  // no clear geometric decay: the caller's next grid
+  double tail = b.tail;
+  for (int next = n + 2; next < below; next += 2) {
+    tail *= ratio;
+    if (bands_converged(tail, ratio, scale)) return next;
+  }
+  return 0;
 }
 
 }  // namespace chebyshev
@@ -287,12 +319,27 @@ ChebyshevCell<dim>::ChebyshevCell(const Field<dim>& u, const Box<dim>& cell, dou
       ok_ = true;
       return;
     }
+    // Between this grid and the next (twice as fine), the degree its
+    // coefficients' decay predicts: in 3D a cell of degree 12 costs 13³
+    // samples and ~13⁴ operations against 17³ and 17⁴ at 16.  Tried on a
+    // grid of its own; if it fails, the next grid reuses this one's points.
+    const int next = n == kDegrees[std::size(kDegrees) - 1] || (dim >= 2 && n >= 16) ? 0 : 2 * n;
+    if (const int guess = next ? chebyshev::predicted_degree(a_, n, dim, scale_, next) : 0) {
+      std::vector<double> f = f_, a = a_;
+      const double scale = scale_;
+      if (!sample(u, t, guess)) return;
+      if (chebyshev::converged(a_, guess, dim, scale_)) {
+        ok_ = true;
+        return;
+      }
+      f_ = std::move(f), a_ = std::move(a), n_ = n, scale_ = scale;
+    }
   }
 }
 
 template <int dim>
 bool ChebyshevCell<dim>::sample(const Field<dim>& u, double t, int n) {
-  const int m = n + 1, half = n_ ? n / n_ : 0;  // the previous grid is every half-th point
+  const int m = n + 1, half = n_ && n % n_ == 0 ? n / n_ : 0;  // the previous grid (if nested) is every half-th point
   const int mo = n_ + 1;
   std::vector<double> x(m);
   std::vector<double> f(dim == 3 ? m * m * m : dim == 2 ? m * m : m);

@@ -112,6 +112,12 @@ double monotone_abs_integral(const std::vector<double>& a);
 // 2: a[k0 (n + 1) + k1]; dim = 3: a[(k0 (n + 1) + k1) (n + 1) + k2])
 // converged to kChebyshevTail × scale.
 bool converged(const std::vector<double>& a, int n, int dim, double scale);
+// For coefficients of degree n that have not converged: the smallest even
+// degree between n + 2 and `below` − 2 at which they would, were their last
+// bands to go on decaying as they do (by tail/before every two degrees); 0 if
+// none (no geometric decay yet, or too slow).  A guess: the interpolant of
+// that degree is then tested by converged like any other.
+int predicted_degree(const std::vector<double>& a, int n, int dim, double scale, int below);
 }  // namespace chebyshev
 
 }  // namespace sphconv::reference

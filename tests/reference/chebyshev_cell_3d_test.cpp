@@ -114,6 +114,59 @@ TEST(ChebyshevCell3d, LevelThroughTheCriticalPointFallsBackToTheAdaptivePath) {
   EXPECT_NEAR(cell_deviation(u, b, 0.0, 1.0, 1.0), exact, 1e-13 * volume(b));
 }
 
+// Cells of width 0.1 across the Gaussian (the ball studies' coarse cells):
+// degree 8 has not converged there, and the decay of its last bands predicts
+// one of 10, 12, 14, sampled on its own grid instead of 16.  Every such cell
+// still matches the closed form, and one that the guess misses still
+// converges at 16.
+TEST(ChebyshevCell3d, BetweenTheGridsTheDecayPredictsTheDegree) {
+  const Gaussian3 u({0.5, 0.0, -0.1}, 0.3);
+  int between = 0, cells = 0;
+  double worst = 0.0;
+  for (double x = 0.0; x < 0.99; x += 0.1)
+    for (double y = -0.4; y < 0.39; y += 0.1) {
+      const Box<3> b{{x, y, -0.23}, {x + 0.1, y + 0.1, -0.13}};
+      const ChebyshevCell<3> cell(u, b, 0.0);
+      ASSERT_TRUE(cell.ok()) << x << " " << y;
+      ++cells;
+      const int n = cell.degree();
+      EXPECT_TRUE(n == 8 || n == 10 || n == 12 || n == 14 || n == 16) << n;
+      if (n > 8 && n < 16) ++between;
+      worst = std::max(worst, std::abs(cell.integral() - gaussian_box_integral(u, b)) / volume(b));
+    }
+  // Of max|u| = 1 and the cell's volume; the closed form's own erf
+  // differences carry ~1e-16.  Measured: 1.2e-15, all 80 cells at degree 12.
+  EXPECT_LT(worst, 2e-15);
+  std::printf("worst |Δ|/|B| %.2e, %d of %d cells between the grids\n", worst, between, cells);
+  EXPECT_GT(between, cells / 2);
+}
+
+// The guess itself: geometric bands give the first even degree at which
+// converged's test would pass; bands that do not decay (a kink: k⁻²) or
+// would need the next grid anyway give none.
+TEST(ChebyshevSeries, PredictedDegreeFollowsTheDecay) {
+  const int n = 8, m = n + 1;
+  for (double r : {0.1, 0.02}) {
+    std::vector<double> a(m);
+    for (int k = 0; k < m; ++k) a[k] = std::pow(r, k / 2.0);  // r every two degrees
+    // Bands at degree d: tail = r^{(d−1)/2}; passes where tail · r ≤ 1e-15
+    // (and tail ≤ 1e-10).
+    int expect = 0;
+    for (int d = n + 2; d < 2 * n && !expect; d += 2) {
+      const double tail = std::pow(r, (d - 1) / 2.0);
+      if (tail <= 1e-10 && tail * r <= kChebyshevTail) expect = d;
+    }
+    EXPECT_EQ(chebyshev::predicted_degree(a, n, 1, 1.0, 2 * n), expect) << r;
+    EXPECT_FALSE(chebyshev::converged(a, n, 1, 1.0)) << r;
+  }
+  std::vector<double> kink(m);
+  for (int k = 0; k < m; ++k) kink[k] = 1.0 / ((k + 1.0) * (k + 1.0));
+  EXPECT_EQ(chebyshev::predicted_degree(kink, n, 1, 1.0, 2 * n), 0);
+  std::vector<double> slow(m);
+  for (int k = 0; k < m; ++k) slow[k] = std::pow(0.3, k / 2.0);  // would need degree ≥ 66
+  EXPECT_EQ(chebyshev::predicted_degree(slow, n, 1, 1.0, 2 * n), 0);
+}
+
 TEST(ChebyshevCell3d, RefusesListedBreaks) {
   EXPECT_FALSE(ChebyshevCell<3>(ListedFront(), {{0.0, 0.0, 0.4}, {0.1, 0.1, 0.6}}, 0.0).ok());
   EXPECT_TRUE(ChebyshevCell<3>(ListedFront(), {{0.0, 0.0, 0.6}, {0.1, 0.1, 0.7}}, 0.0).ok());
