@@ -12,6 +12,7 @@
 #include "reference/gauss_kronrod_unit.hpp"
 #include "reference/level_tangency.hpp"
 #include "reference/roots.hpp"
+#include "reference/tensor_values.hpp"
 
 namespace sphconv::reference {
 
@@ -345,6 +346,16 @@ bool ChebyshevCell<dim>::sample(const Field<dim>& u, double t, int n) {
   std::vector<double> f(dim == 3 ? m * m * m : dim == 2 ? m * m : m);
   const std::vector<double>& cs = chebyshev::cos_table(n);
   auto node = [&](int axis, int i) { return 0.5 * (cell_.lo[axis] + cell_.hi[axis]) + half_width(cell_, axis) * cs[i]; };
+  // A product form gives the whole grid at once (tensor_values.hpp); the
+  // loops below then only ask for breaks.
+  std::vector<double> tensor;
+  if (const auto* tv = dynamic_cast<const TensorValues<dim>*>(&u); tv && dim >= 2) {
+    std::array<std::vector<double>, dim> nodes;
+    for (int a = 0; a < dim; ++a)
+      for (int i = 0; i < m; ++i) nodes[a].push_back(node(a, i));
+    tv->tensor_values(nodes, t, tensor);
+  }
+  const bool product = !tensor.empty();
   if constexpr (dim == 1) {
     for (int i = 0; i < m; ++i)
       f[i] = half && i % half == 0 ? f_[i / half] : u(Point<1>{node(0, i)}, t);
@@ -358,7 +369,9 @@ bool ChebyshevCell<dim>::sample(const Field<dim>& u, double t, int n) {
       // adaptive path.
       if (!old_row && !u.breaks(Point<2>{x0, cell_.lo[1]}, 1, cell_.lo[1], cell_.hi[1], t).empty()) return false;
       for (int j = 0; j < m; ++j)
-        f[i * m + j] = old_row && j % half == 0 ? f_[(i / half) * mo + j / half] : u(Point<2>{x0, node(1, j)}, t);
+        f[i * m + j] = product                       ? tensor[i * m + j]
+                       : old_row && j % half == 0 ? f_[(i / half) * mo + j / half]
+                                                  : u(Point<2>{x0, node(1, j)}, t);
     }
     // Transform along axis 1 for each row, then along axis 0 for each column.
     std::vector<double> row(m), b(m * m);
@@ -385,9 +398,9 @@ bool ChebyshevCell<dim>::sample(const Field<dim>& u, double t, int n) {
         // one face between the corner lines) sends the cell to the adaptive path.
         if (!old_line && !u.breaks(Point<3>{x0, x1, cell_.lo[2]}, 2, cell_.lo[2], cell_.hi[2], t).empty()) return false;
         for (int k = 0; k < m; ++k)
-          f[(i * m + j) * m + k] = old_line && k % half == 0
-                                       ? f_[((i / half) * mo + j / half) * mo + k / half]
-                                       : u(Point<3>{x0, x1, node(2, k)}, t);
+          f[(i * m + j) * m + k] = product                        ? tensor[(i * m + j) * m + k]
+                                   : old_line && k % half == 0 ? f_[((i / half) * mo + j / half) * mo + k / half]
+                                                               : u(Point<3>{x0, x1, node(2, k)}, t);
       }
     }
     a_ = chebyshev::coefficients_3d(f, m);

@@ -9,6 +9,7 @@
 
 #include "reference/box_integral.hpp"
 #include "reference/profile.hpp"
+#include "reference/tensor_values.hpp"
 
 namespace sphconv::reference {
 
@@ -86,7 +87,7 @@ class ConstantField final : public Field<dim> {
 
 // base + amplitude exp(−|x − center|² / width²): smooth, no breaks.
 template <int dim>
-class GaussianField final : public Field<dim>, public BoxIntegral<dim> {
+class GaussianField final : public Field<dim>, public BoxIntegral<dim>, public TensorValues<dim> {
  public:
   GaussianField(const Point<dim>& c, double width, double amplitude,
                 double base)
@@ -114,6 +115,30 @@ class GaussianField final : public Field<dim>, public BoxIntegral<dim> {
       volume *= cell.hi[i] - cell.lo[i];
     }
     return b_ * volume + A_ * product;
+  }
+  // exp(−|x − c|²/w²) = Π_i exp(−(x_i − c_i)²/w²): d·m exps for m^d values.
+  void tensor_values(const std::array<std::vector<double>, dim>& nodes, double,
+                     std::vector<double>& f) const override {
+    std::array<std::vector<double>, dim> g;
+    std::size_t size = 1;
+    for (int i = 0; i < dim; ++i) {
+      for (double x : nodes[i]) g[i].push_back(std::exp(-(x - c_[i]) * (x - c_[i]) / (w_ * w_)));
+      size *= nodes[i].size();
+    }
+    f.assign(size, 0.0);
+    std::size_t at = 0;
+    if constexpr (dim == 1) {
+      for (double g0 : g[0]) f[at++] = b_ + A_ * g0;
+    } else if constexpr (dim == 2) {
+      for (double g0 : g[0])
+        for (double g1 : g[1]) f[at++] = b_ + A_ * (g0 * g1);
+    } else {
+      for (double g0 : g[0])
+        for (double g1 : g[1]) {
+          const double g01 = g0 * g1;
+          for (double g2 : g[2]) f[at++] = b_ + A_ * (g01 * g2);
+        }
+    }
   }
 
  private:

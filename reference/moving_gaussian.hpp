@@ -5,7 +5,8 @@
 // wider and fainter (rotation_exact.cpp, radial_exact.cpp).  Evaluated as
 // that Gaussian, such a solution costs one exp a point, not a rotation (two
 // trigonometric values) or a foot (two exps) before the data's own exp, and
-// its box cells take GaussianField's closed-form ∫u.  The Gaussian at t is
+// its box cells take GaussianField's closed-form ∫u and its tensor grids
+// GaussianField's product form.  The Gaussian at t is
 // built once per thread and time.
 #pragma once
 
@@ -17,11 +18,12 @@
 
 #include "reference/box_integral.hpp"
 #include "reference/initial_fields.hpp"
+#include "reference/tensor_values.hpp"
 
 namespace sphconv::reference {
 
 template <int dim>
-class MovingGaussian final : public Field<dim>, public BoxIntegral<dim> {
+class MovingGaussian final : public Field<dim>, public BoxIntegral<dim>, public TensorValues<dim> {
  public:
   // at(t): the Gaussian at time t.
   explicit MovingGaussian(std::function<GaussianField<dim>(double)> at) : at_(std::move(at)), id_(next_id()) {}
@@ -29,6 +31,10 @@ class MovingGaussian final : public Field<dim>, public BoxIntegral<dim> {
   double operator()(const Point<dim>& x, double t) const override { return at(t)(x, t); }
   std::optional<double> box_integral(const Box<dim>& cell, double t) const override {
     return at(t).box_integral(cell, t);
+  }
+  void tensor_values(const std::array<std::vector<double>, dim>& nodes, double t,
+                     std::vector<double>& f) const override {
+    at(t).tensor_values(nodes, t, f);
   }
 
  private:

@@ -8,6 +8,7 @@
 
 #include "reference/chebyshev_cell.hpp"
 #include "reference/chebyshev_series_3d.hpp"
+#include "reference/initial_fields.hpp"
 #include "reference/quadrature.hpp"
 
 namespace sphconv::reference {
@@ -117,8 +118,8 @@ TEST(ChebyshevCell3d, LevelThroughTheCriticalPointFallsBackToTheAdaptivePath) {
 // Cells of width 0.1 across the Gaussian (the ball studies' coarse cells):
 // degree 8 has not converged there, and the decay of its last bands predicts
 // one of 10, 12, 14, sampled on its own grid instead of 16.  Every such cell
-// still matches the closed form, and one that the guess misses still
-// converges at 16.
+// still matches the closed form, and the same Gaussian sampled in its
+// product form gives the same degree and deviations.
 TEST(ChebyshevCell3d, BetweenTheGridsTheDecayPredictsTheDegree) {
   const Gaussian3 u({0.5, 0.0, -0.1}, 0.3);
   int between = 0, cells = 0;
@@ -133,6 +134,13 @@ TEST(ChebyshevCell3d, BetweenTheGridsTheDecayPredictsTheDegree) {
       EXPECT_TRUE(n == 8 || n == 10 || n == 12 || n == 14 || n == 16) << n;
       if (n > 8 && n < 16) ++between;
       worst = std::max(worst, std::abs(cell.integral() - gaussian_box_integral(u, b)) / volume(b));
+      // The same Gaussian sampled in its product form (tensor_values.hpp).
+      const ChebyshevCell<3> product(GaussianField<3>(u.x0, u.w, 1.0, 0.0), b, 0.0);
+      ASSERT_TRUE(product.ok());
+      EXPECT_EQ(product.degree(), n);
+      const double c = cell.integral() / volume(b) * 1.01;
+      for (double p : {1.0, 2.0})
+        EXPECT_NEAR(*product.deviation(c, p), *cell.deviation(c, p), 1e-15 * volume(b)) << x << " " << y << " p " << p;
     }
   // Of max|u| = 1 and the cell's volume; the closed form's own erf
   // differences carry ~1e-16.  Measured: 1.2e-15, all 80 cells at degree 12.

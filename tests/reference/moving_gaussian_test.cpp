@@ -3,7 +3,8 @@
 // Gaussian about the moved centre.  Checked against the solutions composed
 // here from their definitions, u0(R(−ωt)(x − c) + c) with R by Rodrigues'
 // formula and e^{−d s t} u0(c + (x − c) e^{−st}), at random points and
-// times; and their closed-form box integrals against the adaptive path.
+// times; their closed-form box integrals against the adaptive path; and
+// their values on a tensor grid (the product form) against the pointwise ones.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -13,6 +14,7 @@
 #include "reference/box_integral.hpp"
 #include "reference/catalogue.hpp"
 #include "reference/quadrature.hpp"
+#include "reference/tensor_values.hpp"
 
 namespace sphconv::reference {
 namespace {
@@ -79,6 +81,30 @@ TEST(MovingGaussian, RadialOutflowEqualsTheCarriedData) {
   for (double t : {0.2, 1.1}) {
     const Box<3> cell{{0.2, -0.1, 0.3}, {0.3, 0.0, 0.4}};
     EXPECT_NEAR(cell_integral<3>(*u, cell, t), cell_integral_adaptive<3>(*u, cell, t), 1e-15) << t;
+  }
+}
+
+// The product form of a grid (tensor_values.hpp) against one value a point:
+// a few ulps, on an anisotropic grid (different counts per axis) of a
+// rotated Gaussian at several times.
+TEST(MovingGaussian, TensorValuesAreThePointwiseValues) {
+  auto u = make_exact<3>({"rotation", {}}, ball({"rotation", {{"omega", 1.0}, {"axis", std::vector<double>{1, 2, 2}}}}));
+  const auto* tv = dynamic_cast<const TensorValues<3>*>(u.get());
+  ASSERT_NE(tv, nullptr);
+  std::array<std::vector<double>, 3> nodes{std::vector<double>{-0.7, -0.1, 0.05, 0.6},
+                                           std::vector<double>{-0.3, 0.2, 0.4},
+                                           std::vector<double>{-0.9, -0.2, 0.0, 0.3, 0.8}};
+  for (double t : {0.0, 0.5, 2.0}) {
+    std::vector<double> f;
+    tv->tensor_values(nodes, t, f);
+    ASSERT_EQ(f.size(), 4u * 3u * 5u);
+    std::size_t at = 0;
+    for (double x : nodes[0])
+      for (double y : nodes[1])
+        for (double z : nodes[2]) {
+          const double v = (*u)({x, y, z}, t);
+          EXPECT_NEAR(f[at++], v, 4e-16 * std::abs(v)) << x << " " << y << " " << z << " t " << t;
+        }
   }
 }
 
