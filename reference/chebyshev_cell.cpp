@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <mutex>
 #include <numbers>
 
@@ -202,14 +203,66 @@ double monotone_margin_2d(const std::vector<double>& a, int m, int axis) {
   return sign_margin(d);
 }
 
+namespace {
+
+// P(x) and P′(x) by Clenshaw's recurrence and its derivative (b_k = a_k +
+// 2x b_{k+1} − b_{k+2}, d_k = 2 b_{k+1} + 2x d_{k+1} − d_{k+2}): no
+// derivative series to build.
+std::pair<double, double> value_and_slope(const std::vector<double>& a, double x) {
+  double b1 = 0.0, b2 = 0.0, d1 = 0.0, d2 = 0.0;
+  for (std::size_t k = a.size(); k-- > 1;) {
+    const double b0 = a[k] + 2.0 * x * b1 - b2, d0 = 2.0 * b1 + 2.0 * x * d1 - d2;
+    b2 = b1, b1 = b0, d2 = d1, d1 = d0;
+  }
+  return {a[0] + x * b1 - b2, b1 + x * d1 - d2};
+}
+
+// The root of P in (−1, 1) where P(−1) = lo and P(1) = hi have opposite
+// signs and P is monotone: Newton's method from the secant point, the step
+// kept inside the bracket the signs maintain (bisection where it would
+// leave), to a step of a few ulps.  Written out (not toms748_solve, as
+// elsewhere) because it runs once for every line of every 3D level-split
+// cell, and with P′ from the same recurrence it takes ~4 evaluations where
+// the bracketing solver took ~10.
+double monotone_root(const std::vector<double>& a, double lo, double hi) {
+  double l = -1.0, h = 1.0;  // P(l) has lo's sign, P(h) hi's
+  double x = -1.0 + 2.0 * lo / (lo - hi);
+  if (!(x > l && x < h)) x = 0.0;
+  for (int it = 0; it < 100; ++it) {
+    const auto [p, dp] = value_and_slope(a, x);
+    if (p == 0.0) return x;
+    ((p > 0.0) == (lo > 0.0) ? l : h) = x;
+    double next = x - p / dp;
+    if (!(next > l && next < h)) next = 0.5 * (l + h);
+    if (std::abs(next - x) <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x)) ||
+        !(next > l && next < h))
+      return next > l && next < h ? next : x;
+    x = next;
+  }
+  return x;
+}
+
+}  // namespace
+
 double monotone_abs_integral(const std::vector<double>& a) {
-  const auto Q = antiderivative(a);
-  const double lo = value(a, -1.0), hi = value(a, 1.0);
-  const double q_lo = value(Q, -1.0), q_hi = value(Q, 1.0);
-  if (lo == 0.0 || hi == 0.0 || (lo > 0) == (hi > 0)) return std::abs(q_hi - q_lo);
-  const double r = bracketed_root([&](double v) { return value(a, v); }, -1.0, 1.0, lo, hi);
-  const double q_r = value(Q, r);
-  return std::abs(q_r - q_lo) + std::abs(q_hi - q_r);
+  // P(±1) = Σ a_k (±1)^k, and ∫P = Σ a_k ∫T_k.
+  double lo = 0.0, hi = 0.0, total = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    hi += a[k];
+    lo += k % 2 ? -a[k] : a[k];
+    total += a[k] * t_integral(k);
+  }
+  if (lo == 0.0 || hi == 0.0 || (lo > 0) == (hi > 0)) return std::abs(total);
+  const double r = monotone_root(a, lo, hi);
+  // ∫_{−1}^{r} P from the antiderivative's series.
+  thread_local std::vector<double> Q;
+  Q.assign(a.size() + 1, 0.0);
+  const std::size_t n = a.size();
+  auto at = [&](std::size_t k) { return k < n ? a[k] : 0.0; };
+  for (std::size_t k = 1; k <= n; ++k)
+    Q[k] = ((k == 1 ? 2.0 : 1.0) * at(k - 1) - at(k + 1)) / (2.0 * static_cast<double>(k));
+  const double left = value(Q, r) - value(Q, -1.0);
+  return std::abs(left) + std::abs(total - left);
 }
 
 namespace {

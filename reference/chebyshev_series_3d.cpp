@@ -123,8 +123,17 @@ Tensor derivative_along(const Tensor& a, int m, int axis) {
 // coordinate of `axis` is fixed, t the T_k there.
 std::vector<double> fix_axis_2d(const std::vector<double>& a, int m, int axis, const double* t) {
   std::vector<double> out(m, 0.0);
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j) out[axis == 0 ? j : i] += a[i * m + j] * t[axis == 0 ? i : j];
+  for (int i = 0; i < m; ++i) {
+    const double* row = &a[i * m];
+    if (axis == 0) {
+      const double ti = t[i];
+      for (int j = 0; j < m; ++j) out[j] += row[j] * ti;
+    } else {
+      double s = 0.0;
+      for (int j = 0; j < m; ++j) s += row[j] * t[j];
+      out[i] = s;
+    }
+  }
   return out;
 }
 

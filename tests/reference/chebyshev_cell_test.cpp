@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "reference/chebyshev_cell.hpp"
 #include "reference/quadrature.hpp"
@@ -60,6 +61,26 @@ TEST(ChebyshevSeries, RootPairBetweenSamples) {
   ASSERT_EQ(r.size(), 2u);
   EXPECT_NEAR(r[0], 0.299, 1e-13);
   EXPECT_NEAR(r[1], 0.301, 1e-13);
+}
+
+// The monotone case's own root (Newton in the signs' bracket) against the
+// general split (sampling and a bracketing solver): random monotone series
+// (P′ ≥ 1/2 by their coefficients) with the root anywhere in (−1, 1), at
+// 1e-13 of an end, or outside.
+TEST(ChebyshevSeries, MonotoneAbsIntegralMatchesTheGeneralSplit) {
+  std::mt19937 g(11);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const int m = 12;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<double> a(m, 0.0);
+    a[1] = trial % 2 ? 1.0 : -1.0;
+    for (int k = 2; k < m; ++k) a[k] = 0.5 * U(g) / (k * k * (m - 2));  // |Σ_{k≥2} a_k T_k′| ≤ 1/2
+    if (trial % 5 == 0) a.assign(m, 0.0), a[1] = 1.75, a[3] = 0.25;  // x + x³: P′ from 1 to 4
+    const double root = trial % 3 == 0 ? (trial % 4 ? 1.0 - 1e-13 : -1.0 + 1e-13) : 1.2 * U(g);
+    a[0] = 0.0;
+    a[0] = -chebyshev::value(a, root);  // P(root) = 0 (the series is exact at round-off)
+    EXPECT_NEAR(chebyshev::monotone_abs_integral(a), chebyshev::abs_integral(a, -1.0, 1.0), 1e-15) << trial;
+  }
 }
 
 TEST(ChebyshevCell, SineCellIntegralsMatchClosedForms) {
