@@ -8,6 +8,7 @@
 #include <limits>
 #include <mutex>
 #include <numbers>
+#include <stdexcept>
 
 #include "reference/chebyshev_series_3d.hpp"
 #include "reference/gauss_kronrod_unit.hpp"
@@ -245,24 +246,41 @@ double monotone_root(const std::vector<double>& a, double lo, double hi) {
 }  // namespace
 
 double monotone_abs_integral(const std::vector<double>& a) {
+  // ∫T_k and 1/(2k) tabulated: this runs once for every line of every 3D
+  // level-split cell, and its divisions were most of its time.
+  constexpr std::size_t kTable = 128;
+  static const auto tables = [] {
+    std::array<std::array<double, kTable>, 2> t{};
+    for (std::size_t k = 0; k < kTable; ++k) {
+      t[0][k] = t_integral(k);
+      t[1][k] = k ? 1.0 / (2.0 * static_cast<double>(k)) : 0.0;
+    }
+    return t;
+  }();
+  const std::size_t n = a.size();
+  if (n + 1 >= kTable) throw std::invalid_argument("monotone_abs_integral: degree above 126");
   // P(±1) = Σ a_k (±1)^k, and ∫P = Σ a_k ∫T_k.
   double lo = 0.0, hi = 0.0, total = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
+  for (std::size_t k = 0; k < n; ++k) {
     hi += a[k];
     lo += k % 2 ? -a[k] : a[k];
-    total += a[k] * t_integral(k);
+    total += a[k] * tables[0][k];
   }
   if (lo == 0.0 || hi == 0.0 || (lo > 0) == (hi > 0)) return std::abs(total);
   const double r = monotone_root(a, lo, hi);
-  // ∫_{−1}^{r} P from the antiderivative's series.
+  // ∫ over either side of r from the antiderivative's series Q (Q(±1) =
+  // Σ (±1)^k Q_k).
   thread_local std::vector<double> Q;
-  Q.assign(a.size() + 1, 0.0);
-  const std::size_t n = a.size();
+  Q.assign(n + 1, 0.0);
   auto at = [&](std::size_t k) { return k < n ? a[k] : 0.0; };
-  for (std::size_t k = 1; k <= n; ++k)
-    Q[k] = ((k == 1 ? 2.0 : 1.0) * at(k - 1) - at(k + 1)) / (2.0 * static_cast<double>(k));
-  const double left = value(Q, r) - value(Q, -1.0);
-  return std::abs(left) + std::abs(total - left);
+  double q_lo = 0.0, q_hi = 0.0;
+  for (std::size_t k = 1; k <= n; ++k) {
+    Q[k] = ((k == 1 ? 2.0 : 1.0) * at(k - 1) - at(k + 1)) * tables[1][k];
+    q_lo += k % 2 ? -Q[k] : Q[k];
+    q_hi += Q[k];
+  }
+  const double q_r = value(Q, r);
+  return std::abs(q_r - q_lo) + std::abs(q_hi - q_r);
 }
 
 namespace {

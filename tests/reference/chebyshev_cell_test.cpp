@@ -63,14 +63,42 @@ TEST(ChebyshevSeries, RootPairBetweenSamples) {
   EXPECT_NEAR(r[1], 0.301, 1e-13);
 }
 
-// The monotone case's own root (Newton in the signs' bracket) against the
-// general split (sampling and a bracketing solver): random monotone series
-// (P′ ≥ 1/2 by their coefficients) with the root anywhere in (−1, 1), at
-// 1e-13 of an end, or outside.
-TEST(ChebyshevSeries, MonotoneAbsIntegralMatchesTheGeneralSplit) {
+// ∫_{−1}^{1} |P| in long double: the root by bisection to the last bit, ∫
+// from the antiderivative's series by Clenshaw's recurrence.
+long double abs_integral_long(const std::vector<double>& a) {
+  const std::size_t n = a.size();
+  auto clenshaw = [](const std::vector<long double>& c, long double x) {
+    long double b1 = 0, b2 = 0;
+    for (std::size_t k = c.size(); k-- > 1;) {
+      const long double b0 = c[k] + 2 * x * b1 - b2;
+      b2 = b1, b1 = b0;
+    }
+    return c[0] + x * b1 - b2;
+  };
+  std::vector<long double> A(a.begin(), a.end()), Q(n + 1, 0.0L);
+  for (std::size_t k = 1; k <= n; ++k)
+    Q[k] = ((k == 1 ? 2.0L : 1.0L) * (k - 1 < n ? A[k - 1] : 0.0L) - (k + 1 < n ? A[k + 1] : 0.0L)) / (2.0L * k);
+  const long double lo = clenshaw(A, -1), hi = clenshaw(A, 1);
+  const long double q_lo = clenshaw(Q, -1), q_hi = clenshaw(Q, 1);
+  if ((lo > 0) == (hi > 0)) return std::fabs(q_hi - q_lo);
+  long double l = -1, h = 1;
+  for (int i = 0; i < 200; ++i) {
+    const long double m = (l + h) / 2;
+    ((clenshaw(A, m) > 0) == (lo > 0) ? l : h) = m;
+  }
+  const long double q_r = clenshaw(Q, (l + h) / 2);
+  return std::fabs(q_r - q_lo) + std::fabs(q_hi - q_r);
+}
+
+// The monotone case's own root (Newton in the signs' bracket) against a
+// long-double oracle: random monotone series (P′ ≥ 1/2 by their
+// coefficients) and x + x³, with the root anywhere in (−1, 1), at 1e-13 of
+// an end, or outside.
+TEST(ChebyshevSeries, MonotoneAbsIntegralMatchesALongDoubleOracle) {
   std::mt19937 g(11);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   const int m = 12;
+  double worst = 0.0, general = 0.0;
   for (int trial = 0; trial < 300; ++trial) {
     std::vector<double> a(m, 0.0);
     a[1] = trial % 2 ? 1.0 : -1.0;
@@ -78,9 +106,15 @@ TEST(ChebyshevSeries, MonotoneAbsIntegralMatchesTheGeneralSplit) {
     if (trial % 5 == 0) a.assign(m, 0.0), a[1] = 1.75, a[3] = 0.25;  // x + x³: P′ from 1 to 4
     const double root = trial % 3 == 0 ? (trial % 4 ? 1.0 - 1e-13 : -1.0 + 1e-13) : 1.2 * U(g);
     a[0] = 0.0;
-    a[0] = -chebyshev::value(a, root);  // P(root) = 0 (the series is exact at round-off)
-    EXPECT_NEAR(chebyshev::monotone_abs_integral(a), chebyshev::abs_integral(a, -1.0, 1.0), 1e-15) << trial;
+    a[0] = -chebyshev::value(a, root);
+    const double exact = static_cast<double>(abs_integral_long(a));
+    worst = std::max(worst, std::abs(chebyshev::monotone_abs_integral(a) - exact) / exact);
+    general = std::max(general, std::abs(chebyshev::abs_integral(a, -1.0, 1.0) - exact) / exact);
   }
+  // Measured: 4.4e-16 (the general split, sampling and toms748: 3.0e-16);
+  // two Newton steps instead of convergence: 1e-6.
+  EXPECT_LT(worst, 1e-15);
+  std::printf("worst relative error %.2e, general split %.2e\n", worst, general);
 }
 
 TEST(ChebyshevCell, SineCellIntegralsMatchClosedForms) {
