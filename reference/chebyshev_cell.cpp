@@ -45,8 +45,8 @@ std::vector<double> make_cos_table(int n) {
 }
 }  // namespace
 
-// The degrees the rules use (8, 16, 32, and one more along r for the radial
-// weight) are tabulated.
+// The degrees the rules use (8, the guesses 10–14, 16, 32, and one more
+// along r for the radial weight) are tabulated.
 const std::vector<double>& cos_table(int n) { return tabulated<make_cos_table>(n); }
 
 namespace {
