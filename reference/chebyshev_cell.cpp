@@ -45,8 +45,9 @@ std::vector<double> make_cos_table(int n) {
 }
 }  // namespace
 
-// The degrees the rules use (8, the guesses 10–14, 16, 32, and one more
-// along r for the radial weight) are tabulated.
+// The degrees the rules use (8, the guesses between it and 16 — or, in 1D,
+// between 16 and 32 — 16, 32, and one more along r for the radial weight)
+// are tabulated.
 const std::vector<double>& cos_table(int n) { return tabulated<make_cos_table>(n); }
 
 namespace {
@@ -204,11 +205,6 @@ double monotone_margin_2d(const std::vector<double>& a, int m, int axis) {
   return sign_margin(d);
 }
 
-namespace {
-
-// P(x) and P′(x) by Clenshaw's recurrence and its derivative (b_k = a_k +
-// 2x b_{k+1} − b_{k+2}, d_k = 2 b_{k+1} + 2x d_{k+1} − d_{k+2}): no
-// derivative series to build.
 std::pair<double, double> value_and_slope(const std::vector<double>& a, double x) {
   double b1 = 0.0, b2 = 0.0, d1 = 0.0, d2 = 0.0;
   for (std::size_t k = a.size(); k-- > 1;) {
@@ -218,32 +214,27 @@ std::pair<double, double> value_and_slope(const std::vector<double>& a, double x
   return {a[0] + x * b1 - b2, b1 + x * d1 - d2};
 }
 
-// The root of P in (−1, 1) where P(−1) = lo and P(1) = hi have opposite
-// signs and P is monotone: Newton's method from the secant point, the step
-// kept inside the bracket the signs maintain (bisection where it would
-// leave), to a step of a few ulps.  Written out (not toms748_solve, as
-// elsewhere) because it runs once for every line of every 3D level-split
-// cell, and with P′ from the same recurrence it takes ~4 evaluations where
-// the bracketing solver took ~10.
-double monotone_root(const std::vector<double>& a, double lo, double hi) {
+double monotone_root(const std::vector<double>& a, double lo, double hi, int* evaluations) {
   double l = -1.0, h = 1.0;  // P(l) has lo's sign, P(h) hi's
   double x = -1.0 + 2.0 * lo / (lo - hi);
   if (!(x > l && x < h)) x = 0.0;
-  for (int it = 0; it < 100; ++it) {
+  int count = 0;
+  for (; count < 100;) {
     const auto [p, dp] = value_and_slope(a, x);
-    if (p == 0.0) return x;
+    ++count;
+    if (p == 0.0) break;
     ((p > 0.0) == (lo > 0.0) ? l : h) = x;
-    double next = x - p / dp;
-    if (!(next > l && next < h)) next = 0.5 * (l + h);
-    if (std::abs(next - x) <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x)) ||
-        !(next > l && next < h))
-      return next > l && next < h ? next : x;
+    const double newton = x - p / dp;
+    // Converged when Newton's own step is a few ulps (tested before the
+    // bracket: at the root the step lands on x, which is now an end).
+    if (std::abs(newton - x) <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x))) break;
+    const double next = newton > l && newton < h ? newton : 0.5 * (l + h);
+    if (!(next > l && next < h)) break;  // the bracket is down to adjacent doubles
     x = next;
   }
+  if (evaluations) *evaluations = count;
   return x;
 }
-
-}  // namespace
 
 double monotone_abs_integral(const std::vector<double>& a) {
   // ∫T_k and 1/(2k) tabulated: this runs once for every line of every 3D
@@ -258,7 +249,7 @@ double monotone_abs_integral(const std::vector<double>& a) {
     return t;
   }();
   const std::size_t n = a.size();
-  if (n + 1 >= kTable) throw std::invalid_argument("monotone_abs_integral: degree above 126");
+  if (n >= kTable) throw std::invalid_argument("monotone_abs_integral: more than 128 coefficients");
   // P(±1) = Σ a_k (±1)^k, and ∫P = Σ a_k ∫T_k.
   double lo = 0.0, hi = 0.0, total = 0.0;
   for (std::size_t k = 0; k < n; ++k) {

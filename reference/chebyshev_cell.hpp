@@ -28,6 +28,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "reference/field.hpp"
@@ -108,6 +109,18 @@ double monotone_margin_2d(const std::vector<double>& a, int m, int axis);
 // ∫_{-1}^{1} |P| for P with at most one root in (−1, 1) (P monotone): from
 // the antiderivative, split at the root of a sign change between the ends.
 double monotone_abs_integral(const std::vector<double>& a);
+// P(x) and P′(x) by Clenshaw's recurrence and its derivative (b_k = a_k +
+// 2x b_{k+1} − b_{k+2}, d_k = 2 b_{k+1} + 2x d_{k+1} − d_{k+2}): no
+// derivative series to build.
+std::pair<double, double> value_and_slope(const std::vector<double>& a, double x);
+// The root in (−1, 1) of a monotone P with P(−1) = lo and P(1) = hi of
+// opposite signs: Newton's method from the secant point, each step kept
+// inside the bracket the signs maintain (bisection where it would leave),
+// until Newton's step is a few ulps.  Written out (not toms748_solve, as
+// elsewhere) because it runs once for every line of every 3D level-split
+// cell, and with P′ from the same recurrence it takes 3–4 evaluations
+// where the bracketing solver took ~10.  evaluations: how many it took.
+double monotone_root(const std::vector<double>& a, double lo, double hi, int* evaluations = nullptr);
 // Whether the coefficients a of a degree-n interpolant (dim = 1: a[k]; dim =
 // 2: a[k0 (n + 1) + k1]; dim = 3: a[(k0 (n + 1) + k1) (n + 1) + k2])
 // converged to kChebyshevTail × scale.

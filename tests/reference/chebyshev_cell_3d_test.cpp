@@ -3,8 +3,10 @@
 // adaptive path it stands in for.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "reference/chebyshev_cell.hpp"
 #include "reference/chebyshev_series_3d.hpp"
@@ -150,20 +152,23 @@ TEST(ChebyshevCell3d, BetweenTheGridsTheDecayPredictsTheDegree) {
 }
 
 // The guess itself: geometric bands give the first even degree at which
-// converged's test would pass; bands that do not decay (a kink: k⁻²) or
-// would need the next grid anyway give none.
+// converged's test would pass (here 10, 12, 14, and none below the next
+// grid for a decay of 0.02, which would need 18); bands that do not decay
+// (a kink: k⁻²) or decay slowly give none.
 TEST(ChebyshevSeries, PredictedDegreeFollowsTheDecay) {
   const int n = 8, m = n + 1;
-  for (double r : {0.1, 0.02}) {
+  const std::pair<double, int> cases[] = {{0.001, 10}, {0.002, 12}, {0.005, 14}, {0.02, 0}};
+  for (const auto& [r, expect] : cases) {
     std::vector<double> a(m);
     for (int k = 0; k < m; ++k) a[k] = std::pow(r, k / 2.0);  // r every two degrees
     // Bands at degree d: tail = r^{(d−1)/2}; passes where tail · r ≤ 1e-15
     // (and tail ≤ 1e-10).
-    int expect = 0;
-    for (int d = n + 2; d < 2 * n && !expect; d += 2) {
+    int first = 0;
+    for (int d = n + 2; d < 2 * n && !first; d += 2) {
       const double tail = std::pow(r, (d - 1) / 2.0);
-      if (tail <= 1e-10 && tail * r <= kChebyshevTail) expect = d;
+      if (tail <= 1e-10 && tail * r <= kChebyshevTail) first = d;
     }
+    ASSERT_EQ(first, expect) << r;  // the cases are what they say
     EXPECT_EQ(chebyshev::predicted_degree(a, n, 1, 1.0, 2 * n), expect) << r;
     EXPECT_FALSE(chebyshev::converged(a, n, 1, 1.0)) << r;
   }
@@ -171,8 +176,34 @@ TEST(ChebyshevSeries, PredictedDegreeFollowsTheDecay) {
   for (int k = 0; k < m; ++k) kink[k] = 1.0 / ((k + 1.0) * (k + 1.0));
   EXPECT_EQ(chebyshev::predicted_degree(kink, n, 1, 1.0, 2 * n), 0);
   std::vector<double> slow(m);
-  for (int k = 0; k < m; ++k) slow[k] = std::pow(0.3, k / 2.0);  // would need degree ≥ 66
+  for (int k = 0; k < m; ++k) slow[k] = std::pow(0.3, k / 2.0);  // would need degree 58
   EXPECT_EQ(chebyshev::predicted_degree(slow, n, 1, 1.0, 2 * n), 0);
+}
+
+// A guess that fails: a Gaussian plus 1e-9 T_13 along z (in the cell's own
+// coordinate) decays like the Gaussian at degree 8, so the guess is below
+// 13 and misses the T_13 term; the cell then takes degree 16 on degree 8's
+// points (and the guess's are not reused), and its integral is the
+// Gaussian's closed form (∫T_13 = 0).
+struct GaussianPlusT13 final : Field<3> {
+  Gaussian3 g{{0.05, 0.1, 0.15}, 0.3};
+  Box<3> cell{{0.3, 0.3, 0.3}, {0.4, 0.4, 0.4}};
+  mutable long evaluations = 0;
+  double operator()(const Point<3>& x, double t) const override {
+    ++evaluations;
+    const double s = std::clamp((x[2] - 0.35) / 0.05, -1.0, 1.0);
+    return g(x, t) + 1e-9 * std::cos(13 * std::acos(s));
+  }
+};
+
+TEST(ChebyshevCell3d, AFailedGuessFallsBackToSixteenOnEightsPoints) {
+  const GaussianPlusT13 u;
+  const ChebyshevCell<3> cell(u, u.cell, 0.0);
+  ASSERT_TRUE(cell.ok());
+  EXPECT_EQ(cell.degree(), 16);
+  // 9³ for degree 8, 13³ for the guess (12), 17³ − 9³ new points for 16.
+  EXPECT_EQ(u.evaluations, 729 + 2197 + (4913 - 729));
+  EXPECT_NEAR(cell.integral(), gaussian_box_integral(u.g, u.cell), 1e-15 * volume(u.cell));
 }
 
 TEST(ChebyshevCell3d, RefusesListedBreaks) {

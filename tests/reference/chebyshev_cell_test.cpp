@@ -90,6 +90,27 @@ long double abs_integral_long(const std::vector<double>& a) {
   return std::fabs(q_r - q_lo) + std::fabs(q_hi - q_r);
 }
 
+// P′ by the derivative of Clenshaw's recurrence against the derivative
+// series (chebyshev::derivative) evaluated, on random series and points.
+TEST(ChebyshevSeries, ValueAndSlopeMatchTheSeriesAndItsDerivative) {
+  std::mt19937 g(3);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int trial = 0; trial < 100; ++trial) {
+    std::vector<double> a(2 + trial % 15);
+    for (double& v : a) v = U(g);
+    const auto d = chebyshev::derivative(a);
+    double scale = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) scale += std::abs(a[k]) * static_cast<double>(k * k);
+    for (double x : {-1.0, -0.3, U(g), 0.9, 1.0}) {
+      const auto [p, dp] = chebyshev::value_and_slope(a, x);
+      EXPECT_NEAR(p, chebyshev::value(a, x), 1e-15 * a.size()) << trial;
+      // Both sides' round-off: at x = ±1 it grows like the degree squared
+      // (2e-15 of scale = Σ k²|a_k| measured); a wrong P′ misses by ~scale.
+      EXPECT_NEAR(dp, chebyshev::value(d, x), 1e-14 * scale) << trial << " x " << x;
+    }
+  }
+}
+
 // The monotone case's own root (Newton in the signs' bracket) against a
 // long-double oracle: random monotone series (P′ ≥ 1/2 by their
 // coefficients) and x + x³, with the root anywhere in (−1, 1), at 1e-13 of
@@ -99,6 +120,8 @@ TEST(ChebyshevSeries, MonotoneAbsIntegralMatchesALongDoubleOracle) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   const int m = 12;
   double worst = 0.0, general = 0.0;
+  long evaluations = 0, roots = 0;
+  int most = 0;
   for (int trial = 0; trial < 300; ++trial) {
     std::vector<double> a(m, 0.0);
     a[1] = trial % 2 ? 1.0 : -1.0;
@@ -110,11 +133,24 @@ TEST(ChebyshevSeries, MonotoneAbsIntegralMatchesALongDoubleOracle) {
     const double exact = static_cast<double>(abs_integral_long(a));
     worst = std::max(worst, std::abs(chebyshev::monotone_abs_integral(a) - exact) / exact);
     general = std::max(general, std::abs(chebyshev::abs_integral(a, -1.0, 1.0) - exact) / exact);
+    // The root's own cost: Newton's steps, not bisection.
+    const double lo = chebyshev::value(a, -1.0), hi = chebyshev::value(a, 1.0);
+    if ((lo > 0) != (hi > 0)) {
+      int n = 0;
+      chebyshev::monotone_root(a, lo, hi, &n);
+      evaluations += n, roots += 1, most = std::max(most, n);
+    }
   }
   // Measured: 4.4e-16 (the general split, sampling and toms748: 3.0e-16);
-  // two Newton steps instead of convergence: 1e-6.
+  // two Newton steps instead of convergence: 1e-6.  Evaluations 3.3 a root
+  // on average, 6 at most (a convergence test after the bracket's bisection
+  // instead of before: 8.6 and 53).
   EXPECT_LT(worst, 1e-15);
-  std::printf("worst relative error %.2e, general split %.2e\n", worst, general);
+  EXPECT_LT(static_cast<double>(evaluations) / roots, 4.0);
+  EXPECT_LE(most, 7);
+  EXPECT_GT(roots, 100);
+  std::printf("worst relative error %.2e, general split %.2e; %.2f evaluations a root, %d at most\n", worst, general,
+              static_cast<double>(evaluations) / roots, most);
 }
 
 TEST(ChebyshevCell, SineCellIntegralsMatchClosedForms) {

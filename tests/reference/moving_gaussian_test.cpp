@@ -85,19 +85,21 @@ TEST(MovingGaussian, RadialOutflowEqualsTheCarriedData) {
 }
 
 // The product form of a grid (tensor_values.hpp) against one value a point:
-// a few ulps, on an anisotropic grid (different counts per axis) of a
-// rotated Gaussian at several times.
+// two ulps of the value (the data's base 0.5 keeps every value above 0.5, so
+// the tail's larger relative differences of the exps, out to e^{−40} here,
+// stay below its rounding), on an anisotropic grid (different counts per
+// axis) of a rotated Gaussian at several times.
 TEST(MovingGaussian, TensorValuesAreThePointwiseValues) {
   auto u = make_exact<3>({"rotation", {}}, ball({"rotation", {{"omega", 1.0}, {"axis", std::vector<double>{1, 2, 2}}}}));
   const auto* tv = dynamic_cast<const TensorValues<3>*>(u.get());
   ASSERT_NE(tv, nullptr);
-  std::array<std::vector<double>, 3> nodes{std::vector<double>{-0.7, -0.1, 0.05, 0.6},
+  std::array<std::vector<double>, 3> nodes{std::vector<double>{-1.9, -0.7, -0.1, 0.05, 0.6},
                                            std::vector<double>{-0.3, 0.2, 0.4},
                                            std::vector<double>{-0.9, -0.2, 0.0, 0.3, 0.8}};
   for (double t : {0.0, 0.5, 2.0}) {
     std::vector<double> f;
     tv->tensor_values(nodes, t, f);
-    ASSERT_EQ(f.size(), 4u * 3u * 5u);
+    ASSERT_EQ(f.size(), 5u * 3u * 5u);
     std::size_t at = 0;
     for (double x : nodes[0])
       for (double y : nodes[1])
