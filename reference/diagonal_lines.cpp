@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -660,20 +661,24 @@ class DiagonalLines::CellLines {
   // Line c over the diamond's s-range x ∈ [max(x0, y0 + c), min(x1, y1 + c)],
   // s = x − c/2; nullptr where it misses the cell.
   const Line* at(double c) {
-    auto& slot = lines_[c];
-    if (!slot) {
+    auto [it, fresh] = lines_.try_emplace(c, nullptr);
+    if (fresh) {
       const double a = std::max(cell.lo[0], cell.lo[1] + c) - 0.5 * c;
       const double b = std::min(cell.hi[0], cell.hi[1] + c) - 0.5 * c;
       if (!(b > a)) return nullptr;
+      // Kept in a deque (its elements stay where they are): one allocation
+      // per line fewer than a unique_ptr in the map, which a cell asks for
+      // a few hundred times.
       if (shocks_) {
-        slot = std::make_unique<Line>(Line{LineData(o_, c), nullptr, {}, o_.galilean_->lift(c)});
-        slot->pieces = o_.galilean_pieces(*shocks_, c, a, b, t, level());
+        Line& l = store_.emplace_back(Line{LineData(o_, c), nullptr, {}, o_.galilean_->lift(c)});
+        l.pieces = o_.galilean_pieces(*shocks_, c, a, b, t, level());
       } else {
-        slot = std::make_unique<Line>(Line{LineData(o_, c), o_.line(c), {}});
-        slot->pieces = o_.pieces(*slot->L, slot->data, a, b, t, level());
+        Line& l = store_.emplace_back(Line{LineData(o_, c), o_.line(c), {}});
+        l.pieces = o_.pieces(*l.L, l.data, a, b, t, level());
       }
+      it->second = &store_.back();
     }
-    return slot.get();
+    return it->second;
   }
   // The number of splitting points of the inner integral on line c.
   std::size_t count(double c) {
@@ -693,7 +698,8 @@ class DiagonalLines::CellLines {
 
  private:
   std::shared_ptr<const std::vector<LaxOleinikProfile::Shock>> shocks_;  // Galilean: the common profile's
-  std::unordered_map<double, std::unique_ptr<Line>> lines_;
+  std::unordered_map<double, const Line*> lines_;  // null: the line misses the cell
+  std::deque<Line> store_;
 };
 
 template <class F>
