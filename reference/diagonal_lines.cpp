@@ -626,18 +626,23 @@ double DiagonalLines::galilean_piece_integral(const Piece& q, double lift, doubl
                                               double p) const {
   const auto& G = *galilean_;
   const double y0 = q.ylo, y1 = q.yhi, dy = y1 - y0;
-  const double g0 = G.common->value(y0, 0.0), g1 = G.common->value(y1, 0.0);
-  const double dG = G.integral(y1) - G.integral(y0);
+  if (!q.ends)
+    q.ends = Piece::Ends{G.common->value(y0, 0.0), G.common->value(y1, 0.0), G.integral(y0), G.integral(y1),
+                         G.common->value(0.5 * (y0 + y1), 0.0)};
+  Piece::Ends& e = *q.ends;
+  const double g0 = e.g0, g1 = e.g1;
+  const double dG = e.G1 - e.G0;
   // ds = (1 + t g'(y)) dy: ∫ h(a + g) dy + t ∫ h(a + g) dg.
   if (!level) return lift * dy + dG + t * (lift * (g1 - g0) + 0.5 * (g1 * g1 - g0 * g0));
   const double K = *level - lift;  // k − u = K − g
   if (p == 2.0) {
-    const double dQ = G.square_integral(y1) - G.square_integral(y0);
+    if (!e.has_Q) e.Q0 = G.square_integral(y0), e.Q1 = G.square_integral(y1), e.has_Q = true;
+    const double dQ = e.Q1 - e.Q0;
     const double c0 = K - g0, c1 = K - g1;
     return K * K * dy - 2.0 * K * dG + dQ + t * (c0 * c0 * c0 - c1 * c1 * c1) / 3.0;
   }
   // p = 1: K − g is of one sign between the level's feet.
-  const double sign = K - G.common->value(0.5 * (y0 + y1), 0.0) < 0.0 ? -1.0 : 1.0;
+  const double sign = K - e.g_mid < 0.0 ? -1.0 : 1.0;
   return sign * (K * dy - dG + t * (K * (g1 - g0) - 0.5 * (g1 * g1 - g0 * g0)));
 }
 

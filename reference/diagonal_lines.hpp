@@ -155,6 +155,14 @@ class DiagonalLines final : public Field<2>, public OwnCells<2> {
     double lo, hi;
     std::shared_ptr<const PieceValues> u;  // null: a Galilean piece
     double ylo = 0.0, yhi = 0.0;           // a Galilean piece's feet at lo and hi
+    // A Galilean piece's g, G (and Q) at its feet and g at their midpoint,
+    // kept by galilean_piece_integral on first use: the line serves every p.
+    struct Ends {
+      double g0, g1, G0, G1, g_mid;
+      bool has_Q = false;
+      double Q0 = 0.0, Q1 = 0.0;
+    };
+    mutable std::optional<Ends> ends{};
   };
   std::vector<Piece> pieces(const LaxOleinikProfile& line, const Profile& data, double a, double b,
                             double t, const double* level) const;
