@@ -110,12 +110,6 @@ get_directory_property(_options COMPILE_OPTIONS)
 list(JOIN _options " " SPHCONV_COMPILE_OPTIONS)
 set(SPHCONV_COMPILER "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} (${CMAKE_CXX_COMPILER})")
 
-execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE SPHCONV_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SPHCONV_GIT_COMMIT)
-  set(SPHCONV_GIT_COMMIT "unknown")
-endif()
-
 # What cmake --install covers (cmake/install.cmake): not the instrumented
 # builds (sanitizers, fuzzing), and not a reference-only build.
 if(NOT SPHCONV_ONLY_REFERENCE AND NOT SPHCONV_SANITIZE AND NOT SPHCONV_FUZZ)

@@ -87,8 +87,15 @@ target_include_directories(sphconv_harness_shared PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphconv_harness_shared PUBLIC ${_method_deps} sphconv_reference PkgConfig::TOMLPP
                       nlohmann_json::nlohmann_json)
 target_link_libraries(sphconv_harness_shared PRIVATE CLI11::CLI11)  # its version macro only (provenance.cpp)
-target_compile_definitions(sphconv_harness_shared PRIVATE SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}"
-                           SPHCONV_GIT_COMMIT="${SPHCONV_GIT_COMMIT}")
+target_compile_definitions(sphconv_harness_shared PRIVATE SPHCONV_BUILD_INFO="${SPHCONV_BUILD_INFO}")
+# The commit a binary was built from, read at every build (cmake/git_commit.cmake).
+set(_git_commit_header ${CMAKE_BINARY_DIR}/generated/sphconv_git_commit.hpp)
+add_custom_target(sphconv_git_commit
+                  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${_git_commit_header}
+                          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+                  BYPRODUCTS ${_git_commit_header} VERBATIM)
+add_dependencies(sphconv_harness_shared sphconv_git_commit)
+target_include_directories(sphconv_harness_shared PRIVATE ${CMAKE_BINARY_DIR}/generated)
 if("sphconv_harness_shared" IN_LIST SPHCONV_SANITIZE_O0)
   target_compile_options(sphconv_harness_shared PRIVATE -O0)  # as flux_kernel.cpp above
 endif()

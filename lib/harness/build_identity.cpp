@@ -3,6 +3,10 @@
 #include <fstream>
 #include <vector>
 
+#if __has_include("sphconv_git_commit.hpp")
+#include "sphconv_git_commit.hpp"  // generated at build time (cmake/git_commit.cmake)
+#endif
+
 #ifndef SPHCONV_BUILD_INFO
 #define SPHCONV_BUILD_INFO "unknown"
 #endif

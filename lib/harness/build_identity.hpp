@@ -17,7 +17,7 @@ namespace sphconv {
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t seed = 0xcbf29ce484222325ULL);
 std::string hex64(std::uint64_t v);
 
-std::string git_commit();  // at configure time
+std::string git_commit();  // of the source tree when the binary was built
 std::string build_info();  // compiler, build type, flags
 // "commit C; build B; executable fnv1a64:H" (H of /proc/self/exe, "unknown"
 // where it cannot be read).  Computed once per process.
