@@ -94,16 +94,47 @@ double value(const std::vector<double>& a, double x) {
   return a.empty() ? 0.0 : a[0] + x * b1 - b2;
 }
 
-std::vector<double> antiderivative(const std::vector<double>& a) {
+namespace {
+
+// ∫T_k and 1/(2k) for k below kTabulated: the antiderivative and the
+// integral run once for every line of every 3D level-split cell
+// (monotone_abs_integral), where these divisions were most of the time.
+constexpr std::size_t kTabulated = 128;
+double t_integral_formula(std::size_t m) { return m % 2 ? 0.0 : 2.0 / (1.0 - static_cast<double>(m * m)); }
+struct SeriesTables {
+  std::array<double, kTabulated> t_integral{}, half_reciprocal{};
+};
+const SeriesTables& series_tables() {
+  static const SeriesTables t = [] {
+    SeriesTables s;
+    for (std::size_t k = 0; k < kTabulated; ++k) {
+      s.t_integral[k] = t_integral_formula(k);
+      s.half_reciprocal[k] = k ? 1.0 / (2.0 * static_cast<double>(k)) : 0.0;
+    }
+    return s;
+  }();
+  return t;
+}
+double half_reciprocal(std::size_t k) {
+  return k < kTabulated ? series_tables().half_reciprocal[k] : 1.0 / (2.0 * static_cast<double>(k));
+}
+
+}  // namespace
+
+void antiderivative(const std::vector<double>& a, std::vector<double>& A) {
   const std::size_t n = a.size();
-  std::vector<double> A(n + 1, 0.0);
+  A.assign(n + 1, 0.0);
   auto at = [&](std::size_t k) { return k < n ? a[k] : 0.0; };
-  for (std::size_t k = 1; k <= n; ++k)
-    A[k] = ((k == 1 ? 2.0 : 1.0) * at(k - 1) - at(k + 1)) / (2.0 * static_cast<double>(k));
+  for (std::size_t k = 1; k <= n; ++k) A[k] = ((k == 1 ? 2.0 : 1.0) * at(k - 1) - at(k + 1)) * half_reciprocal(k);
+}
+
+std::vector<double> antiderivative(const std::vector<double>& a) {
+  std::vector<double> A;
+  antiderivative(a, A);
   return A;
 }
 
-double t_integral(std::size_t m) { return m % 2 ? 0.0 : 2.0 / (1.0 - static_cast<double>(m * m)); }
+double t_integral(std::size_t m) { return m < kTabulated ? series_tables().t_integral[m] : t_integral_formula(m); }
 double t_product(std::size_t k, std::size_t l) { return 0.5 * (t_integral(k + l) + t_integral(k > l ? k - l : l - k)); }
 
 std::vector<double> derivative(const std::vector<double>& a) {
@@ -236,40 +267,24 @@ double monotone_root(const std::vector<double>& a, double lo, double hi, int* ev
   return x;
 }
 
-double monotone_abs_integral(const std::vector<double>& a) {
-  // ∫T_k and 1/(2k) tabulated: this runs once for every line of every 3D
-  // level-split cell, and its divisions were most of its time.
-  constexpr std::size_t kTable = 128;
-  static const auto tables = [] {
-    std::array<std::array<double, kTable>, 2> t{};
-    for (std::size_t k = 0; k < kTable; ++k) {
-      t[0][k] = t_integral(k);
-      t[1][k] = k ? 1.0 / (2.0 * static_cast<double>(k)) : 0.0;
-    }
-    return t;
-  }();
-  const std::size_t n = a.size();
-  if (n >= kTable) throw std::invalid_argument("monotone_abs_integral: more than 128 coefficients");
-  // P(±1) = Σ a_k (±1)^k, and ∫P = Σ a_k ∫T_k.
-  double lo = 0.0, hi = 0.0, total = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
+std::pair<double, double> end_values(const std::vector<double>& a) {
+  double lo = 0.0, hi = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
     hi += a[k];
     lo += k % 2 ? -a[k] : a[k];
-    total += a[k] * tables[0][k];
   }
-  if (lo == 0.0 || hi == 0.0 || (lo > 0) == (hi > 0)) return std::abs(total);
+  return {lo, hi};
+}
+
+double monotone_abs_integral(const std::vector<double>& a) {
+  const auto [lo, hi] = end_values(a);
+  if (lo == 0.0 || hi == 0.0 || (lo > 0) == (hi > 0)) return std::abs(integral(a));
   const double r = monotone_root(a, lo, hi);
-  // ∫ over either side of r from the antiderivative's series Q (Q(±1) =
-  // Σ (±1)^k Q_k).
+  // ∫ over either side of r from the antiderivative Q.  (A buffer kept per
+  // thread: this runs for about 750 lines of every monotone piece.)
   thread_local std::vector<double> Q;
-  Q.assign(n + 1, 0.0);
-  auto at = [&](std::size_t k) { return k < n ? a[k] : 0.0; };
-  double q_lo = 0.0, q_hi = 0.0;
-  for (std::size_t k = 1; k <= n; ++k) {
-    Q[k] = ((k == 1 ? 2.0 : 1.0) * at(k - 1) - at(k + 1)) * tables[1][k];
-    q_lo += k % 2 ? -Q[k] : Q[k];
-    q_hi += Q[k];
-  }
+  antiderivative(a, Q);
+  const auto [q_lo, q_hi] = end_values(Q);
   const double q_r = value(Q, r);
   return std::abs(q_r - q_lo) + std::abs(q_hi - q_r);
 }

@@ -88,8 +88,10 @@ const std::vector<double>& cos_table(int n);  // cos(π i / n), i < 2n
 // The coefficients of the interpolant through f_j = f(cos(π j / n)), j = 0..n.
 std::vector<double> coefficients(const std::vector<double>& f);
 double value(const std::vector<double>& a, double x);
-// Coefficients of an antiderivative (degree + 1).
+// Coefficients of an antiderivative (degree + 1), returned or written into A
+// (its capacity reused).
 std::vector<double> antiderivative(const std::vector<double>& a);
+void antiderivative(const std::vector<double>& a, std::vector<double>& A);
 std::vector<double> derivative(const std::vector<double>& a);
 double integral(const std::vector<double>& a);  // ∫_{-1}^{1}
 double t_integral(std::size_t m);                 // ∫_{-1}^{1} T_m
@@ -109,6 +111,8 @@ double monotone_margin_2d(const std::vector<double>& a, int m, int axis);
 // ∫_{-1}^{1} |P| for P with at most one root in (−1, 1) (P monotone): from
 // the antiderivative, split at the root of a sign change between the ends.
 double monotone_abs_integral(const std::vector<double>& a);
+// (P(−1), P(1)) = (Σ (−1)^k a_k, Σ a_k).
+std::pair<double, double> end_values(const std::vector<double>& a);
 // P(x) and P′(x) by Clenshaw's recurrence and its derivative (b_k = a_k +
 // 2x b_{k+1} − b_{k+2}, d_k = 2 b_{k+1} + 2x d_{k+1} − d_{k+2}): no
 // derivative series to build.

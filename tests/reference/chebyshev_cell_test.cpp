@@ -90,6 +90,37 @@ long double abs_integral_long(const std::vector<double>& a) {
   return std::fabs(q_r - q_lo) + std::fabs(q_hi - q_r);
 }
 
+// The antiderivative (its 1/(2k) tabulated below 128, divided above) against
+// its closed-form check, the derivative series, and ∫T_m against 2/(1 − m²),
+// on both sides of the table's end; the buffer form equals the returned one,
+// and the monotone split takes a series longer than the table.
+TEST(ChebyshevSeries, AntiderivativeAndTIntegralHoldPastTheTable) {
+  for (std::size_t m = 0; m < 200; ++m) {
+    const double closed = m % 2 ? 0.0 : 2.0 / (1.0 - static_cast<double>(m) * static_cast<double>(m));
+    EXPECT_EQ(chebyshev::t_integral(m), closed) << m;
+  }
+  std::mt19937 g(5);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  std::vector<double> a(150), buffer(3, 7.0);
+  for (std::size_t k = 0; k < a.size(); ++k) a[k] = U(g) / static_cast<double>((k + 1) * (k + 1));
+  const auto A = chebyshev::antiderivative(a);
+  chebyshev::antiderivative(a, buffer);
+  EXPECT_EQ(A, buffer);
+  ASSERT_EQ(A.size(), a.size() + 1);
+  const auto back = chebyshev::derivative(A);
+  ASSERT_GE(back.size(), a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(back[k], a[k], 1e-13) << k;
+  // ∫ over [−1, 1] two ways: Q(1) − Q(−1) and Σ a_k ∫T_k.
+  const auto [q_lo, q_hi] = chebyshev::end_values(A);
+  EXPECT_NEAR(q_hi - q_lo, chebyshev::integral(a), 1e-15);
+  // Monotone: 1.5 T_1 plus a tail with |Σ a_k T_k′| ≤ Σ k² |a_k| ≤ Σ 1/k² < 1.5.
+  std::vector<double> mono(a.size());
+  for (std::size_t k = 2; k < a.size(); ++k) mono[k] = U(g) / std::pow(static_cast<double>(k + 1), 4);
+  mono[1] = 1.5, mono[0] = 0.1;
+  const double exact = static_cast<double>(abs_integral_long(mono));
+  EXPECT_NEAR(chebyshev::monotone_abs_integral(mono), exact, 2e-15 * exact);
+}
+
 // P′ by the derivative of Clenshaw's recurrence against the derivative
 // series (chebyshev::derivative) evaluated, on random series and points.
 TEST(ChebyshevSeries, ValueAndSlopeMatchTheSeriesAndItsDerivative) {
