@@ -26,14 +26,25 @@ class ClippedField final : public Field<2> {
   // level: c of ∫|c − u|^p, whose level curve's crossings of the clip
   // boundary are splits too (nullptr for plain integrals).
   ClippedField(const Field<2>& u, const DomainShape& d, const double* level = nullptr)
-      : u_(u), d_(d), level_(level), disc_(d.shape == "disc") {
+      : u_(u), d_(d), level_(level), outside_(level ? outside(*level) : 0.0), disc_(d.shape == "disc") {
     for (std::size_t i = 0; i + 1 < d.vertices.size(); i += 2)
       v_.push_back({d.vertices[i], d.vertices[i + 1]});
   }
 
+  // Outside Ω: 0, or for ∫|c − u|^p the double next above c (outside()).
   double operator()(const Point<2>& x, double t) const override {
-    return inside(x) ? u_(x, t) : 0.0;
+    return inside(x) ? u_(x, t) : outside_;
   }
+
+  // The value outside Ω for ∫|c − u|^p: the next double above c, so that the
+  // integrand there is |c⁺ − c|^p, an ulp of c to the p, and what is
+  // subtracted afterwards, |c⁺ − c|^p |B \ Ω|, is that small too.  (The field
+  // was 0 outside and |c|^p |B \ Ω| was subtracted: that cancelled to an ulp
+  // of |c|^p |B \ Ω| per cut cell, and left a uniform state's L¹ negative
+  // and its L² at 1e-9 where it is 1e-16.  Exactly c outside, an integrand
+  // ≡ 0 there, made the level searches of the cells the level line crosses
+  // 30 to 20,000 times dearer: tests/reference/clipped_cost_test.cpp.)
+  static double outside(double c) { return std::nextafter(c, std::numeric_limits<double>::infinity()); }
 
   std::vector<double> breaks(const Point<2>& x0, int axis, double a, double b,
                              double t) const override {
@@ -207,6 +218,7 @@ class ClippedField final : public Field<2> {
   const Field<2>& u_;
   const DomainShape& d_;
   const double* level_;
+  double outside_;
   bool disc_;  // else a polygon (a string compare per evaluation is not free)
   std::vector<Point<2>> v_;
 };
@@ -359,17 +371,20 @@ double cell_deviation_clipped(const Field<dim>& u, const Box<dim>& cell,
                               const DomainShape& d, double t, double c, double p) {
   if (inside(cell, d)) return cell_deviation(u, cell, t, c, p);
   if (cut_by_ball(cell, d)) return cell_deviations_clipped(u, cell, d, t, c, {p}).front();
-  // Outside Ω the clipped field is 0, so subtract the outside part |c|^p |B \ Ω|.
-  double vol = 1.0;
-  for (int i = 0; i < dim; ++i) vol *= cell.hi[i] - cell.lo[i];
   if (d.shape == "interval" || d.shape == "box")
     return with_clip(u, cell, d, [&](const Field<dim>& f, const Box<dim>& b) {
       return cell_deviation(f, b, t, c, p);
     });
+  // The clipped field is c⁺ outside Ω (ClippedField::outside): subtract
+  // |c⁺ − c|^p |B \ Ω|.  What is left of that part is its quadrature's
+  // error, about 1e-6 of it (the rules' absolute floor, kCellTolerance |B|,
+  // stops them early on so small a value): it can leave a cell where u ≡ c
+  // at −1e-22, so the result is kept ≥ 0, as the integrand is.
+  double vol = 1.0;
+  for (int i = 0; i < dim; ++i) vol *= cell.hi[i] - cell.lo[i];
   const double all = with_clip(
-      u, cell, d, [&](const Field<dim>& f, const Box<dim>& b) { return cell_deviation(f, b, t, c, p); },
-      &c);
-  return all - std::pow(std::abs(c), p) * (vol - clipped_volume(cell, d));
+      u, cell, d, [&](const Field<dim>& f, const Box<dim>& b) { return cell_deviation(f, b, t, c, p); }, &c);
+  return std::max(0.0, all - std::pow(ClippedField::outside(c) - c, p) * (vol - clipped_volume(cell, d)));
 }
 
 template <int dim>

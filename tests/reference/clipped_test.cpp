@@ -3,8 +3,10 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "reference/catalogue.hpp"
@@ -48,6 +50,34 @@ TEST(Clipped, TriangleMomentsAndDeviation) {
   EXPECT_NEAR(cell_average_clipped<2>(*u, b, tri, 0.0), 1.0 / 3, 1e-15);
   // ∫_T |x − 1/2| = ∫_0^1 |x − 1/2| (1 − x) dx = 1/8.
   EXPECT_NEAR(cell_deviation_clipped<2>(*u, b, tri, 0.0, 0.5, 1.0), 0.125, 1e-14);
+}
+
+// A uniform state against a level an ulp away, on cells the polygon and the
+// circle cut: ∫_{B∩Ω} |c − u|^p = |c − u|^p |B ∩ Ω| to round-off of that
+// small value.  (Integrating 0 outside Ω and subtracting |c|^p |B \ Ω| left
+// an error of an ulp of |c|^p |B \ Ω|: an L¹ of −1e-17 and an L² of 1e-9
+// where the state is exact to 1e-16.)
+TEST(Clipped, UniformStateDeviationsAreRelativeToTheirOwnSize) {
+  const ConstantField<2> one(1.0);
+  const double c = 1.0 + 4 * std::numeric_limits<double>::epsilon(), delta = c - 1.0;
+  const DomainShape tri = polygon_shape({0, 0, 1, 0, 0, 1});
+  for (const auto& [cell, shape] : {std::pair{Box<2>{{0.45, 0.45}, {0.6, 0.6}}, tri},
+                                    std::pair{Box<2>{{0.5, 0.0}, {1.0, 0.5}}, unit_disc()}}) {
+    const double area = clipped_volume<2>(cell, shape);
+    ASSERT_GT(area, 0.0);
+    const auto d = cell_deviations_clipped<2>(one, cell, shape, 0.0, c, {1.0, 2.0});
+    // Measured: 1.5e-6 relative (the quadrature's absolute floor, 1e-13 of
+    // |B|, is far above these values); the cancellation gave 1e-17 and 1e-19.
+    EXPECT_NEAR(d[0], delta * area, 1e-4 * delta * area);
+    EXPECT_NEAR(d[1], delta * delta * area, 1e-4 * delta * delta * area);
+    const auto zero = cell_deviations_clipped<2>(one, cell, shape, 0.0, 1.0, {1.0, 2.0});
+    // u ≡ c: what is left is the outside part's quadrature error, kept ≥ 0
+    // (measured −7e-23 and −2e-38 before that).
+    EXPECT_GE(zero[0], 0.0);
+    EXPECT_LE(zero[0], 1e-21);
+    EXPECT_GE(zero[1], 0.0);
+    EXPECT_LE(zero[1], 1e-36);
+  }
 }
 
 // --- A jump of the field crossing the clip boundary inside a cell ----------
