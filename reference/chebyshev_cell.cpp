@@ -123,6 +123,7 @@ double half_reciprocal(std::size_t k) {
 
 void antiderivative(const std::vector<double>& a, std::vector<double>& A) {
   const std::size_t n = a.size();
+  if (&A == &a) throw std::invalid_argument("chebyshev::antiderivative: the output is the input");
   A.assign(n + 1, 0.0);
   auto at = [&](std::size_t k) { return k < n ? a[k] : 0.0; };
   for (std::size_t k = 1; k <= n; ++k) A[k] = ((k == 1 ? 2.0 : 1.0) * at(k - 1) - at(k + 1)) * half_reciprocal(k);

@@ -89,7 +89,7 @@ const std::vector<double>& cos_table(int n);  // cos(π i / n), i < 2n
 std::vector<double> coefficients(const std::vector<double>& f);
 double value(const std::vector<double>& a, double x);
 // Coefficients of an antiderivative (degree + 1), returned or written into A
-// (its capacity reused).
+// (its capacity reused; A must not be a).
 std::vector<double> antiderivative(const std::vector<double>& a);
 void antiderivative(const std::vector<double>& a, std::vector<double>& A);
 std::vector<double> derivative(const std::vector<double>& a);

@@ -20,7 +20,8 @@ BallShape ball_of(const DomainShape& d) {
   return {{d.center[0], d.center[1], d.center[2]}, d.radius};
 }
 
-// u inside a disc or polygon, 0 outside; the clip boundary adds breaks.
+// u inside a disc or polygon; outside, 0 (or c⁺ for ∫|c − u|^p, below);
+// the clip boundary adds breaks.
 class ClippedField final : public Field<2> {
  public:
   // level: c of ∫|c − u|^p, whose level curve's crossings of the clip
@@ -41,9 +42,13 @@ class ClippedField final : public Field<2> {
   // subtracted afterwards, |c⁺ − c|^p |B \ Ω|, is that small too.  (The field
   // was 0 outside and |c|^p |B \ Ω| was subtracted: that cancelled to an ulp
   // of |c|^p |B \ Ω| per cut cell, and left a uniform state's L¹ negative
-  // and its L² at 1e-9 where it is 1e-16.  Exactly c outside, an integrand
-  // ≡ 0 there, made the level searches of the cells the level line crosses
-  // 30 to 20,000 times dearer: tests/reference/clipped_cost_test.cpp.)
+  // and its L² at 1e-9 where it is 1e-17.  Exactly c outside, an integrand
+  // ≡ 0 there, made ∫|c − u| on the cells of tests/reference/
+  // clipped_cost_test.cpp, where the level line crosses the boundary, 18 to
+  // 20,000 times dearer; why was not pinned down.)  The integrand is now
+  // continuous across the boundary where u ≈ c rather than where u ≈ 0, so
+  // the cost moves: fewer evaluations where c ≈ u (the usual case in the
+  // norms), more where c ≈ 0 and u is not (1.6–2.8× on cut cells with u ≡ 0).
   static double outside(double c) { return std::nextafter(c, std::numeric_limits<double>::infinity()); }
 
   std::vector<double> breaks(const Point<2>& x0, int axis, double a, double b,
@@ -377,14 +382,15 @@ double cell_deviation_clipped(const Field<dim>& u, const Box<dim>& cell,
     });
   // The clipped field is c⁺ outside Ω (ClippedField::outside): subtract
   // |c⁺ − c|^p |B \ Ω|.  What is left of that part is its quadrature's
-  // error, about 1e-6 of it (the rules' absolute floor, kCellTolerance |B|,
-  // stops them early on so small a value): it can leave a cell where u ≡ c
-  // at −1e-22, so the result is kept ≥ 0, as the integrand is.
+  // error (the rules' absolute floor, kCellTolerance |B|, stops them early
+  // on so small a value: 1.5e-5 of it on a disc cut cell): it can leave a
+  // cell where u ≡ c at −1e-22, so the result is kept ≥ 0, as the integrand
+  // is (a NaN stays a NaN).
   double vol = 1.0;
   for (int i = 0; i < dim; ++i) vol *= cell.hi[i] - cell.lo[i];
   const double all = with_clip(
       u, cell, d, [&](const Field<dim>& f, const Box<dim>& b) { return cell_deviation(f, b, t, c, p); }, &c);
-  return std::max(0.0, all - std::pow(ClippedField::outside(c) - c, p) * (vol - clipped_volume(cell, d)));
+  return std::max(all - std::pow(ClippedField::outside(c) - c, p) * (vol - clipped_volume(cell, d)), 0.0);
 }
 
 template <int dim>

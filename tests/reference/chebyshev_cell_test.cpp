@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -112,7 +113,11 @@ TEST(ChebyshevSeries, AntiderivativeAndTIntegralHoldPastTheTable) {
   for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(back[k], a[k], 1e-13) << k;
   // ∫ over [−1, 1] two ways: Q(1) − Q(−1) and Σ a_k ∫T_k.
   const auto [q_lo, q_hi] = chebyshev::end_values(A);
-  EXPECT_NEAR(q_hi - q_lo, chebyshev::integral(a), 1e-15);
+  // Both sums' round-off: a few ulps of Σ|terms| (150 terms of either sign).
+  double terms = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) terms += std::abs(a[k] * chebyshev::t_integral(k));
+  for (double q : A) terms += 2.0 * std::abs(q);
+  EXPECT_NEAR(q_hi - q_lo, chebyshev::integral(a), 8 * std::numeric_limits<double>::epsilon() * terms);
   // Monotone: 1.5 T_1 plus a tail with |Σ a_k T_k′| ≤ Σ k² |a_k| ≤ Σ 1/k² < 1.5.
   std::vector<double> mono(a.size());
   for (std::size_t k = 2; k < a.size(); ++k) mono[k] = U(g) / std::pow(static_cast<double>(k + 1), 4);

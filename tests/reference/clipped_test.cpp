@@ -56,7 +56,7 @@ TEST(Clipped, TriangleMomentsAndDeviation) {
 // circle cut: ∫_{B∩Ω} |c − u|^p = |c − u|^p |B ∩ Ω| to round-off of that
 // small value.  (Integrating 0 outside Ω and subtracting |c|^p |B \ Ω| left
 // an error of an ulp of |c|^p |B \ Ω|: an L¹ of −1e-17 and an L² of 1e-9
-// where the state is exact to 1e-16.)
+// where the state is exact to 1e-16, its L² 1e-17.)
 TEST(Clipped, UniformStateDeviationsAreRelativeToTheirOwnSize) {
   const ConstantField<2> one(1.0);
   const double c = 1.0 + 4 * std::numeric_limits<double>::epsilon(), delta = c - 1.0;
@@ -66,8 +66,9 @@ TEST(Clipped, UniformStateDeviationsAreRelativeToTheirOwnSize) {
     const double area = clipped_volume<2>(cell, shape);
     ASSERT_GT(area, 0.0);
     const auto d = cell_deviations_clipped<2>(one, cell, shape, 0.0, c, {1.0, 2.0});
-    // Measured: 1.5e-6 relative (the quadrature's absolute floor, 1e-13 of
-    // |B|, is far above these values); the cancellation gave 1e-17 and 1e-19.
+    // Measured: 1.1–1.4e-6 relative (the quadrature's absolute floor, 1e-13
+    // of |B|, is far above these values); the cancellation missed both by
+    // 1e-18 to 1e-17, an ulp of |c|^p |B \ Ω|.
     EXPECT_NEAR(d[0], delta * area, 1e-4 * delta * area);
     EXPECT_NEAR(d[1], delta * delta * area, 1e-4 * delta * delta * area);
     const auto zero = cell_deviations_clipped<2>(one, cell, shape, 0.0, 1.0, {1.0, 2.0});
